@@ -1,0 +1,541 @@
+#include "vtkMultiMaterialMarchingCubes.h"
+
+#include "LabelGrid.h"
+#include "NodeClassification.h"
+#include "SurfaceExtraction.h"
+
+#include "vtkAOSDataArrayTemplate.h"
+#include "vtkCellArray.h"
+#include "vtkCellData.h"
+#include "vtkDataArray.h"
+#include "vtkDoubleArray.h"
+#include "vtkExtentTranslator.h"
+#include "vtkFieldData.h"
+#include "vtkIdTypeArray.h"
+#include "vtkImageData.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkMath.h"
+#include "vtkNew.h"
+#include "vtkMatrix3x3.h"
+#include "vtkObjectFactory.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkSMPTools.h"
+#include "vtkSmartPointer.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
+#include "vtkTypeInt64Array.h"
+#include "vtkUnsignedCharArray.h"
+
+#include <string>
+#include <type_traits>
+
+vtkStandardNewMacro(vtkMultiMaterialMarchingCubes);
+
+static_assert(std::is_same<vtkIdType, long long>::value,
+  "the core writes cell connectivity as long long, which must be vtkIdType");
+
+namespace
+{
+// What RequestData hands to the typed part of the work.
+struct Job
+{
+  int Extent[6];       // the block to mesh (point extent)
+  int PadLow[3] = {};  // closing layers of background per axis
+  int PadHigh[3] = {};
+  int FlatAxis = -1;   // 2D images: the axis of size 1
+  double Origin[3], Spacing[3];
+  double Direction[3][3];
+  std::vector<long long> Priority, Selected;
+  long long Background;
+  int PointsType;
+};
+
+vtkSmartPointer<vtkIdTypeArray> RegularOffsets(vtkIdType cells, vtkIdType cellSize)
+{
+  auto offsets = vtkSmartPointer<vtkIdTypeArray>::New();
+  offsets->SetNumberOfValues(cells + 1);
+  vtkIdType* out = offsets->GetPointer(0);
+  vtkSMPTools::For(0, cells + 1, [&](vtkIdType first, vtkIdType past) {
+    for (vtkIdType c = first; c < past; ++c)
+    {
+      out[c] = c * cellSize;
+    }
+  });
+  return offsets;
+}
+
+class Extraction
+{
+public:
+  Extraction(vtkMultiMaterialMarchingCubes* filter, const Job& job, vtkPolyData* output)
+    : Filter(filter)
+    , Work(job)
+    , Output(output)
+  {
+  }
+
+  // Meshes the block; false with Error set when the input cannot be meshed.
+  template <typename Value>
+  bool Run(vtkDataArray* scalars, const int dataExtent[6])
+  {
+    vtkSmartPointer<vtkAOSDataArrayTemplate<Value>> values =
+      vtkAOSDataArrayTemplate<Value>::FastDownCast(scalars);
+    if (!values)
+    {
+      values = vtkSmartPointer<vtkAOSDataArrayTemplate<Value>>::New();
+      values->DeepCopy(scalars);
+    }
+    m3c::LabelBlock<Value> block;
+    const long long rowStride = dataExtent[1] - dataExtent[0] + 1;
+    const long long strides[3] = { 1, rowStride, rowStride * (dataExtent[3] - dataExtent[2] + 1) };
+    block.Origin = values->GetPointer(0) + (this->Work.Extent[0] - dataExtent[0]) * strides[0] +
+      (this->Work.Extent[2] - dataExtent[2]) * strides[1] +
+      (this->Work.Extent[4] - dataExtent[4]) * strides[2];
+    // The sweep sees a 2D image as a (u, v) plane with w = flat axis, (u, v, w) cyclic.
+    for (int k = 0; k < 3; ++k)
+    {
+      const int axis = this->Axis(k);
+      block.Dims[k] = this->Work.Extent[2 * axis + 1] - this->Work.Extent[2 * axis] + 1;
+      block.Strides[k] = strides[axis];
+    }
+    std::vector<long long> present;
+    if (!m3c::CollectLabels(block, present, this->Error))
+    {
+      return false;
+    }
+    this->Table = m3c::MakeMaterialTable(
+      present, this->Work.Background, this->Work.Priority, this->Work.Selected);
+    this->Filter->UpdateProgress(0.05);
+    const std::size_t materials = this->Table.Labels.size();
+    if (materials <= 0x100)
+    {
+      return this->Mesh<Value, std::uint8_t>(block);
+    }
+    if (materials <= 0x10000)
+    {
+      return this->Mesh<Value, std::uint16_t>(block);
+    }
+    return this->Mesh<Value, std::uint32_t>(block);
+  }
+
+  const m3c::MaterialTable& GetTable() const { return this->Table; }
+  const std::string& GetError() const { return this->Error; }
+  bool WasAborted() const { return this->Aborted; }
+
+private:
+  int Axis(int k) const { return this->Work.FlatAxis < 0 ? k : (this->Work.FlatAxis + 1 + k) % 3; }
+
+  template <typename Value, typename Material>
+  bool Mesh(const m3c::LabelBlock<Value>& block)
+  {
+    int padLow[3], padHigh[3], gridDims[3];
+    std::size_t gridSize = 1;
+    for (int k = 0; k < 3; ++k)
+    {
+      padLow[k] = this->Work.PadLow[this->Axis(k)];
+      padHigh[k] = this->Work.PadHigh[this->Axis(k)];
+      gridDims[k] = block.Dims[k] + padLow[k] + padHigh[k];
+      gridSize *= gridDims[k];
+    }
+    std::vector<Material> grid(gridSize);
+    m3c::FillMaterialGrid(block, this->Table, padLow, padHigh, grid.data());
+    this->Filter->UpdateProgress(0.15);
+
+    m3c::ExtractionSettings settings;
+    // Grid point g is image index Extent.min - PadLow + g; doubled coordinates halve.
+    double determinant = 1.0;
+    {
+      double columns[3][3];
+      for (int k = 0; k < 3; ++k)
+      {
+        const int axis = this->Axis(k);
+        for (int r = 0; r < 3; ++r)
+        {
+          columns[k][r] = this->Work.Direction[r][axis] * this->Work.Spacing[axis];
+        }
+      }
+      determinant = vtkMath::Determinant3x3(columns[0], columns[1], columns[2]);
+      for (int r = 0; r < 3; ++r)
+      {
+        double translation = this->Work.Origin[r];
+        for (int k = 0; k < 3; ++k)
+        {
+          const int axis = this->Axis(k);
+          settings.IndexToWorld[r][k] = 0.5 * columns[k][r];
+          translation += columns[k][r] * (this->Work.Extent[2 * axis] - padLow[k]);
+        }
+        settings.IndexToWorld[r][3] = translation;
+      }
+    }
+    settings.Mirrored = determinant < 0.0;
+    settings.OutputOrder = this->Table.OutputOrder;
+    vtkMultiMaterialMarchingCubes* filter = this->Filter;
+    settings.Progress = [filter](double done) { filter->UpdateProgress(0.15 + 0.7 * done); };
+    settings.AbortRequested = [filter]() { return filter->GetAbortExecute() != 0; };
+
+    std::vector<Material> pairs;
+    vtkIdType cellSize;
+    vtkSmartPointer<vtkIdTypeArray> connectivity = vtkSmartPointer<vtkIdTypeArray>::New();
+    vtkSmartPointer<vtkPoints> points = vtkSmartPointer<vtkPoints>::New();
+    points->SetDataType(this->Work.PointsType);
+    if (this->Work.FlatAxis < 0)
+    {
+      cellSize = 3;
+      m3c::VolumeSurface<Material> surface(grid.data(), gridDims, settings);
+      if (!surface.Count())
+      {
+        this->Aborted = true;
+        return true;
+      }
+      const vtkIdType numberOfTriangles = static_cast<vtkIdType>(surface.GetNumberOfTriangles());
+      points->SetNumberOfPoints(static_cast<vtkIdType>(surface.GetNumberOfPoints()));
+      connectivity->SetNumberOfValues(3 * numberOfTriangles);
+      pairs.resize(2 * numberOfTriangles);
+      bool written;
+      if (this->Work.PointsType == VTK_DOUBLE)
+      {
+        written = surface.Write(static_cast<double*>(points->GetVoidPointer(0)),
+          connectivity->GetPointer(0), pairs.data());
+      }
+      else
+      {
+        written = surface.Write(static_cast<float*>(points->GetVoidPointer(0)),
+          connectivity->GetPointer(0), pairs.data());
+      }
+      if (!written)
+      {
+        this->Aborted = true;
+        return true;
+      }
+    }
+    else
+    {
+      cellSize = 2;
+      const int planeDims[2] = { gridDims[0], gridDims[1] };
+      m3c::PlaneContours<Material> contours =
+        m3c::ExtractPlaneContours(grid.data(), planeDims, settings);
+      const vtkIdType numberOfPoints = static_cast<vtkIdType>(contours.Points.size() / 3);
+      points->SetNumberOfPoints(numberOfPoints);
+      for (vtkIdType p = 0; p < numberOfPoints; ++p)
+      {
+        points->SetPoint(p, &contours.Points[3 * p]);
+      }
+      connectivity->SetNumberOfValues(static_cast<vtkIdType>(contours.Segments.size()));
+      std::copy(contours.Segments.begin(), contours.Segments.end(), connectivity->GetPointer(0));
+      pairs = std::move(contours.BoundaryMaterials);
+    }
+    this->Filter->UpdateProgress(0.85);
+
+    const vtkIdType numberOfCells = static_cast<vtkIdType>(pairs.size() / 2);
+    auto cells = vtkSmartPointer<vtkCellArray>::New();
+    cells->SetData(RegularOffsets(numberOfCells, cellSize), connectivity);
+
+    auto boundaryLabels = vtkSmartPointer<vtkAOSDataArrayTemplate<Value>>::New();
+    boundaryLabels->SetName("BoundaryLabels");
+    boundaryLabels->SetNumberOfComponents(2);
+    boundaryLabels->SetNumberOfTuples(numberOfCells);
+    Value* labelsOut = boundaryLabels->GetPointer(0);
+    const std::vector<long long>& labelOf = this->Table.Labels;
+    vtkSMPTools::For(0, 2 * numberOfCells, [&](vtkIdType first, vtkIdType past) {
+      for (vtkIdType i = first; i < past; ++i)
+      {
+        labelsOut[i] = static_cast<Value>(labelOf[pairs[i]]);
+      }
+    });
+
+    auto nodeTypes = vtkSmartPointer<vtkUnsignedCharArray>::New();
+    nodeTypes->SetName("NodeType");
+    nodeTypes->SetNumberOfValues(points->GetNumberOfPoints());
+    m3c::ClassifyNodes(static_cast<std::size_t>(points->GetNumberOfPoints()),
+      connectivity->GetPointer(0), static_cast<int>(cellSize),
+      static_cast<std::size_t>(numberOfCells), pairs.data(), nodeTypes->GetPointer(0));
+
+    this->Output->SetPoints(points);
+    if (cellSize == 3)
+    {
+      this->Output->SetPolys(cells);
+    }
+    else
+    {
+      this->Output->SetLines(cells);
+    }
+    this->Output->GetCellData()->AddArray(boundaryLabels);
+    this->Output->GetPointData()->AddArray(nodeTypes);
+    return true;
+  }
+
+  vtkMultiMaterialMarchingCubes* Filter;
+  const Job& Work;
+  vtkPolyData* Output;
+  m3c::MaterialTable Table;
+  std::string Error;
+  bool Aborted = false;
+};
+}
+
+vtkMultiMaterialMarchingCubes::vtkMultiMaterialMarchingCubes()
+{
+  this->SetInputArrayToProcess(
+    0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, vtkDataSetAttributes::SCALARS);
+}
+
+vtkMultiMaterialMarchingCubes::~vtkMultiMaterialMarchingCubes() = default;
+
+void vtkMultiMaterialMarchingCubes::SetNumberOfPriorityLabels(int count)
+{
+  if (count >= 0 && static_cast<std::size_t>(count) != this->PriorityLabels.size())
+  {
+    this->PriorityLabels.resize(count, 0);
+    this->Modified();
+  }
+}
+
+void vtkMultiMaterialMarchingCubes::SetPriorityLabel(int index, long long label)
+{
+  if (index < 0)
+  {
+    vtkErrorMacro("Negative priority index " << index);
+    return;
+  }
+  if (static_cast<std::size_t>(index) >= this->PriorityLabels.size())
+  {
+    this->PriorityLabels.resize(index + 1, 0);
+  }
+  else if (this->PriorityLabels[index] == label)
+  {
+    return;
+  }
+  this->PriorityLabels[index] = label;
+  this->Modified();
+}
+
+long long vtkMultiMaterialMarchingCubes::GetPriorityLabel(int index) const
+{
+  return index >= 0 && static_cast<std::size_t>(index) < this->PriorityLabels.size()
+    ? this->PriorityLabels[index]
+    : 0;
+}
+
+void vtkMultiMaterialMarchingCubes::SetNumberOfSelectedLabels(int count)
+{
+  if (count >= 0 && static_cast<std::size_t>(count) != this->SelectedLabels.size())
+  {
+    this->SelectedLabels.resize(count, 0);
+    this->Modified();
+  }
+}
+
+void vtkMultiMaterialMarchingCubes::SetSelectedLabel(int index, long long label)
+{
+  if (index < 0)
+  {
+    vtkErrorMacro("Negative label index " << index);
+    return;
+  }
+  if (static_cast<std::size_t>(index) >= this->SelectedLabels.size())
+  {
+    this->SelectedLabels.resize(index + 1, 0);
+  }
+  else if (this->SelectedLabels[index] == label)
+  {
+    return;
+  }
+  this->SelectedLabels[index] = label;
+  this->Modified();
+}
+
+long long vtkMultiMaterialMarchingCubes::GetSelectedLabel(int index) const
+{
+  return index >= 0 && static_cast<std::size_t>(index) < this->SelectedLabels.size()
+    ? this->SelectedLabels[index]
+    : 0;
+}
+
+int vtkMultiMaterialMarchingCubes::FillInputPortInformation(int, vtkInformation* info)
+{
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkImageData");
+  return 1;
+}
+
+int vtkMultiMaterialMarchingCubes::RequestUpdateExtent(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  // A requested piece is a block of the image. VTK's extent translator splits the point
+  // extent so that neighbouring blocks share the points of their seam: every cube lies in
+  // exactly one block, and seam nodes are placed identically by both.
+  vtkInformation* outInfo = outputVector->GetInformationObject(0);
+  vtkInformation* inInfo = inputVector[0]->GetInformationObject(0);
+  if (!inInfo->Has(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()))
+  {
+    return 1;
+  }
+  const int piece = outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER());
+  const int pieces = outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES());
+  int whole[6], extent[6];
+  inInfo->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), whole);
+  std::copy(whole, whole + 6, extent);
+  vtkNew<vtkExtentTranslator> translator;
+  if (pieces > 1 &&
+    !translator->PieceToExtentThreadSafe(
+      piece, pieces, 0, whole, extent, vtkExtentTranslator::BLOCK_MODE, 0))
+  {
+    extent[1] = extent[0] - 1; // more pieces than the image can be split into
+  }
+  inInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(), extent, 6);
+  return 1;
+}
+
+int vtkMultiMaterialMarchingCubes::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkImageData* input = vtkImageData::GetData(inputVector[0]);
+  vtkPolyData* output = vtkPolyData::GetData(outputVector);
+  vtkInformation* inInfo = inputVector[0]->GetInformationObject(0);
+  this->NumberOfMaterials = 0;
+  if (!input || !output)
+  {
+    vtkErrorMacro("Needs a vtkImageData input.");
+    return 0;
+  }
+
+  Job job;
+  int dataExtent[6], wholeExtent[6];
+  input->GetExtent(dataExtent);
+  std::copy(dataExtent, dataExtent + 6, wholeExtent);
+  std::copy(dataExtent, dataExtent + 6, job.Extent);
+  if (inInfo->Has(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()))
+  {
+    inInfo->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), wholeExtent);
+  }
+  if (inInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT()))
+  {
+    inInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(), job.Extent);
+  }
+  int flatAxes = 0;
+  for (int a = 0; a < 3; ++a)
+  {
+    if (wholeExtent[2 * a + 1] < wholeExtent[2 * a] || dataExtent[2 * a + 1] < dataExtent[2 * a])
+    {
+      vtkErrorMacro("The input image is empty.");
+      return 0;
+    }
+    job.Extent[2 * a] = std::max(job.Extent[2 * a], dataExtent[2 * a]);
+    job.Extent[2 * a + 1] = std::min(job.Extent[2 * a + 1], dataExtent[2 * a + 1]);
+    if (wholeExtent[2 * a] == wholeExtent[2 * a + 1])
+    {
+      ++flatAxes;
+      job.FlatAxis = a;
+    }
+  }
+  if (flatAxes > 1)
+  {
+    vtkErrorMacro("Needs a 2D or 3D image; this one has " << 3 - flatAxes
+                                                          << " dimension(s) larger than 1.");
+    return 0;
+  }
+  for (int a = 0; a < 3; ++a)
+  {
+    if (job.Extent[2 * a + 1] < job.Extent[2 * a])
+    {
+      return 1; // this piece of a streamed image holds no points
+    }
+  }
+
+  vtkDataArray* scalars = this->GetInputArrayToProcess(0, inputVector);
+  if (!scalars)
+  {
+    vtkErrorMacro("No label array: the input has no point scalars, or the array chosen with "
+                  "SetInputArrayToProcess is missing.");
+    return 0;
+  }
+  if (scalars->GetNumberOfComponents() != 1)
+  {
+    vtkErrorMacro("The label array '" << (scalars->GetName() ? scalars->GetName() : "")
+                                      << "' has " << scalars->GetNumberOfComponents()
+                                      << " components; labels need exactly 1.");
+    return 0;
+  }
+  if (scalars->GetNumberOfTuples() != input->GetNumberOfPoints())
+  {
+    vtkErrorMacro("The label array must hold one value per point of the image.");
+    return 0;
+  }
+
+  for (int a = 0; a < 3; ++a)
+  {
+    const bool closes = this->CloseBoundary && a != job.FlatAxis;
+    job.PadLow[a] = closes && job.Extent[2 * a] == wholeExtent[2 * a] ? 1 : 0;
+    job.PadHigh[a] = closes && job.Extent[2 * a + 1] == wholeExtent[2 * a + 1] ? 1 : 0;
+  }
+  input->GetOrigin(job.Origin);
+  input->GetSpacing(job.Spacing);
+  const double* direction = input->GetDirectionMatrix()->GetData();
+  for (int r = 0; r < 3; ++r)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      job.Direction[r][c] = direction[3 * r + c];
+    }
+  }
+  job.Priority = this->PriorityLabels;
+  job.Selected = this->SelectedLabels;
+  job.Background = this->BackgroundLabel;
+  job.PointsType = this->OutputPointsPrecision == DOUBLE_PRECISION ? VTK_DOUBLE : VTK_FLOAT;
+
+  this->UpdateProgress(0.0);
+  Extraction extraction(this, job, output);
+  bool ok = false;
+  switch (scalars->GetDataType())
+  {
+    vtkTemplateMacro(ok = extraction.Run<VTK_TT>(scalars, dataExtent));
+    default:
+      vtkErrorMacro("Labels of type " << scalars->GetDataTypeAsString() << " are not supported.");
+      return 0;
+  }
+  if (!ok)
+  {
+    vtkErrorMacro("Cannot mesh the label array '"
+      << (scalars->GetName() ? scalars->GetName() : "") << "': " << extraction.GetError() << ".");
+    output->Initialize();
+    return 0;
+  }
+  if (extraction.WasAborted())
+  {
+    output->Initialize();
+    return 1;
+  }
+  this->NumberOfMaterials = static_cast<int>(extraction.GetTable().Labels.size());
+
+  auto background = vtkSmartPointer<vtkTypeInt64Array>::New();
+  background->SetName("BackgroundLabel");
+  background->InsertNextValue(this->BackgroundLabel);
+  output->GetFieldData()->AddArray(background);
+  auto spacing = vtkSmartPointer<vtkDoubleArray>::New();
+  spacing->SetName("VoxelSpacing");
+  spacing->SetNumberOfComponents(3);
+  spacing->InsertNextTuple(job.Spacing);
+  output->GetFieldData()->AddArray(spacing);
+  this->UpdateProgress(1.0);
+  return 1;
+}
+
+void vtkMultiMaterialMarchingCubes::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "BackgroundLabel: " << this->BackgroundLabel << "\n";
+  os << indent << "CloseBoundary: " << (this->CloseBoundary ? "On" : "Off") << "\n";
+  os << indent << "OutputPointsPrecision: " << this->OutputPointsPrecision << "\n";
+  os << indent << "PriorityLabels:";
+  for (const long long label : this->PriorityLabels)
+  {
+    os << " " << label;
+  }
+  os << "\n" << indent << "SelectedLabels:";
+  for (const long long label : this->SelectedLabels)
+  {
+    os << " " << label;
+  }
+  os << "\n" << indent << "NumberOfMaterials: " << this->NumberOfMaterials << "\n";
+}

@@ -1,0 +1,42 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# One GoogleTest program for the C++ suite: the core (no pipeline) and the filters.
+add_executable(MultiMaterialTests
+  Cxx/BaselineCompare.cxx
+  Cxx/MeshChecks.cxx
+  Cxx/TestAtlases.cxx
+  Cxx/TestCubeCases.cxx
+  Cxx/TestExtraction.cxx
+  Cxx/TestMeshChecks.cxx
+  Cxx/TestRegression.cxx)
+target_link_libraries(MultiMaterialTests
+  PRIVATE
+    MultiMaterial::FiltersMultiMaterial
+    GTest::gtest_main
+    VTK::CommonCore
+    VTK::CommonDataModel
+    VTK::CommonExecutionModel
+    VTK::FiltersCore
+    VTK::FiltersGeneral
+    VTK::IOImage
+    VTK::IOXML)
+target_compile_definitions(MultiMaterialTests
+  PRIVATE
+    "MULTIMATERIAL_DATA_DIR=\"${PROJECT_SOURCE_DIR}/Data\""
+    "MULTIMATERIAL_ATLAS_DIR=\"/usr/share/mricron/templates\"")
+vtk_module_autoinit(
+  TARGETS MultiMaterialTests
+  MODULES
+    MultiMaterial::FiltersMultiMaterial
+    VTK::CommonCore
+    VTK::FiltersCore
+    VTK::FiltersGeneral
+    VTK::IOImage
+    VTK::IOXML)
+gtest_discover_tests(MultiMaterialTests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
+
+add_subdirectory(Tool)
+if (MULTIMATERIAL_BUILD_BENCHMARK)
+  add_subdirectory(Benchmark)
+endif ()

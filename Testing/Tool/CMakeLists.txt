@@ -1,0 +1,7 @@
+# End-to-end tests of the m3c command-line tool, run with Debian's Python (python3-vtk9
+# and numpy build the input images).
+if (TARGET m3c)
+  add_test(NAME m3c_cli
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_m3c.py $<TARGET_FILE:m3c>)
+  set_tests_properties(m3c_cli PROPERTIES TIMEOUT 600)
+endif ()

@@ -1,0 +1,30 @@
+# The m3c command-line tool: label image in, multi-material surface out.
+# MaterialClosure and MeshMeasures (Filters/Core) come with the module library.
+add_executable(m3c m3c.cxx)
+target_compile_definitions(m3c PRIVATE "M3C_VERSION=\"${PROJECT_VERSION}\"")
+target_link_libraries(m3c
+  PRIVATE
+    MultiMaterial::FiltersMultiMaterial
+    VTK::CommonCore
+    VTK::CommonDataModel
+    VTK::CommonExecutionModel
+    VTK::IOImage
+    VTK::IOXML
+    VTK::IOLegacy
+    VTK::IOPLY
+    VTK::IOGeometry)
+
+vtk_module_autoinit(
+  TARGETS m3c
+  MODULES
+    MultiMaterial::FiltersMultiMaterial
+    VTK::CommonCore
+    VTK::CommonDataModel
+    VTK::CommonExecutionModel
+    VTK::IOImage
+    VTK::IOXML
+    VTK::IOLegacy
+    VTK::IOPLY
+    VTK::IOGeometry)
+
+install(TARGETS m3c RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")
