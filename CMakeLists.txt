@@ -25,6 +25,7 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")
 set(CMAKE_LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/lib")
 set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/lib")
 
+option(BUILD_SHARED_LIBS "Build the module as a shared library (needed by the Python wrapping)" ON)
 option(MULTIMATERIAL_BUILD_TESTING "Build the GoogleTest suite" ON)
 option(MULTIMATERIAL_BUILD_BENCHMARK "Build the benchmark program" ON)
 option(MULTIMATERIAL_BUILD_TOOL "Build the m3c command-line tool" ON)

@@ -28,6 +28,7 @@
 #include "vtkTypeInt64Array.h"
 #include "vtkUnsignedCharArray.h"
 
+#include <memory>
 #include <string>
 #include <type_traits>
 
@@ -139,8 +140,9 @@ private:
       gridDims[k] = block.Dims[k] + padLow[k] + padHigh[k];
       gridSize *= gridDims[k];
     }
-    std::vector<Material> grid(gridSize);
-    m3c::FillMaterialGrid(block, this->Table, padLow, padHigh, grid.data());
+    // Not value-initialised: FillMaterialGrid writes every element.
+    std::unique_ptr<Material[]> grid(new Material[gridSize]);
+    m3c::FillMaterialGrid(block, this->Table, padLow, padHigh, grid.get());
     this->Filter->UpdateProgress(0.15);
 
     m3c::ExtractionSettings settings;
@@ -177,13 +179,14 @@ private:
 
     std::vector<Material> pairs;
     vtkIdType cellSize;
+    std::vector<std::size_t> junctionCells; // 3D: the cells around possible junction nodes
     vtkSmartPointer<vtkIdTypeArray> connectivity = vtkSmartPointer<vtkIdTypeArray>::New();
     vtkSmartPointer<vtkPoints> points = vtkSmartPointer<vtkPoints>::New();
     points->SetDataType(this->Work.PointsType);
     if (this->Work.FlatAxis < 0)
     {
       cellSize = 3;
-      m3c::VolumeSurface<Material> surface(grid.data(), gridDims, settings);
+      m3c::VolumeSurface<Material> surface(grid.get(), gridDims, settings);
       if (!surface.Count())
       {
         this->Aborted = true;
@@ -209,13 +212,14 @@ private:
         this->Aborted = true;
         return true;
       }
+      junctionCells = surface.GetJunctionTriangles();
     }
     else
     {
       cellSize = 2;
       const int planeDims[2] = { gridDims[0], gridDims[1] };
       m3c::PlaneContours<Material> contours =
-        m3c::ExtractPlaneContours(grid.data(), planeDims, settings);
+        m3c::ExtractPlaneContours(grid.get(), planeDims, settings);
       const vtkIdType numberOfPoints = static_cast<vtkIdType>(contours.Points.size() / 3);
       points->SetNumberOfPoints(numberOfPoints);
       for (vtkIdType p = 0; p < numberOfPoints; ++p)
@@ -248,9 +252,30 @@ private:
     auto nodeTypes = vtkSmartPointer<vtkUnsignedCharArray>::New();
     nodeTypes->SetName("NodeType");
     nodeTypes->SetNumberOfValues(points->GetNumberOfPoints());
-    m3c::ClassifyNodes(static_cast<std::size_t>(points->GetNumberOfPoints()),
-      connectivity->GetPointer(0), static_cast<int>(cellSize),
-      static_cast<std::size_t>(numberOfCells), pairs.data(), nodeTypes->GetPointer(0));
+    if (cellSize == 3)
+    {
+      // Only face and cube centres can be junction nodes: classify the cells around them.
+      std::vector<long long> junctionPoints;
+      std::vector<Material> junctionPairs;
+      junctionPoints.reserve(3 * junctionCells.size());
+      junctionPairs.reserve(2 * junctionCells.size());
+      const vtkIdType* triangles = connectivity->GetPointer(0);
+      for (const std::size_t c : junctionCells)
+      {
+        junctionPoints.insert(junctionPoints.end(), triangles + 3 * c, triangles + 3 * c + 3);
+        junctionPairs.push_back(pairs[2 * c]);
+        junctionPairs.push_back(pairs[2 * c + 1]);
+      }
+      m3c::ClassifyNodes(static_cast<std::size_t>(points->GetNumberOfPoints()),
+        junctionPoints.data(), 3, junctionCells.size(), junctionPairs.data(),
+        nodeTypes->GetPointer(0));
+    }
+    else
+    {
+      m3c::ClassifyNodes(static_cast<std::size_t>(points->GetNumberOfPoints()),
+        connectivity->GetPointer(0), 2, static_cast<std::size_t>(numberOfCells), pairs.data(),
+        nodeTypes->GetPointer(0));
+    }
 
     this->Output->SetPoints(points);
     if (cellSize == 3)

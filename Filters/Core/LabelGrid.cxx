@@ -1,5 +1,6 @@
 #include "LabelGrid.h"
 
+#include <vtkSMPThreadLocal.h>
 #include <vtkSMPTools.h>
 
 #include <algorithm>
@@ -61,16 +62,34 @@ bool CollectLabels(const LabelBlock<Value>& block, std::vector<long long>& label
   if constexpr (IsSmallInteger<Value>)
   {
     constexpr long long lowest = std::numeric_limits<Value>::min();
-    std::vector<char> seen(std::size_t(std::numeric_limits<Value>::max()) - lowest + 1, 0);
-    ForEachRow(block, [&](const Value* row) {
-      for (int i = 0; i < nx; ++i)
+    constexpr std::size_t range = std::size_t(std::numeric_limits<Value>::max() - lowest) + 1;
+    vtkSMPThreadLocal<std::vector<char>> seenByThread;
+    vtkSMPTools::For(0, block.Dims[2], [&](int firstLayer, int pastLayer) {
+      std::vector<char>& seen = seenByThread.Local();
+      seen.resize(range, 0);
+      for (int k = firstLayer; k < pastLayer; ++k)
       {
-        seen[static_cast<long long>(row[i * sx]) - lowest] = 1;
+        for (int j = 0; j < block.Dims[1]; ++j)
+        {
+          const Value* row = block.Origin + k * block.Strides[2] + j * block.Strides[1];
+          for (int i = 0; i < nx; ++i)
+          {
+            seen[static_cast<long long>(row[i * sx]) - lowest] = 1;
+          }
+        }
       }
     });
-    for (std::size_t v = 0; v < seen.size(); ++v)
+    std::vector<char> seenAnywhere(range, 0);
+    for (const auto& seen : seenByThread)
     {
-      if (seen[v])
+      for (std::size_t v = 0; v < seen.size(); ++v)
+      {
+        seenAnywhere[v] |= seen[v];
+      }
+    }
+    for (std::size_t v = 0; v < range; ++v)
+    {
+      if (seenAnywhere[v])
       {
         labels.push_back(static_cast<long long>(v) + lowest);
       }

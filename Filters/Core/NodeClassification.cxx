@@ -1,7 +1,8 @@
 #include "NodeClassification.h"
 
+#include <vtkSMPTools.h>
+
 #include <algorithm>
-#include <utility>
 #include <vector>
 
 namespace m3c
@@ -10,100 +11,114 @@ template <typename Material>
 void ClassifyNodes(std::size_t numberOfPoints, const long long* cellPoints, int cellSize,
   std::size_t numberOfCells, const Material* pairs, std::uint8_t* nodeTypes)
 {
-  // Most nodes see one pair only: remember the first pair met at each point and mark the
-  // points that meet another; only those junction candidates need their full sets.
-  constexpr std::size_t unseen = static_cast<std::size_t>(-1);
-  std::vector<std::size_t> firstCell(numberOfPoints, unseen);
-  std::vector<long long> junctionIndex(numberOfPoints, -1);
+  // Most nodes see one pair only: remember the first cell met at each point and mark the
+  // points that meet another pair; only those junction candidates need their full sets.
+  // mark[p]: -1 unseen, c >= 0 first cell, <= -2 junction candidate number -(mark + 2).
+  std::vector<long long> mark(numberOfPoints, -1);
   std::vector<long long> junctions;
   for (std::size_t c = 0; c < numberOfCells; ++c)
   {
     for (int k = 0; k < cellSize; ++k)
     {
       const long long p = cellPoints[c * cellSize + k];
-      const std::size_t first = firstCell[p];
-      if (first == unseen)
+      const long long first = mark[p];
+      if (first == -1)
       {
-        firstCell[p] = c;
+        mark[p] = static_cast<long long>(c);
       }
-      else if (junctionIndex[p] < 0 &&
+      else if (first >= 0 &&
         (pairs[2 * first] != pairs[2 * c] || pairs[2 * first + 1] != pairs[2 * c + 1]))
       {
-        junctionIndex[p] = static_cast<long long>(junctions.size());
+        mark[p] = -2 - static_cast<long long>(junctions.size());
         junctions.push_back(p);
       }
     }
   }
+  auto junctionOf = [&](long long p) { return mark[p] <= -2 ? -2 - mark[p] : -1; };
   std::fill(nodeTypes, nodeTypes + numberOfPoints, SimpleNode);
-  if (junctions.empty())
+  const std::size_t count = junctions.size();
+  if (count == 0)
   {
     return;
   }
 
-  // Cells around each junction candidate, grouped by candidate.
-  std::vector<std::pair<long long, std::size_t>> incidence;
-  for (std::size_t c = 0; c < numberOfCells; ++c)
+  // Cells around each junction candidate, grouped by candidate (a counting sort, so
+  // each group lists its cells in increasing order).
+  std::vector<std::size_t> start(count + 1, 0);
+  for (std::size_t c = 0; c < numberOfCells * cellSize; ++c)
   {
-    for (int k = 0; k < cellSize; ++k)
+    const long long j = junctionOf(cellPoints[c]);
+    start[j + 1] += j >= 0 ? 1 : 0;
+  }
+  for (std::size_t j = 0; j < count; ++j)
+  {
+    start[j + 1] += start[j];
+  }
+  std::vector<std::size_t> cells(start[count]);
+  {
+    std::vector<std::size_t> filled(start.begin(), start.end() - 1);
+    for (std::size_t c = 0; c < numberOfCells * cellSize; ++c)
     {
-      const long long j = junctionIndex[cellPoints[c * cellSize + k]];
+      const long long j = junctionOf(cellPoints[c]);
       if (j >= 0)
       {
-        incidence.push_back({ j, c });
+        cells[filled[j]++] = c / cellSize;
       }
     }
-  }
-  std::sort(incidence.begin(), incidence.end());
-  std::vector<std::size_t> start(junctions.size() + 1, incidence.size());
-  for (std::size_t i = incidence.size(); i-- > 0;)
-  {
-    start[incidence[i].first] = i;
-  }
-  for (std::size_t j = junctions.size(); j-- > 0;)
-  {
-    start[j] = std::min(start[j], start[j + 1]);
   }
 
-  std::vector<std::vector<Material>> sets(junctions.size());
-  for (std::size_t j = 0; j < junctions.size(); ++j)
-  {
-    auto& set = sets[j];
-    for (std::size_t i = start[j]; i < start[j + 1]; ++i)
+  // Each candidate's material set, sorted, in a slot of twice its number of cells.
+  std::vector<Material> setValues(2 * start[count]);
+  std::vector<std::size_t> setSize(count);
+  vtkSMPTools::For(0, count, [&](std::size_t first, std::size_t past) {
+    for (std::size_t j = first; j < past; ++j)
     {
-      set.push_back(pairs[2 * incidence[i].second]);
-      set.push_back(pairs[2 * incidence[i].second + 1]);
-    }
-    std::sort(set.begin(), set.end());
-    set.erase(std::unique(set.begin(), set.end()), set.end());
-  }
-  std::vector<long long> neighbours;
-  for (std::size_t j = 0; j < junctions.size(); ++j)
-  {
-    const long long point = junctions[j];
-    neighbours.clear();
-    for (std::size_t i = start[j]; i < start[j + 1]; ++i)
-    {
-      const long long* cell = cellPoints + incidence[i].second * cellSize;
-      for (int k = 0; k < cellSize; ++k)
+      Material* set = setValues.data() + 2 * start[j];
+      Material* end = set;
+      for (std::size_t i = start[j]; i < start[j + 1]; ++i)
       {
-        if (cell[k] != point)
+        *end++ = pairs[2 * cells[i]];
+        *end++ = pairs[2 * cells[i] + 1];
+      }
+      std::sort(set, end);
+      setSize[j] = static_cast<std::size_t>(std::unique(set, end) - set);
+    }
+  });
+
+  vtkSMPTools::For(0, count, [&](std::size_t first, std::size_t past) {
+    std::vector<long long> neighbours;
+    for (std::size_t j = first; j < past; ++j)
+    {
+      const long long point = junctions[j];
+      neighbours.clear();
+      for (std::size_t i = start[j]; i < start[j + 1]; ++i)
+      {
+        const long long* cell = cellPoints + cells[i] * cellSize;
+        for (int k = 0; k < cellSize; ++k)
         {
-          neighbours.push_back(cell[k]);
+          if (cell[k] != point)
+          {
+            neighbours.push_back(cell[k]);
+          }
         }
       }
+      std::sort(neighbours.begin(), neighbours.end());
+      neighbours.erase(std::unique(neighbours.begin(), neighbours.end()), neighbours.end());
+      // A neighbour meeting one pair only cannot hold three or more materials.
+      const Material* set = setValues.data() + 2 * start[j];
+      int holdingAll = 0;
+      for (const long long n : neighbours)
+      {
+        const long long other = junctionOf(n);
+        if (other >= 0)
+        {
+          const Material* otherSet = setValues.data() + 2 * start[other];
+          holdingAll += std::includes(otherSet, otherSet + setSize[other], set, set + setSize[j]);
+        }
+      }
+      nodeTypes[point] = holdingAll == 2 ? EdgeNode : CornerNode;
     }
-    std::sort(neighbours.begin(), neighbours.end());
-    neighbours.erase(std::unique(neighbours.begin(), neighbours.end()), neighbours.end());
-    // A neighbour meeting one pair only cannot hold three or more materials.
-    int holdingAll = 0;
-    for (const long long n : neighbours)
-    {
-      const long long other = junctionIndex[n];
-      holdingAll += other >= 0 &&
-        std::includes(sets[other].begin(), sets[other].end(), sets[j].begin(), sets[j].end());
-    }
-    nodeTypes[point] = holdingAll == 2 ? EdgeNode : CornerNode;
-  }
+  });
 }
 
 template void ClassifyNodes<std::uint8_t>(std::size_t, const long long*, int, std::size_t, const std::uint8_t*, std::uint8_t*);

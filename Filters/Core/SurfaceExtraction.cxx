@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <array>
 #include <atomic>
+#include <cstring>
 
 namespace m3c
 {
@@ -39,13 +40,18 @@ public:
     }
   }
 
-  const CubeCase* Get(std::uint32_t key, const std::uint8_t ranks[8])
+  const CubeCase* Get(std::uint32_t key)
   {
     Slot& slot = this->BlockOf(key >> LowBits)[key & LowMask];
     const CubeCase* known = slot.load(std::memory_order_acquire);
     if (known)
     {
       return known;
+    }
+    std::uint8_t ranks[8];
+    for (int c = 0; c < 8; ++c)
+    {
+      ranks[c] = (key >> (3 * c)) & 7;
     }
     auto* computed = new CubeCase(ComputeCubeCase(ranks));
     if (slot.compare_exchange_strong(known, computed, std::memory_order_acq_rel))
@@ -128,9 +134,15 @@ struct OwnershipTables
   // Indexed by the cube's "last" bits (bit a: the cube is the last one along axis a).
   std::array<std::uint32_t, 8> Ownable{};
   std::array<std::array<Owner, NumberOfCubeNodes>, 8> OwnerOf{};
+  std::array<std::array<double, 3>, NumberOfCubeNodes> Position{}; // doubled, in the cube
 
   OwnershipTables()
   {
+    for (int n = 0; n < NumberOfCubeNodes; ++n)
+    {
+      const auto p = CubeNodePosition(n);
+      this->Position[n] = { double(p[0]), double(p[1]), double(p[2]) };
+    }
     for (int last = 0; last < 8; ++last)
     {
       for (int n = 0; n < NumberOfCubeNodes; ++n)
@@ -159,12 +171,57 @@ const OwnershipTables& Ownership()
 }
 
 // ---- Corner ranks -------------------------------------------------------------------
-// Sorts the distinct materials of the corners (ascending = priority order) and returns the
-// case key; ranks[c] is the position of corner c's material.
-template <typename Material>
-std::uint32_t RankCorners(const Material v[8], Material distinct[8], int& count, std::uint8_t ranks[8])
+struct BitTables
 {
-  count = 0;
+  std::array<std::uint32_t, 256> SpreadRanks{}; // bit c of a mask -> rank 1 at corner c
+  std::array<std::uint8_t, 1024> PopCount{};
+  BitTables()
+  {
+    for (int mask = 0; mask < 256; ++mask)
+    {
+      for (int c = 0; c < 8; ++c)
+      {
+        this->SpreadRanks[mask] |= static_cast<std::uint32_t>((mask >> c) & 1) << (3 * c);
+      }
+    }
+    for (int x = 1; x < 1024; ++x)
+    {
+      this->PopCount[x] = static_cast<std::uint8_t>(this->PopCount[x >> 1] + (x & 1));
+    }
+  }
+};
+
+const BitTables& Bits()
+{
+  static const BitTables tables;
+  return tables;
+}
+
+// Sorts the distinct materials of the corners (ascending = priority order) into distinct
+// and returns the case key: 3 bits per corner, the rank of its material.
+template <typename Material>
+std::uint32_t RankCorners(const Material v[8], Material distinct[8])
+{
+  Material lo = v[0], hi = v[0];
+  for (int c = 1; c < 8; ++c)
+  {
+    lo = std::min(lo, v[c]);
+    hi = std::max(hi, v[c]);
+  }
+  int highMask = 0;
+  bool twoMaterials = true;
+  for (int c = 0; c < 8; ++c)
+  {
+    highMask |= (v[c] == hi) << c;
+    twoMaterials = twoMaterials && (v[c] == hi || v[c] == lo);
+  }
+  distinct[0] = lo;
+  distinct[1] = hi;
+  if (twoMaterials) // by far the most common surface cube
+  {
+    return Bits().SpreadRanks[highMask];
+  }
+  int count = 0;
   for (int c = 0; c < 8; ++c)
   {
     const Material x = v[c];
@@ -187,23 +244,20 @@ std::uint32_t RankCorners(const Material v[8], Material distinct[8], int& count,
   std::uint32_t key = 0;
   for (int c = 0; c < 8; ++c)
   {
-    int r = 0;
+    std::uint32_t r = 0;
     while (distinct[r] != v[c])
     {
       ++r;
     }
-    ranks[c] = static_cast<std::uint8_t>(r);
-    key |= static_cast<std::uint32_t>(r) << (3 * c);
+    key |= r << (3 * c);
   }
   return key;
 }
 
-constexpr int SlotBits = NumberOfCubeNodes; // low bits of a cube's packed word: owned nodes
-constexpr std::uint64_t SlotMask = (1ull << SlotBits) - 1;
-
-int PopCount(std::uint64_t x)
+int PopCount(std::uint32_t slots)
 {
-  return __builtin_popcountll(x);
+  const auto& table = Bits().PopCount;
+  return table[slots & 1023] + table[(slots >> 10) & 1023];
 }
 }
 
@@ -213,16 +267,22 @@ struct VolumeSurface<Material>::Internals
 {
   struct SurfaceCube
   {
-    std::size_t Index; // linear cube index
+    std::uint32_t I;
+    std::uint32_t FirstPoint; // points owned by the cubes before it in its block
+    std::uint32_t Owned;      // the nodes it owns (bit n: node n)
     const CubeCase* Case;
+    std::array<Material, 8> Distinct; // its materials in rank order
   };
-  // A block is one layer of cubes (fixed k) and a range of its rows.
+  // A block is one layer of cubes (fixed k) and a range of its rows; its surface cubes
+  // are kept in grid order, RowStart[r] being the first of row J0 + r.
   struct Block
   {
     int K, J0, J1;
     std::vector<SurfaceCube> Cubes;
+    std::vector<std::uint32_t> RowStart;
     std::size_t Points = 0, Triangles = 0;
     std::size_t FirstPoint = 0, FirstTriangle = 0;
+    std::vector<std::size_t> JunctionTriangles;
   };
 
   const Material* Values;
@@ -232,31 +292,11 @@ struct VolumeSurface<Material>::Internals
   std::vector<Block> Blocks;
   std::vector<int> BlockOfRow; // row j -> block index within a layer
   int BlocksPerLayer = 1;
-  // Per cube: points owned before it in its block (high bits) and its owned nodes.
-  std::unique_ptr<std::uint64_t[]> Packed;
   std::size_t NumberOfPoints = 0, NumberOfTriangles = 0;
 
-  void LoadCorners(std::size_t cube, Material v[8]) const
+  const Block& BlockOf(std::size_t j, std::size_t k) const
   {
-    const std::size_t nx = this->Cubes[0], ny = this->Cubes[1];
-    const std::size_t i = cube % nx, j = (cube / nx) % ny, k = cube / (nx * ny);
-    const std::size_t sx = 1, sy = this->Dims[0], sz = sy * this->Dims[1];
-    const Material* p = this->Values + i + j * sy + k * sz;
-    v[0] = p[0];
-    v[1] = p[sx];
-    v[2] = p[sy];
-    v[3] = p[sy + sx];
-    v[4] = p[sz];
-    v[5] = p[sz + sx];
-    v[6] = p[sz + sy];
-    v[7] = p[sz + sy + sx];
-  }
-
-  int LastBits(std::size_t cube) const
-  {
-    const std::size_t nx = this->Cubes[0], ny = this->Cubes[1];
-    const std::size_t i = cube % nx, j = (cube / nx) % ny, k = cube / (nx * ny);
-    return (i + 1 == nx ? 1 : 0) | (j + 1 == ny ? 2 : 0) | (k + 1 == std::size_t(this->Cubes[2]) ? 4 : 0);
+    return this->Blocks[k * this->BlocksPerLayer + this->BlockOfRow[j]];
   }
 
   void CountBlock(Block& block)
@@ -264,82 +304,121 @@ struct VolumeSurface<Material>::Internals
     const std::size_t nx = this->Cubes[0], ny = this->Cubes[1];
     const std::size_t sy = this->Dims[0], sz = sy * this->Dims[1];
     const auto& ownable = Ownership().Ownable;
+    block.RowStart.reserve(block.J1 - block.J0 + 1);
     CubeCaseLibrary& library = Library();
-    Material v[8], distinct[8];
-    std::uint8_t ranks[8];
-    int count;
+    // A cube is on the surface where any corner differs from corner 0; the row-wide test
+    // vectorises, and runs of homogeneous cubes are skipped a machine word at a time.
+    std::vector<Material> differs(nx + sizeof(std::uint64_t));
+    constexpr std::size_t perWord = sizeof(std::uint64_t) / sizeof(Material);
+    SurfaceCube cube;
+    Material v[8];
     for (int j = block.J0; j < block.J1; ++j)
     {
-      const Material* row = this->Values + j * sy + block.K * sz;
-      const int rowLast = (j + 1 == int(ny) ? 2 : 0) | (block.K + 1 == this->Cubes[2] ? 4 : 0);
-      const std::size_t rowStart = (std::size_t(block.K) * ny + j) * nx;
+      block.RowStart.push_back(static_cast<std::uint32_t>(block.Cubes.size()));
+      const Material* a = this->Values + j * sy + block.K * sz;
+      const Material* b = a + sy;
+      const Material* c = a + sz;
+      const Material* d = c + sy;
       for (std::size_t i = 0; i < nx; ++i)
       {
-        const Material* p = row + i;
-        const Material a = p[0];
-        if (a == p[1] && a == p[sy] && a == p[sy + 1] && a == p[sz] && a == p[sz + 1] &&
-          a == p[sz + sy] && a == p[sz + sy + 1])
+        const Material x = a[i];
+        differs[i] = static_cast<Material>((x ^ a[i + 1]) | (x ^ b[i]) | (x ^ b[i + 1]) |
+          (x ^ c[i]) | (x ^ c[i + 1]) | (x ^ d[i]) | (x ^ d[i + 1]));
+      }
+      std::fill(differs.begin() + nx, differs.end(), Material(0));
+      const int rowLast = (j + 1 == int(ny) ? 2 : 0) | (block.K + 1 == this->Cubes[2] ? 4 : 0);
+      for (std::size_t i = 0; i < nx; ++i)
+      {
+        if (i % perWord == 0)
+        {
+          std::uint64_t word;
+          std::memcpy(&word, &differs[i], sizeof(word));
+          if (word == 0)
+          {
+            i += perWord - 1;
+            continue;
+          }
+        }
+        if (!differs[i])
         {
           continue;
         }
-        v[0] = p[0];
-        v[1] = p[1];
-        v[2] = p[sy];
-        v[3] = p[sy + 1];
-        v[4] = p[sz];
-        v[5] = p[sz + 1];
-        v[6] = p[sz + sy];
-        v[7] = p[sz + sy + 1];
-        const std::uint32_t key = RankCorners(v, distinct, count, ranks);
-        const CubeCase* cubeCase = library.Get(key, ranks);
-        const int last = rowLast | (i + 1 == nx ? 1 : 0);
-        const std::uint64_t owned = cubeCase->NodeMask & ownable[last];
-        const std::size_t index = rowStart + i;
-        this->Packed[index] = (static_cast<std::uint64_t>(block.Points) << SlotBits) | owned;
-        block.Points += PopCount(owned);
-        block.Triangles += cubeCase->Triangles.size();
-        block.Cubes.push_back({ index, cubeCase });
+        v[0] = a[i];
+        v[1] = a[i + 1];
+        v[2] = b[i];
+        v[3] = b[i + 1];
+        v[4] = c[i];
+        v[5] = c[i + 1];
+        v[6] = d[i];
+        v[7] = d[i + 1];
+        cube.Case = library.Get(RankCorners(v, cube.Distinct.data()));
+        cube.I = static_cast<std::uint32_t>(i);
+        cube.Owned = cube.Case->NodeMask & ownable[rowLast | (i + 1 == nx ? 1 : 0)];
+        cube.FirstPoint = static_cast<std::uint32_t>(block.Points);
+        block.Points += PopCount(cube.Owned);
+        block.Triangles += cube.Case->Triangles.size();
+        block.Cubes.push_back(cube);
       }
     }
+    block.RowStart.push_back(static_cast<std::uint32_t>(block.Cubes.size()));
   }
 
   template <typename Real>
-  void WriteBlock(const Block& block, Real* points, long long* triangles, Material* materials) const
+  void WriteBlock(Block& block, Real* points, long long* triangles, Material* materials) const
   {
-    const std::size_t nx = this->Cubes[0], ny = this->Cubes[1];
+    const std::size_t nx = this->Cubes[0], ny = this->Cubes[1], nz = this->Cubes[2];
     const auto& ownership = Ownership();
     const auto& m = this->Settings.IndexToWorld;
     const std::uint32_t* order = this->Settings.OutputOrder.data();
-    Material v[8], distinct[8];
-    std::uint8_t ranks[8];
-    int count;
     long long ids[NumberOfCubeNodes];
     std::size_t nextTriangle = block.FirstTriangle;
-    for (const SurfaceCube& cube : block.Cubes)
+    const std::size_t k = block.K;
+    for (int j = block.J0; j < block.J1; ++j)
     {
-      this->LoadCorners(cube.Index, v);
-      RankCorners(v, distinct, count, ranks);
-      const int last = this->LastBits(cube.Index);
-      const CubeCase& cubeCase = *cube.Case;
-      for (std::uint32_t nodes = cubeCase.NodeMask; nodes; nodes &= nodes - 1)
+      // A node's owner is this cube or a neighbour at +1 in x, y or z; the owners' rows
+      // are walked alongside this row, so each lookup is a step forward.
+      const SurfaceCube* cursor[4] = {};
+      const SurfaceCube* cursorEnd[4] = {};
+      std::size_t firstPoint[4] = {};
+      for (int r = 0; r < 4; ++r)
       {
-        const int n = __builtin_ctz(nodes);
-        const Owner owner = ownership.OwnerOf[last][n];
-        const std::size_t ownerIndex = cube.Index + (owner.Shift & 1) +
-          ((owner.Shift >> 1) & 1) * nx + ((owner.Shift >> 2) & 1) * nx * ny;
-        const std::uint64_t packed = this->Packed[ownerIndex];
-        const std::size_t ownerJ = (ownerIndex / nx) % ny, ownerK = ownerIndex / (nx * ny);
-        const Block& ownerBlock =
-          this->Blocks[ownerK * this->BlocksPerLayer + this->BlockOfRow[ownerJ]];
-        ids[n] = static_cast<long long>(ownerBlock.FirstPoint + (packed >> SlotBits) +
-          PopCount(packed & SlotMask & ((1ull << owner.Node) - 1)));
+        const std::size_t dy = r & 1, dz = r >> 1;
+        if (j + dy < ny && k + dz < nz) // rows beyond the grid own nothing
+        {
+          const Block& owners = this->BlockOf(j + dy, k + dz);
+          cursor[r] = owners.Cubes.data() + owners.RowStart[j + dy - owners.J0];
+          cursorEnd[r] = owners.Cubes.data() + owners.RowStart[j + dy - owners.J0 + 1];
+          firstPoint[r] = owners.FirstPoint;
+        }
       }
-      // The nodes this cube owns.
-      const std::size_t i = cube.Index % nx, j = (cube.Index / nx) % ny, k = cube.Index / (nx * ny);
-      for (std::uint64_t owned = this->Packed[cube.Index] & SlotMask; owned; owned &= owned - 1)
+      const SurfaceCube* rowEnd = block.Cubes.data() + block.RowStart[j - block.J0 + 1];
+      for (const SurfaceCube* cube = block.Cubes.data() + block.RowStart[j - block.J0];
+           cube != rowEnd; ++cube)
       {
-        const int n = __builtin_ctzll(owned);
-        const auto local = CubeNodePosition(n);
+        const std::size_t i = cube->I;
+        for (int r = 0; r < 4; ++r)
+        {
+          while (cursor[r] != cursorEnd[r] && cursor[r]->I < i)
+          {
+            ++cursor[r];
+          }
+        }
+        const int last = (i + 1 == nx ? 1 : 0) | (j + 1 == int(ny) ? 2 : 0) | (k + 1 == nz ? 4 : 0);
+        const CubeCase& cubeCase = *cube->Case;
+        for (std::uint32_t nodes = cubeCase.NodeMask; nodes; nodes &= nodes - 1)
+        {
+          const int n = __builtin_ctz(nodes);
+          const Owner owner = ownership.OwnerOf[last][n];
+          const int r = owner.Shift >> 1;
+          const SurfaceCube* holder = cursor[r]->I == i + (owner.Shift & 1) ? cursor[r] : cursor[r] + 1;
+          ids[n] = static_cast<long long>(firstPoint[r] + holder->FirstPoint +
+            PopCount(holder->Owned & ((1u << owner.Node) - 1)));
+        }
+        // The nodes this cube owns.
+      for (std::uint32_t owned = cube->Owned; owned; owned &= owned - 1)
+      {
+        const int n = __builtin_ctz(owned);
+        const auto& local = ownership.Position[n];
         const double x = 2.0 * i + local[0], y = 2.0 * j + local[1], z = 2.0 * k + local[2];
         Real* out = points + 3 * ids[n];
         for (int r = 0; r < 3; ++r)
@@ -349,7 +428,7 @@ struct VolumeSurface<Material>::Internals
       }
       for (const CubeTriangle& t : cubeCase.Triangles)
       {
-        const Material from = distinct[t.From], to = distinct[t.To];
+        const Material from = cube->Distinct[t.From], to = cube->Distinct[t.To];
         const bool swapped = order[from] > order[to];
         const bool flip = swapped != this->Settings.Mirrored;
         long long* out = triangles + 3 * nextTriangle;
@@ -358,7 +437,12 @@ struct VolumeSurface<Material>::Internals
         out[2] = ids[t.Node[flip ? 1 : 2]];
         materials[2 * nextTriangle] = swapped ? to : from;
         materials[2 * nextTriangle + 1] = swapped ? from : to;
+        if (std::max({ t.Node[0], t.Node[1], t.Node[2] }) >= FirstFaceNode)
+        {
+          block.JunctionTriangles.push_back(nextTriangle);
+        }
         ++nextTriangle;
+      }
       }
     }
   }
@@ -438,9 +522,6 @@ template <typename Material>
 bool VolumeSurface<Material>::Count()
 {
   Internals& d = *this->Impl;
-  const std::size_t cubes = std::size_t(d.Cubes[0]) * d.Cubes[1] * d.Cubes[2];
-  // Left uninitialised: only surface cubes are ever written or read.
-  d.Packed.reset(new std::uint64_t[std::max<std::size_t>(cubes, 1)]);
   if (!d.ForEachBlock(0.0, 0.5, [&](typename Internals::Block& block) { d.CountBlock(block); }))
   {
     return false;
@@ -472,9 +553,20 @@ template <typename Real>
 bool VolumeSurface<Material>::Write(Real* points, long long* triangles, Material* boundaryMaterials)
 {
   Internals& d = *this->Impl;
-  return d.ForEachBlock(0.5, 1.0, [&](const typename Internals::Block& block) {
+  return d.ForEachBlock(0.5, 1.0, [&](typename Internals::Block& block) {
     d.WriteBlock(block, points, triangles, boundaryMaterials);
   });
+}
+
+template <typename Material>
+std::vector<std::size_t> VolumeSurface<Material>::GetJunctionTriangles() const
+{
+  std::vector<std::size_t> all;
+  for (const auto& block : this->Impl->Blocks)
+  {
+    all.insert(all.end(), block.JunctionTriangles.begin(), block.JunctionTriangles.end());
+  }
+  return all;
 }
 
 // ---- Planes -------------------------------------------------------------------------
@@ -526,12 +618,15 @@ PlaneContours<Material> ExtractPlaneContours(
         continue;
       }
       Material distinct[8];
-      Material padded[8] = { corners[0], corners[1], corners[2], corners[3], corners[0],
+      const Material padded[8] = { corners[0], corners[1], corners[2], corners[3], corners[0],
         corners[0], corners[0], corners[0] };
-      std::uint8_t ranks8[8];
-      int count;
-      RankCorners(padded, distinct, count, ranks8);
-      const SquareCase square = ComputeSquareCase(ranks8);
+      const std::uint32_t key = RankCorners(padded, distinct);
+      std::uint8_t ranks[4];
+      for (int c = 0; c < 4; ++c)
+      {
+        ranks[c] = (key >> (3 * c)) & 7;
+      }
+      const SquareCase square = ComputeSquareCase(ranks);
       for (int s = 0; s < square.NumberOfSegments; ++s)
       {
         const SquareSegment& seg = square.Segments[s];

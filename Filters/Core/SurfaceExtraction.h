@@ -59,6 +59,11 @@ public:
   template <typename Real>
   bool Write(Real* points, long long* triangles, Material* boundaryMaterials);
 
+  /// After Write(): the triangles with a face-centre or cube-centre node, in order. Only
+  /// those nodes can lie on junctions (a mid-edge node always separates the two materials
+  /// of its edge), and these triangles are all the cells around them.
+  std::vector<std::size_t> GetJunctionTriangles() const;
+
 private:
   struct Internals;
   std::unique_ptr<Internals> Impl;

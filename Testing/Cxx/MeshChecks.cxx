@@ -38,7 +38,7 @@ int SignOf(Integer value)
 // Integer coordinates with exact signs. Wide is the type of the products: with
 // |coordinate| < 2^19 differences stay below 2^20, cross products below 2^41 and
 // determinants below 2^63, so long long suffices (and is several times faster); below
-// 2^30, __int128 holds everything with a wide margin.
+// 2^30, a 128-bit integer holds everything with a wide margin.
 template <typename Wide>
 struct IntegerKernel
 {
@@ -106,7 +106,9 @@ struct IntegerKernel
 };
 
 using NarrowKernel = IntegerKernel<long long>;
-using WideKernel = IntegerKernel<__int128>;
+// __extension__ keeps -Wpedantic quiet about the GCC/Clang 128-bit integer.
+__extension__ typedef __int128 Int128;
+using WideKernel = IntegerKernel<Int128>;
 constexpr long long NarrowCoordinateLimit = 1LL << 19;
 constexpr long long ExactCoordinateLimit = 1LL << 30;
 

@@ -1,0 +1,148 @@
+// vtkMultiMaterialMarchingCubes on real brain atlases from Debian's mricron-data: the AAL
+// atlas (116 labels) and the Harvard-Oxford cortical atlas (48 labels).
+#include "BaselineCompare.h"
+#include "MeshChecks.h"
+#include "vtkMultiMaterialMarchingCubes.h"
+
+#include <vtkCellData.h>
+#include <vtkDataArray.h>
+#include <vtkImageData.h>
+#include <vtkNIFTIImageReader.h>
+#include <vtkNew.h>
+#include <vtkPointData.h>
+#include <vtkPolyData.h>
+#include <vtkSMPTools.h>
+#include <vtkSmartPointer.h>
+
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+namespace
+{
+const std::string AtlasDirectory = MULTIMATERIAL_ATLAS_DIR;
+const std::string CountsFile = std::string(MULTIMATERIAL_DATA_DIR) + "/Baseline/atlas-counts.txt";
+
+vtkSmartPointer<vtkImageData> ReadAtlas(const std::string& name)
+{
+  const std::string path = AtlasDirectory + "/" + name;
+  if (!std::ifstream(path))
+  {
+    return nullptr;
+  }
+  vtkNew<vtkNIFTIImageReader> reader;
+  reader->SetFileName(path.c_str());
+  reader->Update();
+  auto image = vtkSmartPointer<vtkImageData>::New();
+  image->ShallowCopy(reader->GetOutput());
+  return image;
+}
+
+// Stored expectations: "<atlas> <triangles> <points>" per line.
+std::map<std::string, std::pair<long long, long long>> ReadCounts()
+{
+  std::map<std::string, std::pair<long long, long long>> counts;
+  std::ifstream in(CountsFile);
+  std::string name;
+  long long triangles, points;
+  while (in >> name >> triangles >> points)
+  {
+    counts[name] = { triangles, points };
+  }
+  return counts;
+}
+
+class Atlas : public ::testing::TestWithParam<std::string>
+{
+};
+
+TEST_P(Atlas, EveryLabelIsClosedAndKeepsItsVolume)
+{
+  const std::string name = GetParam();
+  auto image = ReadAtlas(name);
+  ASSERT_TRUE(image) << AtlasDirectory << "/" << name
+                     << " is missing: install Debian's mricron-data (the README's test "
+                        "command does)";
+  vtkNew<vtkMultiMaterialMarchingCubes> m3c;
+  m3c->SetInputData(image);
+  m3c->Update();
+  vtkPolyData* mesh = m3c->GetOutput();
+
+  const auto report = mmtest::CheckInvariants(mesh, 0);
+  EXPECT_TRUE(report.ok()) << mmtest::Describe(report);
+
+  // Voxel counts per label.
+  std::map<long long, long long> voxels;
+  vtkDataArray* labels = image->GetPointData()->GetScalars();
+  for (vtkIdType i = 0; i < labels->GetNumberOfTuples(); ++i)
+  {
+    ++voxels[static_cast<long long>(labels->GetTuple1(i))];
+  }
+  voxels.erase(0);
+  const double* spacing = image->GetSpacing();
+  const double voxelVolume = spacing[0] * spacing[1] * spacing[2];
+  std::map<long long, double> enclosed;
+  for (const auto& material : report.materials)
+  {
+    enclosed[material.label] = material.volume;
+  }
+  int compared = 0;
+  for (const auto& [label, count] : voxels)
+  {
+    ASSERT_TRUE(enclosed.count(label)) << "label " << label << " has no surface";
+    if (count >= 1000)
+    {
+      const double expected = count * voxelVolume;
+      EXPECT_NEAR(enclosed[label], expected, 0.1 * expected) << "label " << label;
+      ++compared;
+    }
+  }
+  EXPECT_EQ(enclosed.size(), voxels.size());
+  EXPECT_GT(compared, 0);
+
+  const auto counts = ReadCounts();
+  if (std::getenv("MULTIMATERIAL_UPDATE_BASELINES"))
+  {
+    auto updated = counts;
+    updated[name] = { mesh->GetNumberOfCells(), mesh->GetNumberOfPoints() };
+    std::ofstream out(CountsFile);
+    for (const auto& [atlas, numbers] : updated)
+    {
+      out << atlas << " " << numbers.first << " " << numbers.second << "\n";
+    }
+    std::cout << "updated " << CountsFile << " for " << name << "\n";
+    return;
+  }
+  ASSERT_TRUE(counts.count(name)) << "no stored counts for " << name << " in " << CountsFile;
+  EXPECT_EQ(mesh->GetNumberOfCells(), counts.at(name).first);
+  EXPECT_EQ(mesh->GetNumberOfPoints(), counts.at(name).second);
+}
+
+INSTANTIATE_TEST_SUITE_P(MricronData, Atlas,
+  ::testing::Values("aal.nii.gz", "HarvardOxford-cort-maxprob-thr0-1mm.nii.gz"),
+  [](const ::testing::TestParamInfo<std::string>& info) {
+    return info.param.substr(0, 3) == "aal" ? std::string("AAL") : std::string("HarvardOxford");
+  });
+
+TEST(AtlasThreads, SameOutputForOneAndTwoThreads)
+{
+  auto image = ReadAtlas("aal.nii.gz");
+  ASSERT_TRUE(image);
+  auto run = [&](int threads) {
+    vtkSMPTools::Initialize(threads);
+    vtkNew<vtkMultiMaterialMarchingCubes> m3c;
+    m3c->SetInputData(image);
+    m3c->Update();
+    auto mesh = vtkSmartPointer<vtkPolyData>::New();
+    mesh->DeepCopy(m3c->GetOutput());
+    return mesh;
+  };
+  const auto one = run(1);
+  const auto two = run(2);
+  vtkSMPTools::Initialize(0);
+  EXPECT_EQ(mmtest::CompareMeshes(two, one, 0.0, { "BoundaryLabels" }, { "NodeType" }), "");
+}
+}

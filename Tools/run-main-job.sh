@@ -1,0 +1,15 @@
+#!/usr/bin/env bash
+# The main job on a fresh Debian bookworm machine: install, build, and mesh the AAL brain
+# atlas (116 labels, from Debian's mricron-data) into one shared multi-material surface.
+set -euo pipefail
+
+source_dir=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+"$source_dir/Tools/setup.sh" -DMULTIMATERIAL_BUILD_TESTING=OFF
+
+output_dir="$source_dir/build/aal"
+mkdir -p "$output_dir"
+"$source_dir/build/bin/m3c" /usr/share/mricron/templates/aal.nii.gz \
+  -o "$output_dir/aal-surface.vtp" --stats "$output_dir/aal-stats.json"
+echo
+echo "Surface: $output_dir/aal-surface.vtp (open it in ParaView; colour by BoundaryLabels)"
+echo "Figures per material: $output_dir/aal-stats.json"
