@@ -11,7 +11,6 @@ target_link_libraries(m3c
     VTK::IOImage
     VTK::IOXML
     VTK::IOLegacy
-    VTK::IOPLY
     VTK::IOGeometry)
 
 vtk_module_autoinit(
@@ -24,7 +23,6 @@ vtk_module_autoinit(
     VTK::IOImage
     VTK::IOXML
     VTK::IOLegacy
-    VTK::IOPLY
     VTK::IOGeometry)
 
 install(TARGETS m3c RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")
