@@ -6,6 +6,7 @@
 // after checking that a change of output is intended.
 
 #include "BaselineCompare.h"
+#include "MeshChecks.h"
 
 #include "vtkMultiMaterialMarchingCubes.h"
 
@@ -153,6 +154,15 @@ void ExpectPlausibleMesh(vtkImageData* image, vtkPolyData* mesh)
   ASSERT_NE(mesh->GetPointData()->GetArray("NodeType"), nullptr);
   EXPECT_EQ(MaterialsInMesh(mesh), MaterialsInImage(image))
     << "every material of the image should bound some cell";
+  mmtest::InvariantOptions options;
+  if (flat)
+  {
+    options.planeNormal[0] = dims[0] == 1 ? 1.0 : 0.0;
+    options.planeNormal[1] = dims[1] == 1 ? 1.0 : 0.0;
+    options.planeNormal[2] = dims[2] == 1 ? 1.0 : 0.0;
+  }
+  const auto report = mmtest::CheckInvariants(mesh, 0, options);
+  EXPECT_TRUE(report.ok()) << mmtest::Describe(report);
 }
 
 // Number of edge-connected pieces of the surface of `material` (its triangles joined
