@@ -19,8 +19,7 @@
 #include <memory>
 #include <vector>
 
-namespace m3c
-{
+namespace m3c {
 struct ExtractionSettings
 {
   /// World position = IndexToWorld * (2i, 2j, 2k, 1) for grid point (i, j, k) of the
@@ -72,8 +71,8 @@ private:
 template <typename Material>
 struct PlaneContours
 {
-  std::vector<double> Points;           // 3 per point
-  std::vector<long long> Segments;      // 2 per segment
+  std::vector<double> Points;              // 3 per point
+  std::vector<long long> Segments;         // 2 per segment
   std::vector<Material> BoundaryMaterials; // 2 per segment (component 0, component 1)
 };
 
@@ -82,8 +81,9 @@ struct PlaneContours
 /// into component 1, n being the world image of the third index axis (flipped when
 /// Mirrored). Serial: planes are small.
 template <typename Material>
-VTKFILTERSMULTIMATERIAL_EXPORT PlaneContours<Material> ExtractPlaneContours(
-  const Material* values, const int dims[2], const ExtractionSettings& settings);
+VTKFILTERSMULTIMATERIAL_EXPORT PlaneContours<Material> ExtractPlaneContours(const Material* values,
+  const int dims[2],
+  const ExtractionSettings& settings);
 }
 
 #endif
