@@ -37,7 +37,8 @@ vtkStandardNewMacro(vtkMultiMaterialMarchingCubes);
 static_assert(std::is_same<vtkIdType, long long>::value,
   "the core writes cell connectivity as long long, which must be vtkIdType");
 
-namespace {
+namespace
+{
 // What RequestData hands to the typed part of the work.
 struct Job
 {
@@ -57,11 +58,14 @@ vtkSmartPointer<vtkIdTypeArray> RegularOffsets(vtkIdType cells, vtkIdType cellSi
   auto offsets = vtkSmartPointer<vtkIdTypeArray>::New();
   offsets->SetNumberOfValues(cells + 1);
   vtkIdType* out = offsets->GetPointer(0);
-  vtkSMPTools::For(0, cells + 1, [&](vtkIdType first, vtkIdType past) {
-    for (vtkIdType c = first; c < past; ++c) {
-      out[c] = c * cellSize;
-    }
-  });
+  vtkSMPTools::For(0, cells + 1,
+    [&](vtkIdType first, vtkIdType past)
+    {
+      for (vtkIdType c = first; c < past; ++c)
+      {
+        out[c] = c * cellSize;
+      }
+    });
   return offsets;
 }
 
@@ -81,7 +85,8 @@ public:
   {
     vtkSmartPointer<vtkAOSDataArrayTemplate<Value>> values =
       vtkAOSDataArrayTemplate<Value>::FastDownCast(scalars);
-    if (!values) {
+    if (!values)
+    {
       values = vtkSmartPointer<vtkAOSDataArrayTemplate<Value>>::New();
       values->DeepCopy(scalars);
     }
@@ -92,23 +97,27 @@ public:
       (this->Work.Extent[2] - dataExtent[2]) * strides[1] +
       (this->Work.Extent[4] - dataExtent[4]) * strides[2];
     // The sweep sees a 2D image as a (u, v) plane with w = flat axis, (u, v, w) cyclic.
-    for (int k = 0; k < 3; ++k) {
+    for (int k = 0; k < 3; ++k)
+    {
       const int axis = this->Axis(k);
       block.Dims[k] = this->Work.Extent[2 * axis + 1] - this->Work.Extent[2 * axis] + 1;
       block.Strides[k] = strides[axis];
     }
     std::vector<long long> present;
-    if (!m3c::CollectLabels(block, present, this->Error)) {
+    if (!m3c::CollectLabels(block, present, this->Error))
+    {
       return false;
     }
     this->Table = m3c::MakeMaterialTable(
       present, this->Work.Background, this->Work.Priority, this->Work.Selected);
     this->Filter->UpdateProgress(0.05);
     const std::size_t materials = this->Table.Labels.size();
-    if (materials <= 0x100) {
+    if (materials <= 0x100)
+    {
       return this->Mesh<Value, std::uint8_t>(block);
     }
-    if (materials <= 0x10000) {
+    if (materials <= 0x10000)
+    {
       return this->Mesh<Value, std::uint16_t>(block);
     }
     return this->Mesh<Value, std::uint32_t>(block);
@@ -126,7 +135,8 @@ private:
   {
     int padLow[3], padHigh[3], gridDims[3];
     std::size_t gridSize = 1;
-    for (int k = 0; k < 3; ++k) {
+    for (int k = 0; k < 3; ++k)
+    {
       padLow[k] = this->Work.PadLow[this->Axis(k)];
       padHigh[k] = this->Work.PadHigh[this->Axis(k)];
       gridDims[k] = block.Dims[k] + padLow[k] + padHigh[k];
@@ -142,16 +152,20 @@ private:
     double determinant = 1.0;
     {
       double columns[3][3];
-      for (int k = 0; k < 3; ++k) {
+      for (int k = 0; k < 3; ++k)
+      {
         const int axis = this->Axis(k);
-        for (int r = 0; r < 3; ++r) {
+        for (int r = 0; r < 3; ++r)
+        {
           columns[k][r] = this->Work.Direction[r][axis] * this->Work.Spacing[axis];
         }
       }
       determinant = vtkMath::Determinant3x3(columns[0], columns[1], columns[2]);
-      for (int r = 0; r < 3; ++r) {
+      for (int r = 0; r < 3; ++r)
+      {
         double translation = this->Work.Origin[r];
-        for (int k = 0; k < 3; ++k) {
+        for (int k = 0; k < 3; ++k)
+        {
           const int axis = this->Axis(k);
           settings.IndexToWorld[r][k] = 0.5 * columns[k][r];
           translation += columns[k][r] * (this->Work.Extent[2 * axis] - padLow[k]);
@@ -171,10 +185,12 @@ private:
     vtkSmartPointer<vtkIdTypeArray> connectivity = vtkSmartPointer<vtkIdTypeArray>::New();
     vtkSmartPointer<vtkPoints> points = vtkSmartPointer<vtkPoints>::New();
     points->SetDataType(this->Work.PointsType);
-    if (this->Work.FlatAxis < 0) {
+    if (this->Work.FlatAxis < 0)
+    {
       cellSize = 3;
       m3c::VolumeSurface<Material> surface(grid.get(), gridDims, settings);
-      if (!surface.Count()) {
+      if (!surface.Count())
+      {
         this->Aborted = true;
         return true;
       }
@@ -183,28 +199,33 @@ private:
       connectivity->SetNumberOfValues(3 * numberOfTriangles);
       pairs.resize(2 * numberOfTriangles);
       bool written;
-      if (this->Work.PointsType == VTK_DOUBLE) {
+      if (this->Work.PointsType == VTK_DOUBLE)
+      {
         written = surface.Write(static_cast<double*>(points->GetVoidPointer(0)),
-          connectivity->GetPointer(0),
-          pairs.data());
-      } else {
-        written = surface.Write(static_cast<float*>(points->GetVoidPointer(0)),
-          connectivity->GetPointer(0),
-          pairs.data());
+          connectivity->GetPointer(0), pairs.data());
       }
-      if (!written) {
+      else
+      {
+        written = surface.Write(static_cast<float*>(points->GetVoidPointer(0)),
+          connectivity->GetPointer(0), pairs.data());
+      }
+      if (!written)
+      {
         this->Aborted = true;
         return true;
       }
       junctionCells = surface.GetJunctionTriangles();
-    } else {
+    }
+    else
+    {
       cellSize = 2;
       const int planeDims[2] = { gridDims[0], gridDims[1] };
       m3c::PlaneContours<Material> contours =
         m3c::ExtractPlaneContours(grid.get(), planeDims, settings);
       const vtkIdType numberOfPoints = static_cast<vtkIdType>(contours.Points.size() / 3);
       points->SetNumberOfPoints(numberOfPoints);
-      for (vtkIdType p = 0; p < numberOfPoints; ++p) {
+      for (vtkIdType p = 0; p < numberOfPoints; ++p)
+      {
         points->SetPoint(p, &contours.Points[3 * p]);
       }
       connectivity->SetNumberOfValues(static_cast<vtkIdType>(contours.Segments.size()));
@@ -223,46 +244,50 @@ private:
     boundaryLabels->SetNumberOfTuples(numberOfCells);
     Value* labelsOut = boundaryLabels->GetPointer(0);
     const std::vector<long long>& labelOf = this->Table.Labels;
-    vtkSMPTools::For(0, 2 * numberOfCells, [&](vtkIdType first, vtkIdType past) {
-      for (vtkIdType i = first; i < past; ++i) {
-        labelsOut[i] = static_cast<Value>(labelOf[pairs[i]]);
-      }
-    });
+    vtkSMPTools::For(0, 2 * numberOfCells,
+      [&](vtkIdType first, vtkIdType past)
+      {
+        for (vtkIdType i = first; i < past; ++i)
+        {
+          labelsOut[i] = static_cast<Value>(labelOf[pairs[i]]);
+        }
+      });
 
     auto nodeTypes = vtkSmartPointer<vtkUnsignedCharArray>::New();
     nodeTypes->SetName("NodeType");
     nodeTypes->SetNumberOfValues(points->GetNumberOfPoints());
-    if (cellSize == 3) {
+    if (cellSize == 3)
+    {
       // Only face and cube centres can be junction nodes: classify the cells around them.
       std::vector<long long> junctionPoints;
       std::vector<Material> junctionPairs;
       junctionPoints.reserve(3 * junctionCells.size());
       junctionPairs.reserve(2 * junctionCells.size());
       const vtkIdType* triangles = connectivity->GetPointer(0);
-      for (const std::size_t c : junctionCells) {
+      for (const std::size_t c : junctionCells)
+      {
         junctionPoints.insert(junctionPoints.end(), triangles + 3 * c, triangles + 3 * c + 3);
         junctionPairs.push_back(pairs[2 * c]);
         junctionPairs.push_back(pairs[2 * c + 1]);
       }
       m3c::ClassifyNodes(static_cast<std::size_t>(points->GetNumberOfPoints()),
-        junctionPoints.data(),
-        3,
-        junctionCells.size(),
-        junctionPairs.data(),
+        junctionPoints.data(), 3, junctionCells.size(), junctionPairs.data(),
         nodeTypes->GetPointer(0));
-    } else {
+    }
+    else
+    {
       m3c::ClassifyNodes(static_cast<std::size_t>(points->GetNumberOfPoints()),
-        connectivity->GetPointer(0),
-        2,
-        static_cast<std::size_t>(numberOfCells),
-        pairs.data(),
+        connectivity->GetPointer(0), 2, static_cast<std::size_t>(numberOfCells), pairs.data(),
         nodeTypes->GetPointer(0));
     }
 
     this->Output->SetPoints(points);
-    if (cellSize == 3) {
+    if (cellSize == 3)
+    {
       this->Output->SetPolys(cells);
-    } else {
+    }
+    else
+    {
       this->Output->SetLines(cells);
     }
     this->Output->GetCellData()->AddArray(boundaryLabels);
@@ -287,64 +312,87 @@ vtkMultiMaterialMarchingCubes::vtkMultiMaterialMarchingCubes()
 
 vtkMultiMaterialMarchingCubes::~vtkMultiMaterialMarchingCubes() = default;
 
+namespace
+{
+// The label lists behind the priority and selection properties; true when changed.
+bool ResizeList(std::vector<long long>& list, int count)
+{
+  if (count < 0 || static_cast<std::size_t>(count) == list.size())
+  {
+    return false;
+  }
+  list.resize(count, 0);
+  return true;
+}
+
+bool SetListEntry(std::vector<long long>& list, int index, long long label)
+{
+  if (static_cast<std::size_t>(index) >= list.size())
+  {
+    list.resize(index + 1, 0);
+  }
+  else if (list[index] == label)
+  {
+    return false;
+  }
+  list[index] = label;
+  return true;
+}
+
+long long ListEntry(const std::vector<long long>& list, int index)
+{
+  return index >= 0 && static_cast<std::size_t>(index) < list.size() ? list[index] : 0;
+}
+}
+
 void vtkMultiMaterialMarchingCubes::SetNumberOfPriorityLabels(int count)
 {
-  if (count >= 0 && static_cast<std::size_t>(count) != this->PriorityLabels.size()) {
-    this->PriorityLabels.resize(count, 0);
+  if (ResizeList(this->PriorityLabels, count))
+  {
     this->Modified();
   }
 }
 
 void vtkMultiMaterialMarchingCubes::SetPriorityLabel(int index, long long label)
 {
-  if (index < 0) {
+  if (index < 0)
+  {
     vtkErrorMacro("Negative priority index " << index);
-    return;
   }
-  if (static_cast<std::size_t>(index) >= this->PriorityLabels.size()) {
-    this->PriorityLabels.resize(index + 1, 0);
-  } else if (this->PriorityLabels[index] == label) {
-    return;
+  else if (SetListEntry(this->PriorityLabels, index, label))
+  {
+    this->Modified();
   }
-  this->PriorityLabels[index] = label;
-  this->Modified();
 }
 
 long long vtkMultiMaterialMarchingCubes::GetPriorityLabel(int index) const
 {
-  return index >= 0 && static_cast<std::size_t>(index) < this->PriorityLabels.size()
-    ? this->PriorityLabels[index]
-    : 0;
+  return ListEntry(this->PriorityLabels, index);
 }
 
 void vtkMultiMaterialMarchingCubes::SetNumberOfSelectedLabels(int count)
 {
-  if (count >= 0 && static_cast<std::size_t>(count) != this->SelectedLabels.size()) {
-    this->SelectedLabels.resize(count, 0);
+  if (ResizeList(this->SelectedLabels, count))
+  {
     this->Modified();
   }
 }
 
 void vtkMultiMaterialMarchingCubes::SetSelectedLabel(int index, long long label)
 {
-  if (index < 0) {
+  if (index < 0)
+  {
     vtkErrorMacro("Negative label index " << index);
-    return;
   }
-  if (static_cast<std::size_t>(index) >= this->SelectedLabels.size()) {
-    this->SelectedLabels.resize(index + 1, 0);
-  } else if (this->SelectedLabels[index] == label) {
-    return;
+  else if (SetListEntry(this->SelectedLabels, index, label))
+  {
+    this->Modified();
   }
-  this->SelectedLabels[index] = label;
-  this->Modified();
 }
 
 long long vtkMultiMaterialMarchingCubes::GetSelectedLabel(int index) const
 {
-  return index >= 0 && static_cast<std::size_t>(index) < this->SelectedLabels.size()
-    ? this->SelectedLabels[index]
-    : 0;
+  return ListEntry(this->SelectedLabels, index);
 }
 
 int vtkMultiMaterialMarchingCubes::FillInputPortInformation(int, vtkInformation* info)
@@ -353,16 +401,16 @@ int vtkMultiMaterialMarchingCubes::FillInputPortInformation(int, vtkInformation*
   return 1;
 }
 
-int vtkMultiMaterialMarchingCubes::RequestUpdateExtent(vtkInformation*,
-  vtkInformationVector** inputVector,
-  vtkInformationVector* outputVector)
+int vtkMultiMaterialMarchingCubes::RequestUpdateExtent(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
   // A requested piece is a block of the image. VTK's extent translator splits the point
   // extent so that neighbouring blocks share the points of their seam: every cube lies in
   // exactly one block, and seam nodes are placed identically by both.
   vtkInformation* outInfo = outputVector->GetInformationObject(0);
   vtkInformation* inInfo = inputVector[0]->GetInformationObject(0);
-  if (!inInfo->Has(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT())) {
+  if (!inInfo->Has(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()))
+  {
     return 1;
   }
   const int piece = outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER());
@@ -373,22 +421,23 @@ int vtkMultiMaterialMarchingCubes::RequestUpdateExtent(vtkInformation*,
   vtkNew<vtkExtentTranslator> translator;
   if (pieces > 1 &&
     !translator->PieceToExtentThreadSafe(
-      piece, pieces, 0, whole, extent, vtkExtentTranslator::BLOCK_MODE, 0)) {
+      piece, pieces, 0, whole, extent, vtkExtentTranslator::BLOCK_MODE, 0))
+  {
     extent[1] = extent[0] - 1; // more pieces than the image can be split into
   }
   inInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(), extent, 6);
   return 1;
 }
 
-int vtkMultiMaterialMarchingCubes::RequestData(vtkInformation*,
-  vtkInformationVector** inputVector,
-  vtkInformationVector* outputVector)
+int vtkMultiMaterialMarchingCubes::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
   vtkImageData* input = vtkImageData::GetData(inputVector[0]);
   vtkPolyData* output = vtkPolyData::GetData(outputVector);
   vtkInformation* inInfo = inputVector[0]->GetInformationObject(0);
   this->NumberOfMaterials = 0;
-  if (!input || !output) {
+  if (!input || !output)
+  {
     vtkErrorMacro("Needs a vtkImageData input.");
     return 0;
   }
@@ -398,54 +447,66 @@ int vtkMultiMaterialMarchingCubes::RequestData(vtkInformation*,
   input->GetExtent(dataExtent);
   std::copy(dataExtent, dataExtent + 6, wholeExtent);
   std::copy(dataExtent, dataExtent + 6, job.Extent);
-  if (inInfo->Has(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT())) {
+  if (inInfo->Has(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()))
+  {
     inInfo->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), wholeExtent);
   }
-  if (inInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT())) {
+  if (inInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT()))
+  {
     inInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(), job.Extent);
   }
   int flatAxes = 0;
-  for (int a = 0; a < 3; ++a) {
-    if (wholeExtent[2 * a + 1] < wholeExtent[2 * a] || dataExtent[2 * a + 1] < dataExtent[2 * a]) {
+  for (int a = 0; a < 3; ++a)
+  {
+    if (wholeExtent[2 * a + 1] < wholeExtent[2 * a] || dataExtent[2 * a + 1] < dataExtent[2 * a])
+    {
       vtkErrorMacro("The input image is empty.");
       return 0;
     }
     job.Extent[2 * a] = std::max(job.Extent[2 * a], dataExtent[2 * a]);
     job.Extent[2 * a + 1] = std::min(job.Extent[2 * a + 1], dataExtent[2 * a + 1]);
-    if (wholeExtent[2 * a] == wholeExtent[2 * a + 1]) {
+    if (wholeExtent[2 * a] == wholeExtent[2 * a + 1])
+    {
       ++flatAxes;
       job.FlatAxis = a;
     }
   }
-  if (flatAxes > 1) {
+  if (flatAxes > 1)
+  {
     vtkErrorMacro(
       "Needs a 2D or 3D image; this one has " << 3 - flatAxes << " dimension(s) larger than 1.");
     return 0;
   }
-  for (int a = 0; a < 3; ++a) {
-    if (job.Extent[2 * a + 1] < job.Extent[2 * a]) {
+  for (int a = 0; a < 3; ++a)
+  {
+    if (job.Extent[2 * a + 1] < job.Extent[2 * a])
+    {
       return 1; // this piece of a streamed image holds no points
     }
   }
 
   vtkDataArray* scalars = this->GetInputArrayToProcess(0, inputVector);
-  if (!scalars) {
+  if (!scalars)
+  {
     vtkErrorMacro("No label array: the input has no point scalars, or the array chosen with "
                   "SetInputArrayToProcess is missing.");
     return 0;
   }
-  if (scalars->GetNumberOfComponents() != 1) {
+  if (scalars->GetNumberOfComponents() != 1)
+  {
     vtkErrorMacro("The label array '" << (scalars->GetName() ? scalars->GetName() : "") << "' has "
                                       << scalars->GetNumberOfComponents()
                                       << " components; labels need exactly 1.");
     return 0;
   }
-  if (scalars->GetNumberOfTuples() != input->GetNumberOfPoints()) {
+  if (scalars->GetNumberOfTuples() != input->GetNumberOfPoints())
+  {
     vtkErrorMacro("The label array must hold one value per point of the image.");
     return 0;
   }
 
-  for (int a = 0; a < 3; ++a) {
+  for (int a = 0; a < 3; ++a)
+  {
     const bool closes = this->CloseBoundary && a != job.FlatAxis;
     job.PadLow[a] = closes && job.Extent[2 * a] == wholeExtent[2 * a] ? 1 : 0;
     job.PadHigh[a] = closes && job.Extent[2 * a + 1] == wholeExtent[2 * a + 1] ? 1 : 0;
@@ -453,8 +514,10 @@ int vtkMultiMaterialMarchingCubes::RequestData(vtkInformation*,
   input->GetOrigin(job.Origin);
   input->GetSpacing(job.Spacing);
   const double* direction = input->GetDirectionMatrix()->GetData();
-  for (int r = 0; r < 3; ++r) {
-    for (int c = 0; c < 3; ++c) {
+  for (int r = 0; r < 3; ++r)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
       job.Direction[r][c] = direction[3 * r + c];
     }
   }
@@ -466,19 +529,22 @@ int vtkMultiMaterialMarchingCubes::RequestData(vtkInformation*,
   this->UpdateProgress(0.0);
   Extraction extraction(this, job, output);
   bool ok = false;
-  switch (scalars->GetDataType()) {
+  switch (scalars->GetDataType())
+  {
     vtkTemplateMacro(ok = extraction.Run<VTK_TT>(scalars, dataExtent));
     default:
       vtkErrorMacro("Labels of type " << scalars->GetDataTypeAsString() << " are not supported.");
       return 0;
   }
-  if (!ok) {
+  if (!ok)
+  {
     vtkErrorMacro("Cannot mesh the label array '" << (scalars->GetName() ? scalars->GetName() : "")
                                                   << "': " << extraction.GetError() << ".");
     output->Initialize();
     return 0;
   }
-  if (extraction.WasAborted()) {
+  if (extraction.WasAborted())
+  {
     output->Initialize();
     return 1;
   }
@@ -504,11 +570,13 @@ void vtkMultiMaterialMarchingCubes::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "CloseBoundary: " << (this->CloseBoundary ? "On" : "Off") << "\n";
   os << indent << "OutputPointsPrecision: " << this->OutputPointsPrecision << "\n";
   os << indent << "PriorityLabels:";
-  for (const long long label : this->PriorityLabels) {
+  for (const long long label : this->PriorityLabels)
+  {
     os << " " << label;
   }
   os << "\n" << indent << "SelectedLabels:";
-  for (const long long label : this->SelectedLabels) {
+  for (const long long label : this->SelectedLabels)
+  {
     os << " " << label;
   }
   os << "\n" << indent << "NumberOfMaterials: " << this->NumberOfMaterials << "\n";

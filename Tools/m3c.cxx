@@ -71,7 +71,8 @@
 #define M3C_VERSION "unknown"
 #endif
 
-namespace {
+namespace
+{
 constexpr int ExitFailure = 1;
 constexpr int ExitUsage = 2;
 
@@ -141,23 +142,28 @@ std::string CleanVtkMessage(const std::string& raw)
 {
   std::string text = raw;
   if (text.rfind("ERROR: In ", 0) == 0 || text.rfind("Warning: In ", 0) == 0 ||
-    text.rfind("Generic Warning: In ", 0) == 0) {
+    text.rfind("Generic Warning: In ", 0) == 0)
+  {
     const std::size_t lineEnd = text.find('\n');
     text = lineEnd == std::string::npos ? std::string() : text.substr(lineEnd + 1);
   }
   const std::size_t objectEnd = text.find("): ");
   if (objectEnd != std::string::npos && text.compare(0, 3, "vtk") == 0 &&
-    text.find(" (", 0) < objectEnd) {
+    text.find(" (", 0) < objectEnd)
+  {
     text = text.substr(objectEnd + 3);
   }
   std::string oneLine;
   bool pendingSpace = false;
-  for (const char c : text) {
-    if (std::isspace(static_cast<unsigned char>(c))) {
+  for (const char c : text)
+  {
+    if (std::isspace(static_cast<unsigned char>(c)))
+    {
       pendingSpace = !oneLine.empty();
       continue;
     }
-    if (pendingSpace) {
+    if (pendingSpace)
+    {
       oneLine += ' ';
       pendingSpace = false;
     }
@@ -176,7 +182,8 @@ public:
 
   void Execute(vtkObject*, unsigned long eventId, void* callData) override
   {
-    if (eventId == vtkCommand::ErrorEvent) {
+    if (eventId == vtkCommand::ErrorEvent)
+    {
       const std::string text =
         callData ? CleanVtkMessage(static_cast<const char*>(callData)) : std::string();
       this->Errors.push_back(text.empty() ? std::string("unknown error") : text);
@@ -222,10 +229,12 @@ CapturingOutputWindow* GlobalOutputWindow = nullptr;
 // that reached the global window (e.g. from an executive or a reader's helper).
 std::string FirstError(const MessageCollector& collector, std::size_t globalErrorsBefore)
 {
-  if (!collector.Errors.empty()) {
+  if (!collector.Errors.empty())
+  {
     return collector.Errors.front();
   }
-  if (GlobalOutputWindow && GlobalOutputWindow->Errors.size() > globalErrorsBefore) {
+  if (GlobalOutputWindow && GlobalOutputWindow->Errors.size() > globalErrorsBefore)
+  {
     return GlobalOutputWindow->Errors[globalErrorsBefore];
   }
   return std::string();
@@ -251,7 +260,8 @@ public:
     std::cerr.flush();
     this->Capture = std::tmpfile();
     this->SavedDescriptor = this->Capture ? dup(STDERR_FILENO) : -1;
-    if (this->SavedDescriptor < 0 || dup2(fileno(this->Capture), STDERR_FILENO) < 0) {
+    if (this->SavedDescriptor < 0 || dup2(fileno(this->Capture), STDERR_FILENO) < 0)
+    {
       this->Restore();
     }
   }
@@ -269,17 +279,20 @@ public:
 private:
   void Restore()
   {
-    if (this->SavedDescriptor >= 0) {
+    if (this->SavedDescriptor >= 0)
+    {
       std::fflush(stderr);
       std::cerr.flush();
       dup2(this->SavedDescriptor, STDERR_FILENO);
       close(this->SavedDescriptor);
       this->SavedDescriptor = -1;
     }
-    if (this->Capture) {
+    if (this->Capture)
+    {
       std::rewind(this->Capture);
       char line[1024];
-      while (this->FirstLineText.empty() && std::fgets(line, sizeof(line), this->Capture)) {
+      while (this->FirstLineText.empty() && std::fgets(line, sizeof(line), this->Capture))
+      {
         this->FirstLineText = CleanVtkMessage(line);
       }
       std::fclose(this->Capture);
@@ -303,8 +316,10 @@ volatile std::sig_atomic_t TemporaryInUse[MaxTemporaryFiles];
 
 extern "C" void RemoveTemporariesAndExit(int signalNumber)
 {
-  for (int i = 0; i < MaxTemporaryFiles; ++i) {
-    if (TemporaryInUse[i]) {
+  for (int i = 0; i < MaxTemporaryFiles; ++i)
+  {
+    if (TemporaryInUse[i])
+    {
       unlink(TemporaryPaths[i]);
     }
   }
@@ -314,7 +329,8 @@ extern "C" void RemoveTemporariesAndExit(int signalNumber)
 std::string DirectoryOf(const std::string& path)
 {
   const std::size_t slash = path.find_last_of('/');
-  if (slash == std::string::npos) {
+  if (slash == std::string::npos)
+  {
     return ".";
   }
   return slash == 0 ? "/" : path.substr(0, slash);
@@ -336,7 +352,8 @@ public:
     , Role(role)
   {
     struct stat info;
-    if (stat(target.c_str(), &info) == 0 && S_ISDIR(info.st_mode)) {
+    if (stat(target.c_str(), &info) == 0 && S_ISDIR(info.st_mode))
+    {
       Fail("cannot write " + role + " " + Quoted(target) + ": it is a directory");
     }
     // Ends in the target's extension too: some VTK writers (vtkPLYWriter) append their
@@ -346,21 +363,26 @@ public:
     this->Temporary = DirectoryOf(target) + "/." + name + ".m3c-tmp-" +
       std::to_string(static_cast<long>(getpid())) +
       (dot == std::string::npos || dot == 0 ? std::string() : name.substr(dot));
-    if (this->Temporary.size() >= MaxTemporaryPath) {
+    if (this->Temporary.size() >= MaxTemporaryPath)
+    {
       Fail("cannot write " + role + " " + Quoted(target) + ": path too long");
     }
     // Creating it now finds an unwritable place before any expensive work. O_EXCL so a
     // planted symlink is not followed; a stale file of a dead run with our pid goes.
     int descriptor = open(this->Temporary.c_str(), O_WRONLY | O_CREAT | O_EXCL, 0666);
-    if (descriptor < 0 && errno == EEXIST && unlink(this->Temporary.c_str()) == 0) {
+    if (descriptor < 0 && errno == EEXIST && unlink(this->Temporary.c_str()) == 0)
+    {
       descriptor = open(this->Temporary.c_str(), O_WRONLY | O_CREAT | O_EXCL, 0666);
     }
-    if (descriptor < 0) {
+    if (descriptor < 0)
+    {
       Fail("cannot write " + role + " " + Quoted(target) + ": " + SystemError());
     }
     close(descriptor);
-    for (int i = 0; i < MaxTemporaryFiles; ++i) {
-      if (!TemporaryInUse[i]) {
+    for (int i = 0; i < MaxTemporaryFiles; ++i)
+    {
+      if (!TemporaryInUse[i])
+      {
         std::strcpy(TemporaryPaths[i], this->Temporary.c_str());
         TemporaryInUse[i] = 1;
         this->Slot = i;
@@ -371,10 +393,12 @@ public:
 
   ~AtomicOutput()
   {
-    if (!this->Committed) {
+    if (!this->Committed)
+    {
       unlink(this->Temporary.c_str());
     }
-    if (this->Slot >= 0) {
+    if (this->Slot >= 0)
+    {
       TemporaryInUse[this->Slot] = 0;
     }
   }
@@ -386,7 +410,8 @@ public:
 
   void Commit()
   {
-    if (std::rename(this->Temporary.c_str(), this->Target.c_str()) != 0) {
+    if (std::rename(this->Temporary.c_str(), this->Target.c_str()) != 0)
+    {
       Fail("cannot write " + this->Role + " " + Quoted(this->Target) + ": " + SystemError());
     }
     this->Committed = true;
@@ -435,9 +460,8 @@ struct Options
 
 std::string LowerCase(std::string text)
 {
-  std::transform(text.begin(), text.end(), text.begin(), [](unsigned char c) {
-    return static_cast<char>(std::tolower(c));
-  });
+  std::transform(text.begin(), text.end(), text.begin(),
+    [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   return text;
 }
 
@@ -450,16 +474,20 @@ bool EndsWith(const std::string& text, const std::string& suffix)
 InputFormat InputFormatOf(const std::string& path)
 {
   const std::string name = LowerCase(BaseNameOf(path));
-  if (EndsWith(name, ".nii") || EndsWith(name, ".nii.gz")) {
+  if (EndsWith(name, ".nii") || EndsWith(name, ".nii.gz"))
+  {
     return InputFormat::NIfTI;
   }
-  if (EndsWith(name, ".mha") || EndsWith(name, ".mhd")) {
+  if (EndsWith(name, ".mha") || EndsWith(name, ".mhd"))
+  {
     return InputFormat::MetaImage;
   }
-  if (EndsWith(name, ".nrrd")) {
+  if (EndsWith(name, ".nrrd"))
+  {
     return InputFormat::Nrrd;
   }
-  if (EndsWith(name, ".vti")) {
+  if (EndsWith(name, ".vti"))
+  {
     return InputFormat::XMLImage;
   }
   UsageFail("unknown input extension of " + Quoted(path) +
@@ -469,19 +497,24 @@ InputFormat InputFormatOf(const std::string& path)
 OutputFormat OutputFormatOf(const std::string& path)
 {
   const std::string name = LowerCase(BaseNameOf(path));
-  if (EndsWith(name, ".vtp")) {
+  if (EndsWith(name, ".vtp"))
+  {
     return OutputFormat::XMLPolyData;
   }
-  if (EndsWith(name, ".vtk")) {
+  if (EndsWith(name, ".vtk"))
+  {
     return OutputFormat::LegacyVTK;
   }
-  if (EndsWith(name, ".ply")) {
+  if (EndsWith(name, ".ply"))
+  {
     return OutputFormat::PLY;
   }
-  if (EndsWith(name, ".stl")) {
+  if (EndsWith(name, ".stl"))
+  {
     return OutputFormat::STL;
   }
-  if (EndsWith(name, ".obj")) {
+  if (EndsWith(name, ".obj"))
+  {
     return OutputFormat::OBJ;
   }
   UsageFail(
@@ -490,16 +523,19 @@ OutputFormat OutputFormatOf(const std::string& path)
 
 long long ParseInteger(const std::string& text, const std::string& option)
 {
-  if (text.empty()) {
+  if (text.empty())
+  {
     UsageFail("empty value for " + option);
   }
   errno = 0;
   char* end = nullptr;
   const long long value = std::strtoll(text.c_str(), &end, 10);
-  if (end == text.c_str() || *end != '\0' || std::isspace(static_cast<unsigned char>(text[0]))) {
+  if (end == text.c_str() || *end != '\0' || std::isspace(static_cast<unsigned char>(text[0])))
+  {
     UsageFail(Quoted(text) + " is not an integer (" + option + ")");
   }
-  if (errno == ERANGE) {
+  if (errno == ERANGE)
+  {
     UsageFail(Quoted(text) + " is out of range (" + option + ")");
   }
   return value;
@@ -511,18 +547,22 @@ std::vector<long long> ParseLabelList(const std::string& text, const std::string
   std::vector<long long> labels;
   std::set<long long> seen;
   std::size_t begin = 0;
-  while (true) {
+  while (true)
+  {
     const std::size_t comma = text.find(',', begin);
     const std::string item =
       text.substr(begin, comma == std::string::npos ? std::string::npos : comma - begin);
-    if (item.empty()) {
+    if (item.empty())
+    {
       UsageFail("empty item in the label list " + Quoted(text) + " (" + option + ")");
     }
     const long long label = ParseInteger(item, option);
-    if (seen.insert(label).second) {
+    if (seen.insert(label).second)
+    {
       labels.push_back(label);
     }
-    if (comma == std::string::npos) {
+    if (comma == std::string::npos)
+    {
       break;
     }
     begin = comma + 1;
@@ -533,7 +573,8 @@ std::vector<long long> ParseLabelList(const std::string& text, const std::string
 std::string JoinLabels(const std::vector<long long>& labels)
 {
   std::string text;
-  for (std::size_t i = 0; i < labels.size(); ++i) {
+  for (std::size_t i = 0; i < labels.size(); ++i)
+  {
     text += (i ? ", " : "") + std::to_string(labels[i]);
   }
   return text;
@@ -545,10 +586,13 @@ bool ParseCommandLine(int argc, char* argv[], Options& options)
   bool optionsEnded = false;
   bool haveOutput = false;
   bool haveInput = false;
-  for (int i = 1; i < argc; ++i) {
+  for (int i = 1; i < argc; ++i)
+  {
     std::string argument = argv[i];
-    if (optionsEnded || argument.empty() || argument[0] != '-' || argument == "-") {
-      if (haveInput) {
+    if (optionsEnded || argument.empty() || argument[0] != '-' || argument == "-")
+    {
+      if (haveInput)
+      {
         UsageFail(
           "more than one input given (" + Quoted(options.Input) + " and " + Quoted(argument) + ")");
       }
@@ -556,7 +600,8 @@ bool ParseCommandLine(int argc, char* argv[], Options& options)
       haveInput = true;
       continue;
     }
-    if (argument == "--") {
+    if (argument == "--")
+    {
       optionsEnded = true;
       continue;
     }
@@ -566,78 +611,108 @@ bool ParseCommandLine(int argc, char* argv[], Options& options)
     std::string value;
     bool inlineValue = false;
     const std::size_t equals = argument.find('=');
-    if (argument.compare(0, 2, "--") == 0 && equals != std::string::npos) {
+    if (argument.compare(0, 2, "--") == 0 && equals != std::string::npos)
+    {
       name = argument.substr(0, equals);
       value = argument.substr(equals + 1);
       inlineValue = true;
     }
-    auto takeValue = [&]() -> std::string {
-      if (inlineValue) {
+    auto takeValue = [&]() -> std::string
+    {
+      if (inlineValue)
+      {
         return value;
       }
-      if (i + 1 >= argc) {
+      if (i + 1 >= argc)
+      {
         UsageFail("option " + name + " needs a value");
       }
       return argv[++i];
     };
-    auto refuseValue = [&]() {
-      if (inlineValue) {
+    auto refuseValue = [&]()
+    {
+      if (inlineValue)
+      {
         UsageFail("option " + name + " takes no value");
       }
     };
 
-    if (name == "-h" || name == "--help") {
+    if (name == "-h" || name == "--help")
+    {
       refuseValue();
       std::cout << UsageText;
       return false;
     }
-    if (name == "--version") {
+    if (name == "--version")
+    {
       refuseValue();
       std::cout << "m3c " << M3C_VERSION << " (VTK " << vtkVersion::GetVTKVersion() << ")\n";
       return false;
     }
-    if (name == "-q" || name == "--quiet") {
+    if (name == "-q" || name == "--quiet")
+    {
       refuseValue();
       options.Quiet = true;
-    } else if (name == "-o" || name == "--output") {
+    }
+    else if (name == "-o" || name == "--output")
+    {
       options.Output = takeValue();
-      if (options.Output.empty()) {
+      if (options.Output.empty())
+      {
         UsageFail("empty output file name");
       }
       haveOutput = true;
-    } else if (name == "--background") {
+    }
+    else if (name == "--background")
+    {
       options.Background = ParseInteger(takeValue(), name);
-    } else if (name == "--priority") {
+    }
+    else if (name == "--priority")
+    {
       options.Priority = ParseLabelList(takeValue(), name);
-    } else if (name == "--labels") {
+    }
+    else if (name == "--labels")
+    {
       options.Labels = ParseLabelList(takeValue(), name);
-    } else if (name == "--threads") {
+    }
+    else if (name == "--threads")
+    {
       const long long threads = ParseInteger(takeValue(), name);
-      if (threads < 0 || threads > 65536) {
+      if (threads < 0 || threads > 65536)
+      {
         UsageFail("--threads must be between 0 and 65536, not " + std::to_string(threads));
       }
       options.Threads = static_cast<int>(threads);
-    } else if (name == "--stats") {
+    }
+    else if (name == "--stats")
+    {
       options.StatsPath = takeValue();
-      if (options.StatsPath.empty()) {
+      if (options.StatsPath.empty())
+      {
         UsageFail("empty --stats file name");
       }
-    } else {
+    }
+    else
+    {
       UsageFail("unknown option " + Quoted(name));
     }
   }
 
-  if (!haveInput) {
+  if (!haveInput)
+  {
     UsageFail("no input image given");
   }
-  if (!haveOutput) {
+  if (!haveOutput)
+  {
     UsageFail("no output file given (-o OUTPUT)");
   }
   if (std::find(options.Labels.begin(), options.Labels.end(), options.Background) !=
-    options.Labels.end()) {
+    options.Labels.end())
+  {
     UsageFail("--labels lists the background label " + std::to_string(options.Background));
   }
-  if (!options.StatsPath.empty() && options.StatsPath == options.Output) {
+  if (!options.StatsPath.empty() && options.StatsPath == options.Output)
+  {
     UsageFail("--stats and -o name the same file " + Quoted(options.Output));
   }
   options.Reader = InputFormatOf(options.Input);
@@ -654,24 +729,23 @@ public:
   void Update(double fraction)
   {
     const int percent = static_cast<int>(std::clamp(fraction, 0.0, 1.0) * 100.0);
-    if (percent == this->LastPercent) {
+    if (percent == this->LastPercent)
+    {
       return;
     }
     this->LastPercent = percent;
     constexpr int width = 40;
     const int filled = percent * width / 100;
-    std::fprintf(stderr,
-      "\rmeshing [%s%s] %3d%%",
-      std::string(filled, '#').c_str(),
-      std::string(width - filled, '.').c_str(),
-      percent);
+    std::fprintf(stderr, "\rmeshing [%s%s] %3d%%", std::string(filled, '#').c_str(),
+      std::string(width - filled, '.').c_str(), percent);
     std::fflush(stderr);
     this->Drawn = true;
   }
 
   void Finish()
   {
-    if (this->Drawn) {
+    if (this->Drawn)
+    {
       this->Update(1.0);
       std::fputc('\n', stderr);
       this->Drawn = false;
@@ -681,7 +755,8 @@ public:
   // Wipes an unfinished bar so an error line starts clean.
   void Abandon()
   {
-    if (this->Drawn) {
+    if (this->Drawn)
+    {
       std::fputs("\r\033[K", stderr);
       this->Drawn = false;
     }
@@ -698,7 +773,8 @@ ProgressBar* ActiveProgressBar = nullptr;
 
 void OnProgress(vtkObject*, unsigned long, void* clientData, void* callData)
 {
-  if (callData) {
+  if (callData)
+  {
     static_cast<ProgressBar*>(clientData)->Update(*static_cast<double*>(callData));
   }
 }
@@ -716,9 +792,8 @@ struct FlattenWorker
   {
     const auto range = vtk::DataArrayValueRange(array);
     this->Values->resize(range.size());
-    std::transform(range.cbegin(), range.cend(), this->Values->begin(), [](auto value) {
-      return static_cast<T>(value);
-    });
+    std::transform(range.cbegin(), range.cend(), this->Values->begin(),
+      [](auto value) { return static_cast<T>(value); });
   }
 };
 
@@ -727,7 +802,8 @@ std::vector<T> Flatten(vtkDataArray* array)
 {
   std::vector<T> values;
   FlattenWorker<T> worker{ &values };
-  if (!vtkArrayDispatch::Dispatch::Execute(array, worker)) {
+  if (!vtkArrayDispatch::Dispatch::Execute(array, worker))
+  {
     worker(array);
   }
   return values;
@@ -743,10 +819,12 @@ struct LabelCountWorker
   {
     const auto range = vtk::DataArrayValueRange<1>(array);
     auto it = range.cbegin();
-    while (it != range.cend()) {
+    while (it != range.cend())
+    {
       const long long label = static_cast<long long>(*it);
       std::size_t run = 0;
-      while (it != range.cend() && static_cast<long long>(*it) == label) {
+      while (it != range.cend() && static_cast<long long>(*it) == label)
+      {
         ++run;
         ++it;
       }
@@ -759,7 +837,8 @@ std::map<long long, std::size_t> CountLabels(vtkDataArray* scalars)
 {
   std::map<long long, std::size_t> counts;
   LabelCountWorker worker{ &counts };
-  if (!vtkArrayDispatch::Dispatch::Execute(scalars, worker)) {
+  if (!vtkArrayDispatch::Dispatch::Execute(scalars, worker))
+  {
     worker(scalars);
   }
   return counts;
@@ -769,13 +848,16 @@ std::map<long long, std::size_t> CountLabels(vtkDataArray* scalars)
 std::vector<long long> CellPointIds(vtkCellArray* cells, int cellSize)
 {
   const vtkIdType numCells = cells->GetNumberOfCells();
-  for (vtkIdType c = 0; c < numCells; ++c) {
-    if (cells->GetCellSize(c) != cellSize) {
+  for (vtkIdType c = 0; c < numCells; ++c)
+  {
+    if (cells->GetCellSize(c) != cellSize)
+    {
       return {};
     }
   }
   static_assert(std::is_same<vtkTypeInt64, long long>::value, "vtkTypeInt64 is long long");
-  if (cells->IsStorage64Bit()) {
+  if (cells->IsStorage64Bit())
+  {
     const vtkTypeInt64* ids = cells->GetConnectivityArray64()->GetPointer(0);
     return std::vector<long long>(ids, ids + cells->GetNumberOfConnectivityIds());
   }
@@ -790,30 +872,42 @@ std::string JsonString(const std::string& text)
 {
   std::string out = "\"";
   const std::size_t size = text.size();
-  for (std::size_t i = 0; i < size;) {
+  for (std::size_t i = 0; i < size;)
+  {
     const unsigned char c = static_cast<unsigned char>(text[i]);
-    if (c == '"' || c == '\\') {
+    if (c == '"' || c == '\\')
+    {
       out += '\\';
       out += static_cast<char>(c);
       ++i;
-    } else if (c < 0x20) {
+    }
+    else if (c < 0x20)
+    {
       char escaped[8];
       std::snprintf(escaped, sizeof(escaped), "\\u%04x", c);
       out += escaped;
       ++i;
-    } else if (c < 0x80) {
+    }
+    else if (c < 0x80)
+    {
       out += static_cast<char>(c);
       ++i;
-    } else {
+    }
+    else
+    {
       const std::size_t length = c >= 0xf0 ? 4 : c >= 0xe0 ? 3 : c >= 0xc2 ? 2 : 0;
       bool valid = length > 0 && c < 0xf5 && i + length <= size;
-      for (std::size_t k = 1; valid && k < length; ++k) {
+      for (std::size_t k = 1; valid && k < length; ++k)
+      {
         valid = (static_cast<unsigned char>(text[i + k]) & 0xc0) == 0x80;
       }
-      if (valid) {
+      if (valid)
+      {
         out.append(text, i, length);
         i += length;
-      } else {
+      }
+      else
+      {
         out += "\\ufffd";
         ++i;
       }
@@ -824,7 +918,8 @@ std::string JsonString(const std::string& text)
 
 std::string JsonNumber(double value)
 {
-  if (!std::isfinite(value)) {
+  if (!std::isfinite(value))
+  {
     return "null";
   }
   char text[32];
@@ -836,13 +931,18 @@ template <typename T>
 std::string JsonArray(const T* values, int count)
 {
   std::string text = "[";
-  for (int i = 0; i < count; ++i) {
-    if (i) {
+  for (int i = 0; i < count; ++i)
+  {
+    if (i)
+    {
       text += ", ";
     }
-    if constexpr (std::is_floating_point<T>::value) {
+    if constexpr (std::is_floating_point<T>::value)
+    {
       text += JsonNumber(values[i]);
-    } else {
+    }
+    else
+    {
       text += std::to_string(values[i]);
     }
   }
@@ -862,19 +962,22 @@ vtkSmartPointer<vtkImageData> ReadImage(const Options& options)
 {
   {
     std::FILE* probe = std::fopen(options.Input.c_str(), "rb");
-    if (!probe) {
+    if (!probe)
+    {
       Fail("cannot open input " + Quoted(options.Input) + ": " + SystemError());
     }
     std::fclose(probe);
     struct stat info;
-    if (stat(options.Input.c_str(), &info) == 0 && S_ISDIR(info.st_mode)) {
+    if (stat(options.Input.c_str(), &info) == 0 && S_ISDIR(info.st_mode))
+    {
       Fail("cannot read input " + Quoted(options.Input) + ": it is a directory");
     }
   }
 
   vtkSmartPointer<vtkAlgorithm> reader;
   const char* formatName = "";
-  switch (options.Reader) {
+  switch (options.Reader)
+  {
     case InputFormat::NIfTI:
       reader = vtkSmartPointer<vtkNIFTIImageReader>::New();
       formatName = "NIfTI";
@@ -899,9 +1002,12 @@ vtkSmartPointer<vtkImageData> ReadImage(const Options& options)
   std::string printed;
   {
     StderrCapture capture;
-    if (auto* imageReader = vtkImageReader2::SafeDownCast(reader)) {
+    if (auto* imageReader = vtkImageReader2::SafeDownCast(reader))
+    {
       imageReader->SetFileName(options.Input.c_str());
-    } else {
+    }
+    else
+    {
       vtkXMLImageDataReader::SafeDownCast(reader)->SetFileName(options.Input.c_str());
     }
     reader->Update();
@@ -910,24 +1016,29 @@ vtkSmartPointer<vtkImageData> ReadImage(const Options& options)
 
   vtkSmartPointer<vtkImageData> image = vtkImageData::SafeDownCast(reader->GetOutputDataObject(0));
   std::string problem = FirstError(*messages, globalErrorsBefore);
-  if (IsExecutiveFailure(problem)) {
+  if (IsExecutiveFailure(problem))
+  {
     problem.clear(); // says only that the reader failed, and dumps a vtkInformation
   }
   // MetaIO reports truncated data only by printing, and still returns an image; treat
   // anything a reader prints as a failure rather than mesh garbage.
   if (!problem.empty() || !printed.empty() || reader->GetErrorCode() != 0 || !image ||
-    image->GetNumberOfPoints() == 0) {
+    image->GetNumberOfPoints() == 0)
+  {
     std::string reason = !problem.empty() ? problem : printed;
-    if (reason.empty()) {
+    if (reason.empty())
+    {
       reason = std::string("not a valid ") + formatName + " file";
     }
     Fail("cannot read input " + Quoted(options.Input) + ": " + reason);
   }
   vtkDataArray* scalars = image->GetPointData()->GetScalars();
-  if (!scalars) {
+  if (!scalars)
+  {
     Fail("input " + Quoted(options.Input) + " has no scalar values");
   }
-  if (scalars->GetNumberOfComponents() != 1) {
+  if (scalars->GetNumberOfComponents() != 1)
+  {
     Fail("input " + Quoted(options.Input) + " has " +
       std::to_string(scalars->GetNumberOfComponents()) +
       " components per voxel; a label image has 1");
@@ -949,11 +1060,13 @@ MeshResult Mesh(vtkImageData* image, const Options& options)
   filter->SetInputData(image);
   filter->SetBackgroundLabel(options.Background);
   filter->SetNumberOfPriorityLabels(static_cast<int>(options.Priority.size()));
-  for (std::size_t i = 0; i < options.Priority.size(); ++i) {
+  for (std::size_t i = 0; i < options.Priority.size(); ++i)
+  {
     filter->SetPriorityLabel(static_cast<int>(i), options.Priority[i]);
   }
   filter->SetNumberOfSelectedLabels(static_cast<int>(options.Labels.size()));
-  for (std::size_t i = 0; i < options.Labels.size(); ++i) {
+  for (std::size_t i = 0; i < options.Labels.size(); ++i)
+  {
     filter->SetSelectedLabel(static_cast<int>(i), options.Labels[i]);
   }
 
@@ -961,7 +1074,8 @@ MeshResult Mesh(vtkImageData* image, const Options& options)
   messages->Watch(filter);
   const std::size_t globalErrorsBefore = GlobalOutputWindow->Errors.size();
   vtkNew<vtkCallbackCommand> progress;
-  if (ActiveProgressBar) {
+  if (ActiveProgressBar)
+  {
     progress->SetCallback(OnProgress);
     progress->SetClientData(ActiveProgressBar);
     filter->AddObserver(vtkCommand::ProgressEvent, progress);
@@ -971,17 +1085,23 @@ MeshResult Mesh(vtkImageData* image, const Options& options)
 
   std::string problem = FirstError(*messages, globalErrorsBefore);
   const bool failed = !problem.empty() || filter->GetErrorCode() != 0;
-  if (IsExecutiveFailure(problem)) {
+  if (IsExecutiveFailure(problem))
+  {
     problem.clear();
   }
-  if (ActiveProgressBar) {
-    if (failed) {
+  if (ActiveProgressBar)
+  {
+    if (failed)
+    {
       ActiveProgressBar->Abandon();
-    } else {
+    }
+    else
+    {
       ActiveProgressBar->Finish();
     }
   }
-  if (failed) {
+  if (failed)
+  {
     Fail("cannot mesh " + Quoted(options.Input) + ": " +
       (problem.empty() ? std::string("the filter failed") : problem));
   }
@@ -989,14 +1109,20 @@ MeshResult Mesh(vtkImageData* image, const Options& options)
   MeshResult result;
   result.Surface = filter->GetOutput();
   vtkPolyData* surface = result.Surface;
-  if (surface->GetNumberOfPolys() > 0) {
+  if (surface->GetNumberOfPolys() > 0)
+  {
     result.CellSize = 3;
-  } else if (surface->GetNumberOfLines() > 0) {
+  }
+  else if (surface->GetNumberOfLines() > 0)
+  {
     result.CellSize = 2;
-  } else {
+  }
+  else
+  {
     const auto counts = CountLabels(image->GetPointData()->GetScalars());
     const bool onlyBackground = counts.size() == 1 && counts.begin()->first == options.Background;
-    if (!options.Labels.empty()) {
+    if (!options.Labels.empty())
+    {
       Fail("no surface: none of the labels " + JoinLabels(options.Labels) +
         " given with --labels occurs in " + Quoted(options.Input));
     }
@@ -1011,7 +1137,8 @@ MeshResult Mesh(vtkImageData* image, const Options& options)
   vtkDataArray* labels = surface->GetCellData()->GetArray("BoundaryLabels");
   if (result.CellPoints.empty() || !labels || labels->GetNumberOfComponents() != 2 ||
     labels->GetNumberOfTuples() != cells->GetNumberOfCells() ||
-    surface->GetNumberOfCells() != cells->GetNumberOfCells()) {
+    surface->GetNumberOfCells() != cells->GetNumberOfCells())
+  {
     Fail(std::string("the filter's output breaks its contract (") +
       (result.CellPoints.empty()
           ? "cells other than " + std::string(result.CellSize == 3 ? "triangles" : "segments")
@@ -1044,8 +1171,10 @@ int FlatAxisOf(vtkImageData* image)
 {
   int dims[3];
   image->GetDimensions(dims);
-  for (int axis = 0; axis < 3; ++axis) {
-    if (dims[axis] == 1) {
+  for (int axis = 0; axis < 3; ++axis)
+  {
+    if (dims[axis] == 1)
+    {
       return axis;
     }
   }
@@ -1057,11 +1186,8 @@ Analysis Analyse(vtkImageData* image, const MeshResult& mesh, const Options& opt
   const auto start = Clock::now();
   Analysis analysis;
   const std::size_t numCells = mesh.CellPoints.size() / mesh.CellSize;
-  const auto unmatched = m3c::CountUnmatchedEdges(mesh.CellPoints.data(),
-    mesh.CellSize,
-    numCells,
-    mesh.BoundaryLabels.data(),
-    options.Background);
+  const auto unmatched = m3c::CountUnmatchedEdges(mesh.CellPoints.data(), mesh.CellSize, numCells,
+    mesh.BoundaryLabels.data(), options.Background);
 
   std::vector<m3c::MaterialMeasure> measures;
   std::map<long long, std::size_t> voxelCounts;
@@ -1069,60 +1195,68 @@ Analysis Analyse(vtkImageData* image, const MeshResult& mesh, const Options& opt
   image->GetSpacing(spacing);
   const int flatAxis = FlatAxisOf(image);
   analysis.VoxelVolume = 1.0;
-  for (int axis = 0; axis < 3; ++axis) {
-    if (axis != flatAxis) {
+  for (int axis = 0; axis < 3; ++axis)
+  {
+    if (axis != flatAxis)
+    {
       analysis.VoxelVolume *= std::fabs(spacing[axis]);
     }
   }
-  if (measure) {
+  if (measure)
+  {
     vtkPoints* points = mesh.Surface->GetPoints();
     const std::vector<double> coordinates = Flatten<double>(points->GetData());
     double planeNormal[3] = { 0.0, 0.0, 1.0 };
-    if (flatAxis >= 0) {
+    if (flatAxis >= 0)
+    {
       // The flat axis' positive direction in world coordinates: a column of the direction.
       vtkMatrix3x3* direction = image->GetDirectionMatrix();
-      for (int row = 0; row < 3; ++row) {
+      for (int row = 0; row < 3; ++row)
+      {
         planeNormal[row] = direction->GetElement(row, flatAxis);
       }
     }
-    try {
+    try
+    {
       measures = m3c::MeasureMaterials(coordinates.data(),
-        static_cast<std::size_t>(points->GetNumberOfPoints()),
-        mesh.CellPoints.data(),
-        mesh.CellSize,
-        numCells,
-        mesh.BoundaryLabels.data(),
-        options.Background,
-        planeNormal);
-    } catch (const std::exception& exception) {
+        static_cast<std::size_t>(points->GetNumberOfPoints()), mesh.CellPoints.data(),
+        mesh.CellSize, numCells, mesh.BoundaryLabels.data(), options.Background, planeNormal);
+    }
+    catch (const std::exception& exception)
+    {
       Fail(std::string("cannot measure the surface: ") + exception.what());
     }
     voxelCounts = CountLabels(image->GetPointData()->GetScalars());
   }
 
-  for (const auto& labelAndCount : unmatched) {
+  for (const auto& labelAndCount : unmatched)
+  {
     MaterialFigures figures;
     figures.Measure.label = labelAndCount.first;
     figures.UnmatchedEdges = labelAndCount.second;
-    const auto measured = std::find_if(measures.begin(),
-      measures.end(),
+    const auto measured = std::find_if(measures.begin(), measures.end(),
       [&](const m3c::MaterialMeasure& m) { return m.label == labelAndCount.first; });
-    if (measured != measures.end()) {
+    if (measured != measures.end())
+    {
       figures.Measure = *measured;
     }
     const auto voxels = voxelCounts.find(labelAndCount.first);
     figures.Voxels = voxels == voxelCounts.end() ? 0 : voxels->second;
-    if (figures.UnmatchedEdges == 0) {
+    if (figures.UnmatchedEdges == 0)
+    {
       ++analysis.ClosedCount;
-    } else {
+    }
+    else
+    {
       analysis.OpenLabels.push_back(figures.Measure.label);
     }
     analysis.Materials.push_back(figures);
   }
-  for (const long long label : options.Labels) {
-    if (std::none_of(unmatched.begin(),
-          unmatched.end(),
-          [&](const std::pair<long long, std::size_t>& entry) { return entry.first == label; })) {
+  for (const long long label : options.Labels)
+  {
+    if (std::none_of(unmatched.begin(), unmatched.end(),
+          [&](const std::pair<long long, std::size_t>& entry) { return entry.first == label; }))
+    {
       analysis.MissingSelectedLabels.push_back(label);
     }
   }
@@ -1135,7 +1269,8 @@ Analysis Analyse(vtkImageData* image, const MeshResult& mesh, const Options& opt
 void SaveBytes(const std::string& path, const std::string& bytes, const std::string& what)
 {
   std::FILE* file = std::fopen(path.c_str(), "wb");
-  if (!file) {
+  if (!file)
+  {
     Fail("cannot write " + what + ": " + SystemError());
   }
   errno = 0;
@@ -1143,7 +1278,8 @@ void SaveBytes(const std::string& path, const std::string& bytes, const std::str
   ok = std::fflush(file) == 0 && ok;
   const int writeErrno = errno;
   ok = std::fclose(file) == 0 && ok;
-  if (!ok) {
+  if (!ok)
+  {
     errno = writeErrno ? writeErrno : errno;
     Fail("cannot write " + what + ": " + (errno ? SystemError() : std::string("write failed")));
   }
@@ -1157,16 +1293,19 @@ std::string ObjText(vtkPolyData* surface, const MeshResult& mesh)
   std::string text = "# m3c " M3C_VERSION " multi-material surface\n";
   text.reserve(xyz.size() * 12 + mesh.CellPoints.size() * 8);
   char line[160];
-  for (std::size_t i = 0; i + 2 < xyz.size(); i += 3) {
+  for (std::size_t i = 0; i + 2 < xyz.size(); i += 3)
+  {
     // %.9g keeps a float exactly.
     const int length =
       std::snprintf(line, sizeof(line), "v %.9g %.9g %.9g\n", xyz[i], xyz[i + 1], xyz[i + 2]);
     text.append(line, static_cast<std::size_t>(length));
   }
   const char keyword = mesh.CellSize == 3 ? 'f' : 'l';
-  for (std::size_t i = 0; i < mesh.CellPoints.size(); i += mesh.CellSize) {
+  for (std::size_t i = 0; i < mesh.CellPoints.size(); i += mesh.CellSize)
+  {
     text += keyword;
-    for (int k = 0; k < mesh.CellSize; ++k) {
+    for (int k = 0; k < mesh.CellSize; ++k)
+    {
       text += ' ';
       text += std::to_string(mesh.CellPoints[i + k] + 1); // OBJ counts from 1
     }
@@ -1182,7 +1321,8 @@ void AppendLittleEndian(std::string& bytes, T value)
   unsigned char raw[sizeof(T)];
   std::memcpy(raw, &value, sizeof(T));
   const std::uint16_t probe = 1;
-  if (*reinterpret_cast<const unsigned char*>(&probe) != 1) {
+  if (*reinterpret_cast<const unsigned char*>(&probe) != 1)
+  {
     std::reverse(raw, raw + sizeof(T));
   }
   bytes.append(reinterpret_cast<const char*>(raw), sizeof(T));
@@ -1196,7 +1336,8 @@ std::string PlyBytes(const MeshResult& mesh)
   const bool doublePoints = points->GetDataType() == VTK_DOUBLE;
   const std::vector<double> xyz = Flatten<double>(points->GetData());
   const std::size_t numCells = mesh.CellPoints.size() / 3;
-  if (xyz.size() / 3 > static_cast<std::size_t>(std::numeric_limits<std::int32_t>::max())) {
+  if (xyz.size() / 3 > static_cast<std::size_t>(std::numeric_limits<std::int32_t>::max()))
+  {
     Fail("too many points for a PLY file; use .vtp");
   }
   const char* coordinateType = doublePoints ? "double" : "float";
@@ -1206,16 +1347,22 @@ std::string PlyBytes(const MeshResult& mesh)
     coordinateType + " y\nproperty " + coordinateType + " z\n" + "element face " +
     std::to_string(numCells) + "\n" + "property list uchar int vertex_indices\nend_header\n";
   bytes.reserve(bytes.size() + xyz.size() * (doublePoints ? 8 : 4) + numCells * 13);
-  for (const double coordinate : xyz) {
-    if (doublePoints) {
+  for (const double coordinate : xyz)
+  {
+    if (doublePoints)
+    {
       AppendLittleEndian(bytes, coordinate);
-    } else {
+    }
+    else
+    {
       AppendLittleEndian(bytes, static_cast<float>(coordinate));
     }
   }
-  for (std::size_t i = 0; i < mesh.CellPoints.size(); i += 3) {
+  for (std::size_t i = 0; i < mesh.CellPoints.size(); i += 3)
+  {
     bytes += static_cast<char>(3);
-    for (int k = 0; k < 3; ++k) {
+    for (int k = 0; k < 3; ++k)
+    {
       AppendLittleEndian(bytes, static_cast<std::int32_t>(mesh.CellPoints[i + k]));
     }
   }
@@ -1228,8 +1375,10 @@ void WriteSurface(const MeshResult& mesh, const Options& options, const std::str
   // vtkXMLWriter is no vtkWriter; both have Write(), so keep the algorithm and a call.
   vtkSmartPointer<vtkAlgorithm> writer;
   std::function<int()> write;
-  switch (options.Writer) {
-    case OutputFormat::XMLPolyData: {
+  switch (options.Writer)
+  {
+    case OutputFormat::XMLPolyData:
+    {
       auto xml = vtkSmartPointer<vtkXMLPolyDataWriter>::New();
       xml->SetDataModeToAppended();
       xml->EncodeAppendedDataOff();
@@ -1240,7 +1389,8 @@ void WriteSurface(const MeshResult& mesh, const Options& options, const std::str
       write = [xml]() { return xml->Write(); };
       break;
     }
-    case OutputFormat::LegacyVTK: {
+    case OutputFormat::LegacyVTK:
+    {
       auto legacy = vtkSmartPointer<vtkPolyDataWriter>::New();
       legacy->SetFileTypeToBinary();
       // 4.2 is still read by every VTK-based tool; 5.1 only by VTK >= 9.
@@ -1256,7 +1406,8 @@ void WriteSurface(const MeshResult& mesh, const Options& options, const std::str
     case OutputFormat::OBJ:
       SaveBytes(path, ObjText(mesh.Surface, mesh), what);
       return;
-    case OutputFormat::STL: {
+    case OutputFormat::STL:
+    {
       auto stl = vtkSmartPointer<vtkSTLWriter>::New();
       stl->SetFileTypeToBinary();
       stl->SetFileName(path.c_str());
@@ -1278,26 +1429,36 @@ void WriteSurface(const MeshResult& mesh, const Options& options, const std::str
     printed = capture.FirstLine();
   }
   std::string problem = FirstError(*messages, globalErrorsBefore);
-  if (IsExecutiveFailure(problem)) {
+  if (IsExecutiveFailure(problem))
+  {
     problem.clear();
   }
   const unsigned long errorCode = writer->GetErrorCode();
-  if (written != 1 || errorCode != 0 || !problem.empty()) {
+  if (written != 1 || errorCode != 0 || !problem.empty())
+  {
     std::string reason;
-    if (errorCode > 0 && errorCode < vtkErrorCode::FirstVTKErrorCode) {
+    if (errorCode > 0 && errorCode < vtkErrorCode::FirstVTKErrorCode)
+    {
       // The XML writer stores errno and may still return 1.
       reason = std::strerror(static_cast<int>(errorCode));
-    } else if (errorCode == vtkErrorCode::OutOfDiskSpaceError) {
+    }
+    else if (errorCode == vtkErrorCode::OutOfDiskSpaceError)
+    {
       // Legacy and STL writers use this code for any failed write; their own text names
       // our temporary file and says it deletes it.
       reason = "write failed (out of disk space?)";
-    } else if (!problem.empty() || !printed.empty()) {
+    }
+    else if (!problem.empty() || !printed.empty())
+    {
       reason = !problem.empty() ? problem : printed;
       for (std::size_t at = reason.find(path); at != std::string::npos;
-           at = reason.find(path, at + options.Output.size())) {
+           at = reason.find(path, at + options.Output.size()))
+      {
         reason.replace(at, path.size(), options.Output);
       }
-    } else {
+    }
+    else
+    {
       reason = errorCode == vtkErrorCode::CannotOpenFileError ? "cannot open the file"
                                                               : "the writer failed";
     }
@@ -1313,12 +1474,8 @@ struct Timings
   double Write = 0.0;
 };
 
-void WriteStats(const std::string& path,
-  vtkImageData* image,
-  const MeshResult& mesh,
-  const Analysis& analysis,
-  const Options& options,
-  const Timings& timings)
+void WriteStats(const std::string& path, vtkImageData* image, const MeshResult& mesh,
+  const Analysis& analysis, const Options& options, const Timings& timings)
 {
   int dims[3];
   double spacing[3];
@@ -1352,16 +1509,20 @@ void WriteStats(const std::string& path,
   json << "  \"voxel_" << (is2D ? "area" : "volume") << "\": " << JsonNumber(analysis.VoxelVolume)
        << ",\n";
   json << "  \"materials\": [";
-  for (std::size_t i = 0; i < analysis.Materials.size(); ++i) {
+  for (std::size_t i = 0; i < analysis.Materials.size(); ++i)
+  {
     const MaterialFigures& material = analysis.Materials[i];
     const m3c::MaterialMeasure& measure = material.Measure;
     json << (i ? ",\n" : "\n") << "    {\"label\": " << measure.label << ", \"" << cellName
          << "\": " << measure.cells;
-    if (is2D) {
+    if (is2D)
+    {
       json << ", \"length\": " << JsonNumber(measure.area)
            << ", \"area\": " << JsonNumber(measure.volume) << ", \"voxels\": " << material.Voxels
            << ", \"voxel_area\": " << JsonNumber(material.Voxels * analysis.VoxelVolume);
-    } else {
+    }
+    else
+    {
       json << ", \"area\": " << JsonNumber(measure.area)
            << ", \"volume\": " << JsonNumber(measure.volume) << ", \"voxels\": " << material.Voxels
            << ", \"voxel_volume\": " << JsonNumber(material.Voxels * analysis.VoxelVolume);
@@ -1381,17 +1542,15 @@ void WriteStats(const std::string& path,
 std::string WithThousands(long long value)
 {
   std::string digits = std::to_string(value < 0 ? -value : value);
-  for (int i = static_cast<int>(digits.size()) - 3; i > 0; i -= 3) {
+  for (int i = static_cast<int>(digits.size()) - 3; i > 0; i -= 3)
+  {
     digits.insert(static_cast<std::size_t>(i), ",");
   }
   return (value < 0 ? "-" : "") + digits;
 }
 
-void PrintSummary(vtkImageData* image,
-  const MeshResult& mesh,
-  const Analysis& analysis,
-  const Options& options,
-  const Timings& timings)
+void PrintSummary(vtkImageData* image, const MeshResult& mesh, const Analysis& analysis,
+  const Options& options, const Timings& timings)
 {
   int dims[3];
   double spacing[3];
@@ -1400,50 +1559,43 @@ void PrintSummary(vtkImageData* image,
   const std::size_t numCells = mesh.CellPoints.size() / mesh.CellSize;
 
   std::printf("m3c: %s -> %s\n", options.Input.c_str(), options.Output.c_str());
-  std::printf("  input      %d x %d x %d grid points, spacing %g x %g x %g\n",
-    dims[0],
-    dims[1],
-    dims[2],
-    spacing[0],
-    spacing[1],
-    spacing[2]);
+  std::printf("  input      %d x %d x %d grid points, spacing %g x %g x %g\n", dims[0], dims[1],
+    dims[2], spacing[0], spacing[1], spacing[2]);
   std::printf(
     "  materials  %zu (background %lld)\n", analysis.Materials.size(), options.Background);
-  if (!analysis.MissingSelectedLabels.empty()) {
+  if (!analysis.MissingSelectedLabels.empty())
+  {
     std::printf("  missing    selected labels without surface: %s\n",
       JoinLabels(analysis.MissingSelectedLabels).c_str());
   }
   std::printf("  points     %s\n", WithThousands(mesh.Surface->GetNumberOfPoints()).c_str());
-  std::printf("  %-10s %s\n",
-    mesh.CellSize == 3 ? "triangles" : "segments",
+  std::printf("  %-10s %s\n", mesh.CellSize == 3 ? "triangles" : "segments",
     WithThousands(static_cast<long long>(numCells)).c_str());
   std::printf("  closed     %zu of %zu materials", analysis.ClosedCount, analysis.Materials.size());
-  if (!analysis.OpenLabels.empty()) {
+  if (!analysis.OpenLabels.empty())
+  {
     std::printf(" (not closed: %s)", JoinLabels(analysis.OpenLabels).c_str());
   }
   std::printf("\n");
   const int threads = vtkSMPTools::GetEstimatedNumberOfThreads();
   std::printf("  time       read %.2f s, mesh %.2f s (%d thread%s), check %.2f s, write %.2f s\n",
-    timings.Read,
-    timings.Mesh,
-    threads,
-    threads == 1 ? "" : "s",
-    timings.Check,
-    timings.Write);
+    timings.Read, timings.Mesh, threads, threads == 1 ? "" : "s", timings.Check, timings.Write);
   std::fflush(stdout);
 }
 
 int Run(int argc, char* argv[])
 {
   Options options;
-  if (!ParseCommandLine(argc, argv, options)) {
+  if (!ParseCommandLine(argc, argv, options))
+  {
     return 0;
   }
   // TBB cannot run more threads than cores and prints a warning when asked to.
   const int cores = static_cast<int>(std::thread::hardware_concurrency());
   vtkSMPTools::Initialize(cores > 0 ? std::min(options.Threads, cores) : options.Threads);
 
-  if (!options.Quiet && isatty(STDERR_FILENO)) {
+  if (!options.Quiet && isatty(STDERR_FILENO))
+  {
     ActiveProgressBar = &TheProgressBar;
   }
 
@@ -1454,7 +1606,8 @@ int Run(int argc, char* argv[])
 
   // Known from the image already; saves meshing for nothing.
   if (FlatAxisOf(image) >= 0 &&
-    (options.Writer == OutputFormat::PLY || options.Writer == OutputFormat::STL)) {
+    (options.Writer == OutputFormat::PLY || options.Writer == OutputFormat::STL))
+  {
     Fail("cannot write " + Quoted(options.Output) +
       ": a 2D image gives line segments, which .ply and .stl cannot hold; use .vtp, .vtk or .obj");
   }
@@ -1462,7 +1615,8 @@ int Run(int argc, char* argv[])
   // Reserved before meshing so an unwritable destination fails fast.
   AtomicOutput output(options.Output, "output");
   std::unique_ptr<AtomicOutput> stats;
-  if (!options.StatsPath.empty()) {
+  if (!options.StatsPath.empty())
+  {
     stats = std::make_unique<AtomicOutput>(options.StatsPath, "stats");
   }
 
@@ -1472,7 +1626,8 @@ int Run(int argc, char* argv[])
 
   const bool needAnalysis = !options.Quiet || stats;
   Analysis analysis;
-  if (needAnalysis) {
+  if (needAnalysis)
+  {
     analysis = Analyse(image, mesh, options, static_cast<bool>(stats));
     timings.Check = analysis.Seconds;
   }
@@ -1480,15 +1635,18 @@ int Run(int argc, char* argv[])
   start = Clock::now();
   WriteSurface(mesh, options, output.TemporaryPath());
   timings.Write = SecondsSince(start);
-  if (stats) {
+  if (stats)
+  {
     WriteStats(stats->TemporaryPath(), image, mesh, analysis, options, timings);
   }
   output.Commit();
-  if (stats) {
+  if (stats)
+  {
     stats->Commit();
   }
 
-  if (!options.Quiet) {
+  if (!options.Quiet)
+  {
     PrintSummary(image, mesh, analysis, options, timings);
   }
   return 0;
@@ -1504,23 +1662,32 @@ int main(int argc, char* argv[])
   GlobalOutputWindow = outputWindow;
   vtkLogger::SetStderrVerbosity(vtkLogger::VERBOSITY_OFF);
 
-  for (const int signalNumber : { SIGINT, SIGTERM, SIGHUP }) {
+  for (const int signalNumber : { SIGINT, SIGTERM, SIGHUP })
+  {
     std::signal(signalNumber, RemoveTemporariesAndExit);
   }
 
   int exitCode = 0;
-  try {
+  try
+  {
     exitCode = Run(argc, argv);
-  } catch (const ToolError& error) {
-    if (ActiveProgressBar) {
+  }
+  catch (const ToolError& error)
+  {
+    if (ActiveProgressBar)
+    {
       ActiveProgressBar->Abandon();
     }
     std::fprintf(stderr, "m3c: error: %s\n", error.what());
     exitCode = error.ExitCode;
-  } catch (const std::bad_alloc&) {
+  }
+  catch (const std::bad_alloc&)
+  {
     std::fprintf(stderr, "m3c: error: out of memory\n");
     exitCode = ExitFailure;
-  } catch (const std::exception& error) {
+  }
+  catch (const std::exception& error)
+  {
     std::fprintf(stderr, "m3c: error: %s\n", error.what());
     exitCode = ExitFailure;
   }

@@ -15,7 +15,8 @@
 #include <cstdint>
 #include <vector>
 
-namespace m3c {
+namespace m3c
+{
 // ---- Squares --------------------------------------------------------------------------
 // Corners 0..3 run counter-clockwise: (0,0) (2,0) (2,2) (0,2). Edge k joins corners k and
 // k+1 (mod 4); its mid-edge node is node k. Node 4 is the square centre.
@@ -71,8 +72,7 @@ struct CubeFaceSegment
   std::uint8_t From, To, Left, Right;
 };
 VTKFILTERSMULTIMATERIAL_EXPORT std::vector<CubeFaceSegment> CubeFaceSegments(
-  const std::uint8_t ranks[8],
-  int face);
+  const std::uint8_t ranks[8], int face);
 
 /// Doubled coordinates of cube node 0..18.
 VTKFILTERSMULTIMATERIAL_EXPORT std::array<int, 3> CubeNodePosition(int node);

@@ -9,8 +9,10 @@
 #include <type_traits>
 #include <unordered_set>
 
-namespace m3c {
-namespace {
+namespace m3c
+{
+namespace
+{
 // Small integer types index a dense table; the others go through a search.
 template <typename Value>
 constexpr bool IsSmallInteger = std::is_integral<Value>::value && sizeof(Value) <= 2;
@@ -18,14 +20,19 @@ constexpr bool IsSmallInteger = std::is_integral<Value>::value && sizeof(Value) 
 template <typename Value>
 bool ToLabel(Value value, long long& label)
 {
-  if constexpr (std::is_floating_point<Value>::value) {
+  if constexpr (std::is_floating_point<Value>::value)
+  {
     // Labels in floating-point arrays must be whole numbers that a long long holds.
     constexpr double limit = 9.2233720368547748e18;
-    if (!std::isfinite(value) || std::floor(value) != value || std::fabs(double(value)) >= limit) {
+    if (!std::isfinite(value) || std::floor(value) != value || std::fabs(double(value)) >= limit)
+    {
       return false;
     }
-  } else if constexpr (std::is_unsigned<Value>::value && sizeof(Value) >= sizeof(long long)) {
-    if (value > static_cast<Value>(std::numeric_limits<long long>::max())) {
+  }
+  else if constexpr (std::is_unsigned<Value>::value && sizeof(Value) >= sizeof(long long))
+  {
+    if (value > static_cast<Value>(std::numeric_limits<long long>::max()))
+    {
       return false;
     }
   }
@@ -36,8 +43,10 @@ bool ToLabel(Value value, long long& label)
 template <typename Value, typename Visit>
 void ForEachRow(const LabelBlock<Value>& block, Visit visit)
 {
-  for (int k = 0; k < block.Dims[2]; ++k) {
-    for (int j = 0; j < block.Dims[1]; ++j) {
+  for (int k = 0; k < block.Dims[2]; ++k)
+  {
+    for (int j = 0; j < block.Dims[1]; ++j)
+    {
       visit(block.Origin + k * block.Strides[2] + j * block.Strides[1]);
     }
   }
@@ -45,62 +54,79 @@ void ForEachRow(const LabelBlock<Value>& block, Visit visit)
 }
 
 template <typename Value>
-bool CollectLabels(const LabelBlock<Value>& block,
-  std::vector<long long>& labels,
-  std::string& error)
+bool CollectLabels(
+  const LabelBlock<Value>& block, std::vector<long long>& labels, std::string& error)
 {
   labels.clear();
   const int nx = block.Dims[0];
   const long long sx = block.Strides[0];
-  if constexpr (IsSmallInteger<Value>) {
+  if constexpr (IsSmallInteger<Value>)
+  {
     constexpr long long lowest = std::numeric_limits<Value>::min();
     constexpr std::size_t range = std::size_t(std::numeric_limits<Value>::max() - lowest) + 1;
     vtkSMPThreadLocal<std::vector<char>> seenByThread;
-    vtkSMPTools::For(0, block.Dims[2], [&](int firstLayer, int pastLayer) {
-      std::vector<char>& seen = seenByThread.Local();
-      seen.resize(range, 0);
-      for (int k = firstLayer; k < pastLayer; ++k) {
-        for (int j = 0; j < block.Dims[1]; ++j) {
-          const Value* row = block.Origin + k * block.Strides[2] + j * block.Strides[1];
-          for (int i = 0; i < nx; ++i) {
-            seen[static_cast<long long>(row[i * sx]) - lowest] = 1;
+    vtkSMPTools::For(0, block.Dims[2],
+      [&](int firstLayer, int pastLayer)
+      {
+        std::vector<char>& seen = seenByThread.Local();
+        seen.resize(range, 0);
+        for (int k = firstLayer; k < pastLayer; ++k)
+        {
+          for (int j = 0; j < block.Dims[1]; ++j)
+          {
+            const Value* row = block.Origin + k * block.Strides[2] + j * block.Strides[1];
+            for (int i = 0; i < nx; ++i)
+            {
+              seen[static_cast<long long>(row[i * sx]) - lowest] = 1;
+            }
           }
         }
-      }
-    });
+      });
     std::vector<char> seenAnywhere(range, 0);
-    for (const auto& seen : seenByThread) {
-      for (std::size_t v = 0; v < seen.size(); ++v) {
+    for (const auto& seen : seenByThread)
+    {
+      for (std::size_t v = 0; v < seen.size(); ++v)
+      {
         seenAnywhere[v] |= seen[v];
       }
     }
-    for (std::size_t v = 0; v < range; ++v) {
-      if (seenAnywhere[v]) {
+    for (std::size_t v = 0; v < range; ++v)
+    {
+      if (seenAnywhere[v])
+      {
         labels.push_back(static_cast<long long>(v) + lowest);
       }
     }
     return true;
-  } else {
+  }
+  else
+  {
     std::unordered_set<long long> found;
     bool valid = true;
     Value bad = 0;
-    ForEachRow(block, [&](const Value* row) {
-      // Labels come in runs; only a change of value needs the set.
-      for (int i = 0; i < nx && valid; ++i) {
-        const Value value = row[i * sx];
-        if (i > 0 && value == row[(i - 1) * sx]) {
-          continue;
+    ForEachRow(block,
+      [&](const Value* row)
+      {
+        // Labels come in runs; only a change of value needs the set.
+        for (int i = 0; i < nx && valid; ++i)
+        {
+          const Value value = row[i * sx];
+          if (i > 0 && value == row[(i - 1) * sx])
+          {
+            continue;
+          }
+          long long label;
+          if (!ToLabel(value, label))
+          {
+            valid = false;
+            bad = value;
+            break;
+          }
+          found.insert(label);
         }
-        long long label;
-        if (!ToLabel(value, label)) {
-          valid = false;
-          bad = value;
-          break;
-        }
-        found.insert(label);
-      }
-    });
-    if (!valid) {
+      });
+    if (!valid)
+    {
       error = "the scalars are not integer labels (found the value " + std::to_string(bad) + ")";
       return false;
     }
@@ -110,51 +136,58 @@ bool CollectLabels(const LabelBlock<Value>& block,
   }
 }
 
-MaterialTable MakeMaterialTable(const std::vector<long long>& present,
-  long long background,
-  const std::vector<long long>& priority,
-  const std::vector<long long>& selected)
+MaterialTable MakeMaterialTable(const std::vector<long long>& present, long long background,
+  const std::vector<long long>& priority, const std::vector<long long>& selected)
 {
-  auto isSelected = [&](long long label) {
+  auto isSelected = [&](long long label)
+  {
     return label == background || selected.empty() ||
       std::find(selected.begin(), selected.end(), label) != selected.end();
   };
   std::vector<long long> materials{ background };
-  for (const long long label : present) {
-    if (label != background && isSelected(label)) {
+  for (const long long label : present)
+  {
+    if (label != background && isSelected(label))
+    {
       materials.push_back(label);
     }
   }
   // Priority order: position in the list first (unlisted labels after all listed ones),
   // then the label.
-  auto priorityOf = [&](long long label) {
+  auto priorityOf = [&](long long label)
+  {
     const auto it = std::find(priority.begin(), priority.end(), label);
     return std::make_pair(
       static_cast<long long>(it - priority.begin()), it == priority.end() ? label : 0);
   };
-  std::sort(materials.begin(), materials.end(), [&](long long a, long long b) {
-    return priorityOf(a) < priorityOf(b);
-  });
+  std::sort(materials.begin(), materials.end(),
+    [&](long long a, long long b) { return priorityOf(a) < priorityOf(b); });
 
   MaterialTable table;
   table.Labels = materials;
   const std::size_t count = materials.size();
   std::vector<std::uint32_t> byLabel(count);
-  for (std::uint32_t m = 0; m < count; ++m) {
+  for (std::uint32_t m = 0; m < count; ++m)
+  {
     byLabel[m] = m;
-    if (materials[m] == background) {
+    if (materials[m] == background)
+    {
       table.Background = m;
     }
   }
-  std::sort(byLabel.begin(), byLabel.end(), [&](std::uint32_t a, std::uint32_t b) {
-    const bool aBackground = a == table.Background, bBackground = b == table.Background;
-    return aBackground != bBackground ? bBackground : materials[a] < materials[b];
-  });
+  std::sort(byLabel.begin(), byLabel.end(),
+    [&](std::uint32_t a, std::uint32_t b)
+    {
+      const bool aBackground = a == table.Background, bBackground = b == table.Background;
+      return aBackground != bBackground ? bBackground : materials[a] < materials[b];
+    });
   table.OutputOrder.resize(count);
-  for (std::uint32_t rank = 0; rank < count; ++rank) {
+  for (std::uint32_t rank = 0; rank < count; ++rank)
+  {
     table.OutputOrder[byLabel[rank]] = rank;
   }
-  for (const long long label : present) {
+  for (const long long label : present)
+  {
     const auto it =
       std::find(materials.begin(), materials.end(), isSelected(label) ? label : background);
     table.MaterialOfLabel.push_back({ label, static_cast<std::uint32_t>(it - materials.begin()) });
@@ -163,31 +196,35 @@ MaterialTable MakeMaterialTable(const std::vector<long long>& present,
 }
 
 template <typename Value, typename Material>
-void FillMaterialGrid(const LabelBlock<Value>& block,
-  const MaterialTable& table,
-  const int padLow[3],
-  const int padHigh[3],
-  Material* grid)
+void FillMaterialGrid(const LabelBlock<Value>& block, const MaterialTable& table,
+  const int padLow[3], const int padHigh[3], Material* grid)
 {
   int gridDims[3];
-  for (int a = 0; a < 3; ++a) {
+  for (int a = 0; a < 3; ++a)
+  {
     gridDims[a] = block.Dims[a] + padLow[a] + padHigh[a];
   }
   const std::size_t rowLength = gridDims[0], layerSize = rowLength * gridDims[1];
   const Material background = static_cast<Material>(table.Background);
 
   std::vector<Material> dense; // small integer types: material per value
-  if constexpr (IsSmallInteger<Value>) {
+  if constexpr (IsSmallInteger<Value>)
+  {
     constexpr long long lowest = std::numeric_limits<Value>::min();
     dense.assign(std::size_t(std::numeric_limits<Value>::max()) - lowest + 1, background);
-    for (const auto& entry : table.MaterialOfLabel) {
+    for (const auto& entry : table.MaterialOfLabel)
+    {
       dense[entry.first - lowest] = static_cast<Material>(entry.second);
     }
   }
-  auto lookUp = [&](Value value) -> Material {
-    if constexpr (IsSmallInteger<Value>) {
+  auto lookUp = [&](Value value) -> Material
+  {
+    if constexpr (IsSmallInteger<Value>)
+    {
       return dense[static_cast<long long>(value) - std::numeric_limits<Value>::min()];
-    } else {
+    }
+    else
+    {
       const long long label = static_cast<long long>(value);
       const auto& map = table.MaterialOfLabel;
       const auto it =
@@ -196,38 +233,46 @@ void FillMaterialGrid(const LabelBlock<Value>& block,
     }
   };
 
-  vtkSMPTools::For(0, gridDims[2], [&](int firstLayer, int pastLayer) {
-    for (int kk = firstLayer; kk < pastLayer; ++kk) {
-      Material* layer = grid + kk * layerSize;
-      const int k = kk - padLow[2];
-      if (k < 0 || k >= block.Dims[2]) {
-        std::fill(layer, layer + layerSize, background);
-        continue;
-      }
-      for (int jj = 0; jj < gridDims[1]; ++jj) {
-        Material* row = layer + jj * rowLength;
-        const int j = jj - padLow[1];
-        if (j < 0 || j >= block.Dims[1]) {
-          std::fill(row, row + rowLength, background);
+  vtkSMPTools::For(0, gridDims[2],
+    [&](int firstLayer, int pastLayer)
+    {
+      for (int kk = firstLayer; kk < pastLayer; ++kk)
+      {
+        Material* layer = grid + kk * layerSize;
+        const int k = kk - padLow[2];
+        if (k < 0 || k >= block.Dims[2])
+        {
+          std::fill(layer, layer + layerSize, background);
           continue;
         }
-        std::fill(row, row + padLow[0], background);
-        std::fill(row + padLow[0] + block.Dims[0], row + rowLength, background);
-        const Value* source = block.Origin + k * block.Strides[2] + j * block.Strides[1];
-        Material* target = row + padLow[0];
-        Value previous = source[0];
-        Material material = lookUp(previous);
-        for (int i = 0; i < block.Dims[0]; ++i) {
-          const Value value = source[i * block.Strides[0]];
-          if (value != previous) {
-            previous = value;
-            material = lookUp(value);
+        for (int jj = 0; jj < gridDims[1]; ++jj)
+        {
+          Material* row = layer + jj * rowLength;
+          const int j = jj - padLow[1];
+          if (j < 0 || j >= block.Dims[1])
+          {
+            std::fill(row, row + rowLength, background);
+            continue;
           }
-          target[i] = material;
+          std::fill(row, row + padLow[0], background);
+          std::fill(row + padLow[0] + block.Dims[0], row + rowLength, background);
+          const Value* source = block.Origin + k * block.Strides[2] + j * block.Strides[1];
+          Material* target = row + padLow[0];
+          Value previous = source[0];
+          Material material = lookUp(previous);
+          for (int i = 0; i < block.Dims[0]; ++i)
+          {
+            const Value value = source[i * block.Strides[0]];
+            if (value != previous)
+            {
+              previous = value;
+              material = lookUp(value);
+            }
+            target[i] = material;
+          }
         }
       }
-    }
-  });
+    });
 }
 
 #define M3C_INSTANTIATE_VALUE(Value)                                                               \

@@ -11,7 +11,8 @@
 #include <utility>
 #include <vector>
 
-namespace m3c {
+namespace m3c
+{
 /// A block of label values: dims points, x fastest, with element strides per axis.
 template <typename Value>
 struct LabelBlock
@@ -24,9 +25,8 @@ struct LabelBlock
 /// The distinct labels of a block in increasing order. Fails, with a message, when a value
 /// is not an integer (NaN, infinite or fractional floating-point values).
 template <typename Value>
-VTKFILTERSMULTIMATERIAL_EXPORT bool CollectLabels(const LabelBlock<Value>& block,
-  std::vector<long long>& labels,
-  std::string& error);
+VTKFILTERSMULTIMATERIAL_EXPORT bool CollectLabels(
+  const LabelBlock<Value>& block, std::vector<long long>& labels, std::string& error);
 
 struct MaterialTable
 {
@@ -44,19 +44,14 @@ struct MaterialTable
 /// Priority: labels listed in `priority` first, in that order, then the others by
 /// increasing label. With `selected` non-empty, labels not in it become background.
 VTKFILTERSMULTIMATERIAL_EXPORT MaterialTable MakeMaterialTable(
-  const std::vector<long long>& present,
-  long long background,
-  const std::vector<long long>& priority,
-  const std::vector<long long>& selected);
+  const std::vector<long long>& present, long long background,
+  const std::vector<long long>& priority, const std::vector<long long>& selected);
 
 /// Writes the block's materials into `grid`, whose dims are the block's plus padLow and
 /// padHigh layers per axis; the layers hold the background. Threaded.
 template <typename Value, typename Material>
 VTKFILTERSMULTIMATERIAL_EXPORT void FillMaterialGrid(const LabelBlock<Value>& block,
-  const MaterialTable& table,
-  const int padLow[3],
-  const int padHigh[3],
-  Material* grid);
+  const MaterialTable& table, const int padLow[3], const int padHigh[3], Material* grid);
 }
 
 #endif

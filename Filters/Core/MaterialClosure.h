@@ -12,7 +12,8 @@
 #include <utility>
 #include <vector>
 
-namespace m3c {
+namespace m3c
+{
 /// Per non-background label, the number of directed edges of its cells (oriented outward
 /// of the label: as-is when it is component 0, reversed when component 1) not matched by
 /// an opposite one; 0 means closed and consistently oriented.
@@ -22,10 +23,7 @@ namespace m3c {
 /// The result is sorted by label and lists every non-background label that occurs.
 /// cellSize must be 2 or 3; any other value gives an empty result.
 VTKFILTERSMULTIMATERIAL_EXPORT std::vector<std::pair<long long, std::size_t>> CountUnmatchedEdges(
-  const long long* cellPoints,
-  int cellSize,
-  std::size_t numCells,
-  const long long* boundaryLabels,
+  const long long* cellPoints, int cellSize, std::size_t numCells, const long long* boundaryLabels,
   long long background);
 }
 

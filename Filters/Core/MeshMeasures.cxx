@@ -6,8 +6,10 @@
 #include <stdexcept>
 #include <unordered_map>
 
-namespace m3c {
-namespace {
+namespace m3c
+{
+namespace
+{
 using Vec3 = std::array<double, 3>;
 
 Vec3 Sub(const Vec3& a, const Vec3& b)
@@ -39,31 +41,31 @@ struct Accumulator
 };
 }
 
-std::vector<MaterialMeasure> MeasureMaterials(const double* points,
-  std::size_t numPoints,
-  const long long* cellPoints,
-  int cellSize,
-  std::size_t numCells,
-  const long long* boundaryLabels,
-  long long background,
-  const double planeNormal[3])
+std::vector<MaterialMeasure> MeasureMaterials(const double* points, std::size_t numPoints,
+  const long long* cellPoints, int cellSize, std::size_t numCells, const long long* boundaryLabels,
+  long long background, const double planeNormal[3])
 {
-  if (cellSize != 2 && cellSize != 3) {
+  if (cellSize != 2 && cellSize != 3)
+  {
     throw std::invalid_argument("MeasureMaterials: cellSize must be 2 or 3");
   }
   Vec3 unitNormal = { 0.0, 0.0, 0.0 };
-  if (cellSize == 2) {
+  if (cellSize == 2)
+  {
     const Vec3 normal =
       planeNormal ? Vec3{ planeNormal[0], planeNormal[1], planeNormal[2] } : Vec3{ 0.0, 0.0, 0.0 };
     const double length = Norm(normal);
-    if (!(length > 0.0)) {
+    if (!(length > 0.0))
+    {
       throw std::invalid_argument("MeasureMaterials: planeNormal must be non-zero in 2D");
     }
     unitNormal = { normal[0] / length, normal[1] / length, normal[2] / length };
   }
 
-  auto pointAt = [&](long long id) -> Vec3 {
-    if (id < 0 || static_cast<std::size_t>(id) >= numPoints) {
+  auto pointAt = [&](long long id) -> Vec3
+  {
+    if (id < 0 || static_cast<std::size_t>(id) >= numPoints)
+    {
       throw std::out_of_range("MeasureMaterials: point id out of range");
     }
     const double* p = points + 3 * static_cast<std::size_t>(id);
@@ -73,32 +75,40 @@ std::vector<MaterialMeasure> MeasureMaterials(const double* points,
   // Volumes relative to the bounding-box centre: the divergence-theorem terms then stay
   // small and cancel less, even when the mesh lies far from the origin.
   Vec3 centre = { 0.0, 0.0, 0.0 };
-  if (numPoints > 0) {
+  if (numPoints > 0)
+  {
     Vec3 lo = { points[0], points[1], points[2] };
     Vec3 hi = lo;
-    for (std::size_t i = 1; i < numPoints; ++i) {
-      for (int k = 0; k < 3; ++k) {
+    for (std::size_t i = 1; i < numPoints; ++i)
+    {
+      for (int k = 0; k < 3; ++k)
+      {
         lo[k] = std::min(lo[k], points[3 * i + k]);
         hi[k] = std::max(hi[k], points[3 * i + k]);
       }
     }
-    for (int k = 0; k < 3; ++k) {
+    for (int k = 0; k < 3; ++k)
+    {
       centre[k] = 0.5 * (lo[k] + hi[k]);
     }
   }
 
   std::unordered_map<long long, Accumulator> byLabel;
-  for (std::size_t cell = 0; cell < numCells; ++cell) {
+  for (std::size_t cell = 0; cell < numCells; ++cell)
+  {
     const long long* ids = cellPoints + static_cast<std::size_t>(cellSize) * cell;
     double size = 0.0;
     double scaledVolume = 0.0; // outward of comp0
-    if (cellSize == 3) {
+    if (cellSize == 3)
+    {
       const Vec3 a = Sub(pointAt(ids[0]), centre);
       const Vec3 b = Sub(pointAt(ids[1]), centre);
       const Vec3 c = Sub(pointAt(ids[2]), centre);
       size = 0.5 * Norm(Cross(Sub(b, a), Sub(c, a)));
       scaledVolume = Dot(a, Cross(b, c));
-    } else {
+    }
+    else
+    {
       const Vec3 a = Sub(pointAt(ids[0]), centre);
       const Vec3 b = Sub(pointAt(ids[1]), centre);
       size = Norm(Sub(b, a));
@@ -109,14 +119,16 @@ std::vector<MaterialMeasure> MeasureMaterials(const double* points,
 
     const long long comp0 = boundaryLabels[2 * cell];
     const long long comp1 = boundaryLabels[2 * cell + 1];
-    if (comp0 != background) {
+    if (comp0 != background)
+    {
       Accumulator& acc = byLabel[comp0];
       ++acc.Cells;
       acc.Area += size;
       // A cell with the same label on both sides encloses nothing for it.
       acc.ScaledVolume += comp1 == comp0 ? 0.0 : scaledVolume;
     }
-    if (comp1 != background && comp1 != comp0) {
+    if (comp1 != background && comp1 != comp0)
+    {
       Accumulator& acc = byLabel[comp1];
       ++acc.Cells;
       acc.Area += size;
@@ -127,15 +139,13 @@ std::vector<MaterialMeasure> MeasureMaterials(const double* points,
   const double volumeScale = cellSize == 3 ? 1.0 / 6.0 : 0.5;
   std::vector<MaterialMeasure> result;
   result.reserve(byLabel.size());
-  for (const auto& entry : byLabel) {
-    result.push_back({ entry.first,
-      entry.second.Cells,
-      entry.second.Area,
+  for (const auto& entry : byLabel)
+  {
+    result.push_back({ entry.first, entry.second.Cells, entry.second.Area,
       entry.second.ScaledVolume * volumeScale });
   }
-  std::sort(result.begin(), result.end(), [](const MaterialMeasure& x, const MaterialMeasure& y) {
-    return x.label < y.label;
-  });
+  std::sort(result.begin(), result.end(),
+    [](const MaterialMeasure& x, const MaterialMeasure& y) { return x.label < y.label; });
   return result;
 }
 }

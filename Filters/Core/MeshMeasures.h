@@ -12,7 +12,8 @@
 #include <cstddef>
 #include <vector>
 
-namespace m3c {
+namespace m3c
+{
 struct MaterialMeasure
 {
   long long label;   // material label
@@ -34,13 +35,8 @@ struct MaterialMeasure
 /// label. Throws std::invalid_argument for a cellSize other than 2 or 3 or a zero
 /// planeNormal in 2D, and std::out_of_range for a point id outside [0, numPoints).
 VTKFILTERSMULTIMATERIAL_EXPORT std::vector<MaterialMeasure> MeasureMaterials(const double* points,
-  std::size_t numPoints,
-  const long long* cellPoints,
-  int cellSize,
-  std::size_t numCells,
-  const long long* boundaryLabels,
-  long long background,
-  const double planeNormal[3]);
+  std::size_t numPoints, const long long* cellPoints, int cellSize, std::size_t numCells,
+  const long long* boundaryLabels, long long background, const double planeNormal[3]);
 }
 
 #endif

@@ -11,7 +11,8 @@
 #include <cstddef>
 #include <cstdint>
 
-namespace m3c {
+namespace m3c
+{
 enum NodeType : std::uint8_t
 {
   SimpleNode = 0,
@@ -24,10 +25,7 @@ enum NodeType : std::uint8_t
 /// no cell are simple).
 template <typename Material>
 VTKFILTERSMULTIMATERIAL_EXPORT void ClassifyNodes(std::size_t numberOfPoints,
-  const long long* cellPoints,
-  int cellSize,
-  std::size_t numberOfCells,
-  const Material* pairs,
+  const long long* cellPoints, int cellSize, std::size_t numberOfCells, const Material* pairs,
   std::uint8_t* nodeTypes);
 }
 

@@ -9,8 +9,10 @@
 #include <atomic>
 #include <cstring>
 
-namespace m3c {
-namespace {
+namespace m3c
+{
+namespace
+{
 // ---- The cube-case library ---------------------------------------------------------
 // A case is keyed by the ranks of its 8 corners, 3 bits each. Cases are computed on first
 // use and kept for the life of the process in a two-level table of atomic pointers, so
@@ -24,10 +26,13 @@ public:
 
   ~CubeCaseLibrary()
   {
-    for (auto& block : this->Blocks) {
+    for (auto& block : this->Blocks)
+    {
       Slot* slots = block.load();
-      if (slots) {
-        for (std::uint32_t i = 0; i <= LowMask; ++i) {
+      if (slots)
+      {
+        for (std::uint32_t i = 0; i <= LowMask; ++i)
+        {
           delete slots[i].load();
         }
         delete[] slots;
@@ -39,15 +44,18 @@ public:
   {
     Slot& slot = this->BlockOf(key >> LowBits)[key & LowMask];
     const CubeCase* known = slot.load(std::memory_order_acquire);
-    if (known) {
+    if (known)
+    {
       return known;
     }
     std::uint8_t ranks[8];
-    for (int c = 0; c < 8; ++c) {
+    for (int c = 0; c < 8; ++c)
+    {
       ranks[c] = (key >> (3 * c)) & 7;
     }
     auto* computed = new CubeCase(ComputeCubeCase(ranks));
-    if (slot.compare_exchange_strong(known, computed, std::memory_order_acq_rel)) {
+    if (slot.compare_exchange_strong(known, computed, std::memory_order_acq_rel))
+    {
       return computed;
     }
     delete computed; // another thread stored the same case first
@@ -59,14 +67,19 @@ private:
   {
     std::atomic<Slot*>& block = this->Blocks[high];
     Slot* slots = block.load(std::memory_order_acquire);
-    if (!slots) {
+    if (!slots)
+    {
       auto* fresh = new Slot[LowMask + 1];
-      for (std::uint32_t i = 0; i <= LowMask; ++i) {
+      for (std::uint32_t i = 0; i <= LowMask; ++i)
+      {
         fresh[i].store(nullptr, std::memory_order_relaxed);
       }
-      if (block.compare_exchange_strong(slots, fresh, std::memory_order_acq_rel)) {
+      if (block.compare_exchange_strong(slots, fresh, std::memory_order_acq_rel))
+      {
         slots = fresh;
-      } else {
+      }
+      else
+      {
         delete[] fresh;
       }
     }
@@ -97,7 +110,8 @@ std::uint8_t NodeOffsetBits(int node)
 {
   const auto p = CubeNodePosition(node);
   std::uint8_t bits = 0;
-  for (int axis = 0; axis < 3; ++axis) {
+  for (int axis = 0; axis < 3; ++axis)
+  {
     bits |= (p[axis] == 2 ? 1 : 0) << axis;
   }
   return bits;
@@ -105,8 +119,10 @@ std::uint8_t NodeOffsetBits(int node)
 
 int NodeAtPosition(const std::array<int, 3>& p)
 {
-  for (int n = 0; n < NumberOfCubeNodes; ++n) {
-    if (CubeNodePosition(n) == p) {
+  for (int n = 0; n < NumberOfCubeNodes; ++n)
+  {
+    if (CubeNodePosition(n) == p)
+    {
       return n;
     }
   }
@@ -122,19 +138,24 @@ struct OwnershipTables
 
   OwnershipTables()
   {
-    for (int n = 0; n < NumberOfCubeNodes; ++n) {
+    for (int n = 0; n < NumberOfCubeNodes; ++n)
+    {
       const auto p = CubeNodePosition(n);
       this->Position[n] = { double(p[0]), double(p[1]), double(p[2]) };
     }
-    for (int last = 0; last < 8; ++last) {
-      for (int n = 0; n < NumberOfCubeNodes; ++n) {
+    for (int last = 0; last < 8; ++last)
+    {
+      for (int n = 0; n < NumberOfCubeNodes; ++n)
+      {
         const std::uint8_t offset = NodeOffsetBits(n);
         const std::uint8_t shift = offset & ~last;
-        if (shift == 0) {
+        if (shift == 0)
+        {
           this->Ownable[last] |= 1u << n;
         }
         auto p = CubeNodePosition(n);
-        for (int axis = 0; axis < 3; ++axis) {
+        for (int axis = 0; axis < 3; ++axis)
+        {
           p[axis] -= ((shift >> axis) & 1) * 2;
         }
         this->OwnerOf[last][n] = { shift, static_cast<std::uint8_t>(NodeAtPosition(p)) };
@@ -156,12 +177,15 @@ struct BitTables
   std::array<std::uint8_t, 1024> PopCount{};
   BitTables()
   {
-    for (int mask = 0; mask < 256; ++mask) {
-      for (int c = 0; c < 8; ++c) {
+    for (int mask = 0; mask < 256; ++mask)
+    {
+      for (int c = 0; c < 8; ++c)
+      {
         this->SpreadRanks[mask] |= static_cast<std::uint32_t>((mask >> c) & 1) << (3 * c);
       }
     }
-    for (int x = 1; x < 1024; ++x) {
+    for (int x = 1; x < 1024; ++x)
+    {
       this->PopCount[x] = static_cast<std::uint8_t>(this->PopCount[x >> 1] + (x & 1));
     }
   }
@@ -179,13 +203,15 @@ template <typename Material>
 std::uint32_t RankCorners(const Material v[8], Material distinct[8])
 {
   Material lo = v[0], hi = v[0];
-  for (int c = 1; c < 8; ++c) {
+  for (int c = 1; c < 8; ++c)
+  {
     lo = std::min(lo, v[c]);
     hi = std::max(hi, v[c]);
   }
   int highMask = 0;
   bool twoMaterials = true;
-  for (int c = 0; c < 8; ++c) {
+  for (int c = 0; c < 8; ++c)
+  {
     highMask |= (v[c] == hi) << c;
     twoMaterials = twoMaterials && (v[c] == hi || v[c] == lo);
   }
@@ -196,25 +222,31 @@ std::uint32_t RankCorners(const Material v[8], Material distinct[8])
     return Bits().SpreadRanks[highMask];
   }
   int count = 0;
-  for (int c = 0; c < 8; ++c) {
+  for (int c = 0; c < 8; ++c)
+  {
     const Material x = v[c];
     int pos = 0;
-    while (pos < count && distinct[pos] < x) {
+    while (pos < count && distinct[pos] < x)
+    {
       ++pos;
     }
-    if (pos < count && distinct[pos] == x) {
+    if (pos < count && distinct[pos] == x)
+    {
       continue;
     }
-    for (int q = count; q > pos; --q) {
+    for (int q = count; q > pos; --q)
+    {
       distinct[q] = distinct[q - 1];
     }
     distinct[pos] = x;
     ++count;
   }
   std::uint32_t key = 0;
-  for (int c = 0; c < 8; ++c) {
+  for (int c = 0; c < 8; ++c)
+  {
     std::uint32_t r = 0;
-    while (distinct[r] != v[c]) {
+    while (distinct[r] != v[c])
+    {
       ++r;
     }
     key |= r << (3 * c);
@@ -273,6 +305,9 @@ struct VolumeSurface<Material>::Internals
     const std::size_t sy = this->Dims[0], sz = sy * this->Dims[1];
     const auto& ownable = Ownership().Ownable;
     block.RowStart.reserve(block.J1 - block.J0 + 1);
+    // Surface cubes are typically a few percent of a block; reserving for one in eight
+    // saves most regrowth without touching memory that stays unused.
+    block.Cubes.reserve(std::size_t(block.J1 - block.J0) * nx / 8);
     CubeCaseLibrary& library = Library();
     // A cube is on the surface where any corner differs from corner 0; the row-wide test
     // vectorises, and runs of homogeneous cubes are skipped a machine word at a time.
@@ -280,29 +315,35 @@ struct VolumeSurface<Material>::Internals
     constexpr std::size_t perWord = sizeof(std::uint64_t) / sizeof(Material);
     SurfaceCube cube;
     Material v[8];
-    for (int j = block.J0; j < block.J1; ++j) {
+    for (int j = block.J0; j < block.J1; ++j)
+    {
       block.RowStart.push_back(static_cast<std::uint32_t>(block.Cubes.size()));
       const Material* a = this->Values + j * sy + block.K * sz;
       const Material* b = a + sy;
       const Material* c = a + sz;
       const Material* d = c + sy;
-      for (std::size_t i = 0; i < nx; ++i) {
+      for (std::size_t i = 0; i < nx; ++i)
+      {
         const Material x = a[i];
         differs[i] = static_cast<Material>((x ^ a[i + 1]) | (x ^ b[i]) | (x ^ b[i + 1]) |
           (x ^ c[i]) | (x ^ c[i + 1]) | (x ^ d[i]) | (x ^ d[i + 1]));
       }
       std::fill(differs.begin() + nx, differs.end(), Material(0));
       const int rowLast = (j + 1 == int(ny) ? 2 : 0) | (block.K + 1 == this->Cubes[2] ? 4 : 0);
-      for (std::size_t i = 0; i < nx; ++i) {
-        if (i % perWord == 0) {
+      for (std::size_t i = 0; i < nx; ++i)
+      {
+        if (i % perWord == 0)
+        {
           std::uint64_t word;
           std::memcpy(&word, &differs[i], sizeof(word));
-          if (word == 0) {
+          if (word == 0)
+          {
             i += perWord - 1;
             continue;
           }
         }
-        if (!differs[i]) {
+        if (!differs[i])
+        {
           continue;
         }
         v[0] = a[i];
@@ -335,13 +376,15 @@ struct VolumeSurface<Material>::Internals
     long long ids[NumberOfCubeNodes];
     std::size_t nextTriangle = block.FirstTriangle;
     const std::size_t k = block.K;
-    for (int j = block.J0; j < block.J1; ++j) {
+    for (int j = block.J0; j < block.J1; ++j)
+    {
       // A node's owner is this cube or a neighbour at +1 in x, y or z; the owners' rows
       // are walked alongside this row, so each lookup is a step forward.
       const SurfaceCube* cursor[4] = {};
       const SurfaceCube* cursorEnd[4] = {};
       std::size_t firstPoint[4] = {};
-      for (int r = 0; r < 4; ++r) {
+      for (int r = 0; r < 4; ++r)
+      {
         const std::size_t dy = r & 1, dz = r >> 1;
         if (j + dy < ny && k + dz < nz) // rows beyond the grid own nothing
         {
@@ -353,17 +396,20 @@ struct VolumeSurface<Material>::Internals
       }
       const SurfaceCube* rowEnd = block.Cubes.data() + block.RowStart[j - block.J0 + 1];
       for (const SurfaceCube* cube = block.Cubes.data() + block.RowStart[j - block.J0];
-           cube != rowEnd;
-           ++cube) {
+           cube != rowEnd; ++cube)
+      {
         const std::size_t i = cube->I;
-        for (int r = 0; r < 4; ++r) {
-          while (cursor[r] != cursorEnd[r] && cursor[r]->I < i) {
+        for (int r = 0; r < 4; ++r)
+        {
+          while (cursor[r] != cursorEnd[r] && cursor[r]->I < i)
+          {
             ++cursor[r];
           }
         }
         const int last = (i + 1 == nx ? 1 : 0) | (j + 1 == int(ny) ? 2 : 0) | (k + 1 == nz ? 4 : 0);
         const CubeCase& cubeCase = *cube->Case;
-        for (std::uint32_t nodes = cubeCase.NodeMask; nodes; nodes &= nodes - 1) {
+        for (std::uint32_t nodes = cubeCase.NodeMask; nodes; nodes &= nodes - 1)
+        {
           const int n = __builtin_ctz(nodes);
           const Owner owner = ownership.OwnerOf[last][n];
           const int r = owner.Shift >> 1;
@@ -373,16 +419,19 @@ struct VolumeSurface<Material>::Internals
             PopCount(holder->Owned & ((1u << owner.Node) - 1)));
         }
         // The nodes this cube owns.
-        for (std::uint32_t owned = cube->Owned; owned; owned &= owned - 1) {
+        for (std::uint32_t owned = cube->Owned; owned; owned &= owned - 1)
+        {
           const int n = __builtin_ctz(owned);
           const auto& local = ownership.Position[n];
           const double x = 2.0 * i + local[0], y = 2.0 * j + local[1], z = 2.0 * k + local[2];
           Real* out = points + 3 * ids[n];
-          for (int r = 0; r < 3; ++r) {
+          for (int r = 0; r < 3; ++r)
+          {
             out[r] = static_cast<Real>(m[r][0] * x + m[r][1] * y + m[r][2] * z + m[r][3]);
           }
         }
-        for (const CubeTriangle& t : cubeCase.Triangles) {
+        for (const CubeTriangle& t : cubeCase.Triangles)
+        {
           const Material from = cube->Distinct[t.From], to = cube->Distinct[t.To];
           const bool swapped = order[from] > order[to];
           const bool flip = swapped != this->Settings.Mirrored;
@@ -392,7 +441,8 @@ struct VolumeSurface<Material>::Internals
           out[2] = ids[t.Node[flip ? 1 : 2]];
           materials[2 * nextTriangle] = swapped ? to : from;
           materials[2 * nextTriangle + 1] = swapped ? from : to;
-          if (std::max({ t.Node[0], t.Node[1], t.Node[2] }) >= FirstFaceNode) {
+          if (std::max({ t.Node[0], t.Node[1], t.Node[2] }) >= FirstFaceNode)
+          {
             block.JunctionTriangles.push_back(nextTriangle);
           }
           ++nextTriangle;
@@ -408,17 +458,23 @@ struct VolumeSurface<Material>::Internals
   {
     constexpr std::size_t batches = 10;
     const std::size_t total = this->Blocks.size();
-    for (std::size_t b = 0; b < batches; ++b) {
-      if (this->Settings.AbortRequested && this->Settings.AbortRequested()) {
+    for (std::size_t b = 0; b < batches; ++b)
+    {
+      if (this->Settings.AbortRequested && this->Settings.AbortRequested())
+      {
         return false;
       }
       const std::size_t begin = total * b / batches, end = total * (b + 1) / batches;
-      vtkSMPTools::For(begin, end, 1, [&](std::size_t first, std::size_t past) {
-        for (std::size_t index = first; index < past; ++index) {
-          work(this->Blocks[index]);
-        }
-      });
-      if (this->Settings.Progress) {
+      vtkSMPTools::For(begin, end, 1,
+        [&](std::size_t first, std::size_t past)
+        {
+          for (std::size_t index = first; index < past; ++index)
+          {
+            work(this->Blocks[index]);
+          }
+        });
+      if (this->Settings.Progress)
+      {
         this->Settings.Progress(progressStart + (progressEnd - progressStart) * (b + 1) / batches);
       }
     }
@@ -427,15 +483,15 @@ struct VolumeSurface<Material>::Internals
 };
 
 template <typename Material>
-VolumeSurface<Material>::VolumeSurface(const Material* values,
-  const int dims[3],
-  ExtractionSettings settings)
+VolumeSurface<Material>::VolumeSurface(
+  const Material* values, const int dims[3], ExtractionSettings settings)
   : Impl(new Internals)
 {
   Internals& d = *this->Impl;
   d.Values = values;
   d.Settings = std::move(settings);
-  for (int a = 0; a < 3; ++a) {
+  for (int a = 0; a < 3; ++a)
+  {
     d.Dims[a] = dims[a];
     d.Cubes[a] = std::max(dims[a] - 1, 0);
   }
@@ -446,12 +502,16 @@ VolumeSurface<Material>::VolumeSurface(const Material* values,
     layers > 0 ? std::min(std::max(1, wantedBlocks / layers), std::max(rows, 1)) : 1;
   const int rowsPerBlock = (rows + d.BlocksPerLayer - 1) / std::max(d.BlocksPerLayer, 1);
   d.BlockOfRow.resize(rows);
-  for (int j = 0; j < rows; ++j) {
+  for (int j = 0; j < rows; ++j)
+  {
     d.BlockOfRow[j] = j / std::max(rowsPerBlock, 1);
   }
-  if (d.Cubes[0] > 0 && rows > 0) {
-    for (int k = 0; k < layers; ++k) {
-      for (int b = 0; b < d.BlocksPerLayer; ++b) {
+  if (d.Cubes[0] > 0 && rows > 0)
+  {
+    for (int k = 0; k < layers; ++k)
+    {
+      for (int b = 0; b < d.BlocksPerLayer; ++b)
+      {
         typename Internals::Block block;
         block.K = k;
         block.J0 = std::min(rows, b * rowsPerBlock);
@@ -469,10 +529,12 @@ template <typename Material>
 bool VolumeSurface<Material>::Count()
 {
   Internals& d = *this->Impl;
-  if (!d.ForEachBlock(0.0, 0.5, [&](typename Internals::Block& block) { d.CountBlock(block); })) {
+  if (!d.ForEachBlock(0.0, 0.5, [&](typename Internals::Block& block) { d.CountBlock(block); }))
+  {
     return false;
   }
-  for (auto& block : d.Blocks) {
+  for (auto& block : d.Blocks)
+  {
     block.FirstPoint = d.NumberOfPoints;
     block.FirstTriangle = d.NumberOfTriangles;
     d.NumberOfPoints += block.Points;
@@ -498,16 +560,17 @@ template <typename Real>
 bool VolumeSurface<Material>::Write(Real* points, long long* triangles, Material* boundaryMaterials)
 {
   Internals& d = *this->Impl;
-  return d.ForEachBlock(0.5, 1.0, [&](typename Internals::Block& block) {
-    d.WriteBlock(block, points, triangles, boundaryMaterials);
-  });
+  return d.ForEachBlock(0.5, 1.0,
+    [&](typename Internals::Block& block)
+    { d.WriteBlock(block, points, triangles, boundaryMaterials); });
 }
 
 template <typename Material>
 std::vector<std::size_t> VolumeSurface<Material>::GetJunctionTriangles() const
 {
   std::vector<std::size_t> all;
-  for (const auto& block : this->Impl->Blocks) {
+  for (const auto& block : this->Impl->Blocks)
+  {
     all.insert(all.end(), block.JunctionTriangles.begin(), block.JunctionTriangles.end());
   }
   return all;
@@ -515,62 +578,65 @@ std::vector<std::size_t> VolumeSurface<Material>::GetJunctionTriangles() const
 
 // ---- Planes -------------------------------------------------------------------------
 template <typename Material>
-PlaneContours<Material> ExtractPlaneContours(const Material* values,
-  const int dims[2],
-  const ExtractionSettings& settings)
+PlaneContours<Material> ExtractPlaneContours(
+  const Material* values, const int dims[2], const ExtractionSettings& settings)
 {
   PlaneContours<Material> result;
   const int nu = dims[0], nv = dims[1];
-  if (nu < 2 || nv < 2) {
+  if (nu < 2 || nv < 2)
+  {
     return result;
   }
   // Node ids per grid point: its +u edge, its +v edge, and the centre of its square.
   std::vector<long long> nodeIds(std::size_t(nu) * nv * 3, -1);
   const auto& m = settings.IndexToWorld;
-  auto nodeId = [&](int i, int j, int node) {
+  auto nodeId = [&](int i, int j, int node)
+  {
     // Square node -> (grid point, slot): edges 0 (+u at j), 1 (+v at i+1), 2 (+u at j+1),
     // 3 (+v at i), centre.
     static constexpr int du[5] = { 0, 1, 0, 0, 0 }, dv[5] = { 0, 0, 1, 0, 0 };
     static constexpr int slot[5] = { 0, 1, 0, 1, 2 };
     const std::size_t key = (std::size_t(j + dv[node]) * nu + (i + du[node])) * 3 + slot[node];
     long long& id = nodeIds[key];
-    if (id < 0) {
+    if (id < 0)
+    {
       id = static_cast<long long>(result.Points.size() / 3);
       const auto local = SquareNodePosition(node);
       const double x = 2.0 * i + local[0], y = 2.0 * j + local[1];
-      for (int r = 0; r < 3; ++r) {
+      for (int r = 0; r < 3; ++r)
+      {
         result.Points.push_back(m[r][0] * x + m[r][1] * y + m[r][3]);
       }
     }
     return id;
   };
   const std::uint32_t* order = settings.OutputOrder.data();
-  for (int j = 0; j + 1 < nv; ++j) {
-    if (settings.Progress && j % 64 == 0) {
+  for (int j = 0; j + 1 < nv; ++j)
+  {
+    if (settings.Progress && j % 64 == 0)
+    {
       settings.Progress(double(j) / (nv - 1));
     }
-    for (int i = 0; i + 1 < nu; ++i) {
+    for (int i = 0; i + 1 < nu; ++i)
+    {
       const Material* p = values + std::size_t(j) * nu + i;
       const Material corners[4] = { p[0], p[1], p[nu + 1], p[nu] };
-      if (corners[0] == corners[1] && corners[0] == corners[2] && corners[0] == corners[3]) {
+      if (corners[0] == corners[1] && corners[0] == corners[2] && corners[0] == corners[3])
+      {
         continue;
       }
       Material distinct[8];
-      const Material padded[8] = { corners[0],
-        corners[1],
-        corners[2],
-        corners[3],
-        corners[0],
-        corners[0],
-        corners[0],
-        corners[0] };
+      const Material padded[8] = { corners[0], corners[1], corners[2], corners[3], corners[0],
+        corners[0], corners[0], corners[0] };
       const std::uint32_t key = RankCorners(padded, distinct);
       std::uint8_t ranks[4];
-      for (int c = 0; c < 4; ++c) {
+      for (int c = 0; c < 4; ++c)
+      {
         ranks[c] = (key >> (3 * c)) & 7;
       }
       const SquareCase square = ComputeSquareCase(ranks);
-      for (int s = 0; s < square.NumberOfSegments; ++s) {
+      for (int s = 0; s < square.NumberOfSegments; ++s)
+      {
         const SquareSegment& seg = square.Segments[s];
         // Travelling From -> To the Left material lies on the left, where (b - a) x n
         // points away: Left is component 0 unless the output order says otherwise.

@@ -19,7 +19,8 @@
 #include <memory>
 #include <vector>
 
-namespace m3c {
+namespace m3c
+{
 struct ExtractionSettings
 {
   /// World position = IndexToWorld * (2i, 2j, 2k, 1) for grid point (i, j, k) of the
@@ -81,9 +82,8 @@ struct PlaneContours
 /// into component 1, n being the world image of the third index axis (flipped when
 /// Mirrored). Serial: planes are small.
 template <typename Material>
-VTKFILTERSMULTIMATERIAL_EXPORT PlaneContours<Material> ExtractPlaneContours(const Material* values,
-  const int dims[2],
-  const ExtractionSettings& settings);
+VTKFILTERSMULTIMATERIAL_EXPORT PlaneContours<Material> ExtractPlaneContours(
+  const Material* values, const int dims[2], const ExtractionSettings& settings);
 }
 
 #endif

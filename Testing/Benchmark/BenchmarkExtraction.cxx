@@ -46,7 +46,8 @@
 #include <utility>
 #include <vector>
 
-namespace {
+namespace
+{
 const char* const DefaultTemplateDir = "/usr/share/mricron/templates/";
 constexpr double UpsampleFactor = 2.5;
 // Above this many voxels the per-label loop would take many minutes; it is skipped.
@@ -124,7 +125,8 @@ bool ParsePositive(const char* text, int minimum, int& value)
 {
   char* end = nullptr;
   const long parsed = std::strtol(text, &end, 10);
-  if (end == text || *end != '\0' || parsed < minimum || parsed > 100000) {
+  if (end == text || *end != '\0' || parsed < minimum || parsed > 100000)
+  {
     return false;
   }
   value = static_cast<int>(parsed);
@@ -133,39 +135,60 @@ bool ParsePositive(const char* text, int minimum, int& value)
 
 bool ParseOptions(int argc, char* argv[], Options& options)
 {
-  for (int i = 1; i < argc; ++i) {
+  for (int i = 1; i < argc; ++i)
+  {
     const std::string arg = argv[i];
-    auto needsValue = [&](int minimum, int& value) {
-      if (i + 1 >= argc || !ParsePositive(argv[i + 1], minimum, value)) {
+    auto needsValue = [&](int minimum, int& value)
+    {
+      if (i + 1 >= argc || !ParsePositive(argv[i + 1], minimum, value))
+      {
         std::cerr << "error: " << arg << " needs an integer >= " << minimum << "\n";
         return false;
       }
       ++i;
       return true;
     };
-    if (arg == "--threads") {
-      if (!needsValue(1, options.Threads)) {
+    if (arg == "--threads")
+    {
+      if (!needsValue(1, options.Threads))
+      {
         return false;
       }
-    } else if (arg == "--repeats") {
-      if (!needsValue(1, options.Repeats)) {
+    }
+    else if (arg == "--repeats")
+    {
+      if (!needsValue(1, options.Repeats))
+      {
         return false;
       }
-    } else if (arg == "--warmup") {
-      if (!needsValue(0, options.Warmup)) {
+    }
+    else if (arg == "--warmup")
+    {
+      if (!needsValue(0, options.Warmup))
+      {
         return false;
       }
-    } else if (arg == "--skip-large") {
+    }
+    else if (arg == "--skip-large")
+    {
       options.SkipLarge = true;
-    } else if (arg == "--skip-per-label") {
+    }
+    else if (arg == "--skip-per-label")
+    {
       options.SkipPerLabel = true;
-    } else if (arg == "-h" || arg == "--help") {
+    }
+    else if (arg == "-h" || arg == "--help")
+    {
       PrintUsage(argv[0]);
       std::exit(EXIT_SUCCESS);
-    } else if (!arg.empty() && arg[0] == '-') {
+    }
+    else if (!arg.empty() && arg[0] == '-')
+    {
       std::cerr << "error: unknown option " << arg << "\n";
       return false;
-    } else {
+    }
+    else
+    {
       options.Files.push_back(arg);
     }
   }
@@ -179,8 +202,10 @@ long long ReadStatusKiB(const char* key)
   std::ifstream status("/proc/self/status");
   std::string line;
   const size_t keyLength = std::strlen(key);
-  while (std::getline(status, line)) {
-    if (line.compare(0, keyLength, key) == 0 && line.size() > keyLength && line[keyLength] == ':') {
+  while (std::getline(status, line))
+  {
+    if (line.compare(0, keyLength, key) == 0 && line.size() > keyLength && line[keyLength] == ':')
+    {
       return std::atoll(line.c_str() + keyLength + 1);
     }
   }
@@ -191,7 +216,8 @@ long long ReadStatusKiB(const char* key)
 bool ResetPeakRss()
 {
   const int fd = open("/proc/self/clear_refs", O_WRONLY);
-  if (fd < 0) {
+  if (fd < 0)
+  {
     return false;
   }
   const bool written = write(fd, "5", 1) == 1;
@@ -211,16 +237,20 @@ MachineInfo GetMachineInfo()
   info.ProcessorCount = static_cast<int>(sysconf(_SC_NPROCESSORS_ONLN));
   std::ifstream cpuinfo("/proc/cpuinfo");
   std::string line;
-  while (std::getline(cpuinfo, line)) {
-    if (line.compare(0, 10, "model name") == 0) {
+  while (std::getline(cpuinfo, line))
+  {
+    if (line.compare(0, 10, "model name") == 0)
+    {
       const size_t colon = line.find(':');
-      if (colon != std::string::npos) {
+      if (colon != std::string::npos)
+      {
         info.CpuModel = line.substr(line.find_first_not_of(" \t", colon + 1));
       }
       break;
     }
   }
-  if (info.CpuModel.empty()) {
+  if (info.CpuModel.empty())
+  {
     info.CpuModel = "unknown";
   }
   // Distribution builds may leave the full (git) version empty.
@@ -235,9 +265,8 @@ MachineInfo GetMachineInfo()
 bool EndsWith(const std::string& text, const std::string& suffix)
 {
   return text.size() >= suffix.size() &&
-    std::equal(suffix.rbegin(), suffix.rend(), text.rbegin(), [](char a, char b) {
-      return std::tolower(a) == std::tolower(b);
-    });
+    std::equal(suffix.rbegin(), suffix.rend(), text.rbegin(),
+      [](char a, char b) { return std::tolower(a) == std::tolower(b); });
 }
 
 std::string BaseName(const std::string& path)
@@ -250,25 +279,33 @@ vtkSmartPointer<vtkImageData> ReadLabelImage(const std::string& path)
 {
   vtkSmartPointer<vtkAlgorithm> reader;
   if (EndsWith(path, ".nii") || EndsWith(path, ".nii.gz") || EndsWith(path, ".hdr") ||
-    EndsWith(path, ".img") || EndsWith(path, ".img.gz")) {
+    EndsWith(path, ".img") || EndsWith(path, ".img.gz"))
+  {
     auto nifti = vtkSmartPointer<vtkNIFTIImageReader>::New();
     nifti->SetFileName(path.c_str());
     reader = nifti;
-  } else if (EndsWith(path, ".mha") || EndsWith(path, ".mhd")) {
+  }
+  else if (EndsWith(path, ".mha") || EndsWith(path, ".mhd"))
+  {
     auto meta = vtkSmartPointer<vtkMetaImageReader>::New();
     meta->SetFileName(path.c_str());
     reader = meta;
-  } else if (EndsWith(path, ".vti")) {
+  }
+  else if (EndsWith(path, ".vti"))
+  {
     auto xml = vtkSmartPointer<vtkXMLImageDataReader>::New();
     xml->SetFileName(path.c_str());
     reader = xml;
-  } else {
+  }
+  else
+  {
     std::cerr << "error: unknown image format: " << path << "\n";
     return nullptr;
   }
   reader->Update();
   vtkImageData* output = vtkImageData::SafeDownCast(reader->GetOutputDataObject(0));
-  if (!output || !output->GetPointData()->GetScalars() || output->GetNumberOfPoints() == 0) {
+  if (!output || !output->GetPointData()->GetScalars() || output->GetNumberOfPoints() == 0)
+  {
     std::cerr << "error: cannot read a label image from " << path << "\n";
     return nullptr;
   }
@@ -284,9 +321,11 @@ void ResampleNearest(const T* source, const int sourceDims[3], T* target, const 
   // Target sample i sits at i / factor source steps; its nearest source sample is the
   // rounded position, clamped to the grid.
   std::array<std::vector<vtkIdType>, 3> nearest;
-  for (int axis = 0; axis < 3; ++axis) {
+  for (int axis = 0; axis < 3; ++axis)
+  {
     nearest[axis].resize(targetDims[axis]);
-    for (int i = 0; i < targetDims[axis]; ++i) {
+    for (int i = 0; i < targetDims[axis]; ++i)
+    {
       const long index = std::lround(i / UpsampleFactor);
       nearest[axis][i] = std::min<long>(index, sourceDims[axis] - 1);
     }
@@ -294,10 +333,13 @@ void ResampleNearest(const T* source, const int sourceDims[3], T* target, const 
   const vtkIdType sourceRow = sourceDims[0];
   const vtkIdType sourceSlice = sourceRow * sourceDims[1];
   T* out = target;
-  for (int k = 0; k < targetDims[2]; ++k) {
-    for (int j = 0; j < targetDims[1]; ++j) {
+  for (int k = 0; k < targetDims[2]; ++k)
+  {
+    for (int j = 0; j < targetDims[1]; ++j)
+    {
       const T* row = source + nearest[2][k] * sourceSlice + nearest[1][j] * sourceRow;
-      for (int i = 0; i < targetDims[0]; ++i) {
+      for (int i = 0; i < targetDims[0]; ++i)
+      {
         *out++ = row[nearest[0][i]];
       }
     }
@@ -311,7 +353,8 @@ vtkSmartPointer<vtkImageData> UpsampleNearest(vtkImageData* source)
   source->GetDimensions(sourceDims);
   int targetDims[3];
   double spacing[3];
-  for (int axis = 0; axis < 3; ++axis) {
+  for (int axis = 0; axis < 3; ++axis)
+  {
     targetDims[axis] = static_cast<int>(std::floor(sourceDims[axis] * UpsampleFactor));
     spacing[axis] = source->GetSpacing()[axis] / UpsampleFactor;
   }
@@ -327,11 +370,10 @@ vtkSmartPointer<vtkImageData> UpsampleNearest(vtkImageData* source)
   labels->SetName(sourceLabels->GetName() ? sourceLabels->GetName() : "labels");
   labels->SetNumberOfComponents(1);
   labels->SetNumberOfTuples(static_cast<vtkIdType>(targetDims[0]) * targetDims[1] * targetDims[2]);
-  switch (sourceLabels->GetDataType()) {
+  switch (sourceLabels->GetDataType())
+  {
     vtkTemplateMacro(ResampleNearest(static_cast<const VTK_TT*>(sourceLabels->GetVoidPointer(0)),
-      sourceDims,
-      static_cast<VTK_TT*>(labels->GetVoidPointer(0)),
-      targetDims));
+      sourceDims, static_cast<VTK_TT*>(labels->GetVoidPointer(0)), targetDims));
     default:
       return nullptr;
   }
@@ -346,8 +388,10 @@ void CollectLabels(const T* values, vtkIdType count, std::set<long long>& labels
   // Neighbouring voxels mostly share a label, so the set is touched rarely.
   bool first = true;
   T previous{};
-  for (vtkIdType i = 0; i < count; ++i) {
-    if (first || values[i] != previous) {
+  for (vtkIdType i = 0; i < count; ++i)
+  {
+    if (first || values[i] != previous)
+    {
       labels.insert(static_cast<long long>(values[i]));
       previous = values[i];
       first = false;
@@ -359,17 +403,17 @@ std::vector<long long> LabelsPresent(vtkImageData* image)
 {
   vtkDataArray* scalars = image->GetPointData()->GetScalars();
   std::set<long long> labels;
-  switch (scalars->GetDataType()) {
+  switch (scalars->GetDataType())
+  {
     vtkTemplateMacro(CollectLabels(static_cast<const VTK_TT*>(scalars->GetVoidPointer(0)),
-      scalars->GetNumberOfTuples(),
-      labels));
+      scalars->GetNumberOfTuples(), labels));
   }
   return std::vector<long long>(labels.begin(), labels.end());
 }
 
 //------------------------------------------------------------------------------
-vtkSmartPointer<vtkDiscreteFlyingEdges3D> MakeFlyingEdges(vtkImageData* image,
-  const std::vector<long long>& values)
+vtkSmartPointer<vtkDiscreteFlyingEdges3D> MakeFlyingEdges(
+  vtkImageData* image, const std::vector<long long>& values)
 {
   auto flyingEdges = vtkSmartPointer<vtkDiscreteFlyingEdges3D>::New();
   flyingEdges->SetInputData(image);
@@ -379,7 +423,8 @@ vtkSmartPointer<vtkDiscreteFlyingEdges3D> MakeFlyingEdges(vtkImageData* image,
   flyingEdges->ComputeScalarsOff();
   flyingEdges->InterpolateAttributesOff();
   flyingEdges->SetNumberOfContours(static_cast<int>(values.size()));
-  for (size_t i = 0; i < values.size(); ++i) {
+  for (size_t i = 0; i < values.size(); ++i)
+  {
     flyingEdges->SetValue(static_cast<int>(i), static_cast<double>(values[i]));
   }
   return flyingEdges;
@@ -387,7 +432,8 @@ vtkSmartPointer<vtkDiscreteFlyingEdges3D> MakeFlyingEdges(vtkImageData* image,
 
 void RunFilters(const FilterList& filters)
 {
-  for (const auto& filter : filters) {
+  for (const auto& filter : filters)
+  {
     filter->Modified();
     filter->Update();
   }
@@ -396,7 +442,8 @@ void RunFilters(const FilterList& filters)
 vtkIdType CountTriangles(const FilterList& filters)
 {
   vtkIdType count = 0;
-  for (const auto& filter : filters) {
+  for (const auto& filter : filters)
+  {
     count += filter->GetOutput()->GetNumberOfPolys();
   }
   return count;
@@ -405,7 +452,8 @@ vtkIdType CountTriangles(const FilterList& filters)
 vtkIdType CountPoints(const FilterList& filters)
 {
   vtkIdType count = 0;
-  for (const auto& filter : filters) {
+  for (const auto& filter : filters)
+  {
     count += filter->GetOutput()->GetNumberOfPoints();
   }
   return count;
@@ -419,31 +467,36 @@ vtkIdType CountCoincidentTriangles(const FilterList& filters)
   using Key = std::array<float, 9>;
   std::vector<Key> keys;
   keys.reserve(static_cast<size_t>(CountTriangles(filters)));
-  for (const auto& filter : filters) {
+  for (const auto& filter : filters)
+  {
     vtkPolyData* mesh = filter->GetOutput();
     vtkPoints* points = mesh->GetPoints();
     vtkCellArray* polys = mesh->GetPolys();
-    if (!points || !polys) {
+    if (!points || !polys)
+    {
       continue;
     }
-    for (vtkIdType cell = 0; cell < polys->GetNumberOfCells(); ++cell) {
+    for (vtkIdType cell = 0; cell < polys->GetNumberOfCells(); ++cell)
+    {
       vtkIdType cellSize;
       const vtkIdType* cellPoints;
       polys->GetCellAtId(cell, cellSize, cellPoints);
-      if (cellSize != 3) {
+      if (cellSize != 3)
+      {
         continue;
       }
       std::array<std::array<float, 3>, 3> corners;
-      for (int c = 0; c < 3; ++c) {
+      for (int c = 0; c < 3; ++c)
+      {
         double x[3];
         points->GetPoint(cellPoints[c], x);
-        corners[c] = {
-          static_cast<float>(x[0]), static_cast<float>(x[1]), static_cast<float>(x[2])
-        };
+        corners[c] = { static_cast<float>(x[0]), static_cast<float>(x[1]),
+          static_cast<float>(x[2]) };
       }
       std::sort(corners.begin(), corners.end());
       Key key;
-      for (int c = 0; c < 3; ++c) {
+      for (int c = 0; c < 3; ++c)
+      {
         std::copy(corners[c].begin(), corners[c].end(), key.begin() + 3 * c);
       }
       keys.push_back(key);
@@ -451,12 +504,15 @@ vtkIdType CountCoincidentTriangles(const FilterList& filters)
   }
   std::sort(keys.begin(), keys.end());
   vtkIdType coincident = 0;
-  for (size_t i = 0; i < keys.size();) {
+  for (size_t i = 0; i < keys.size();)
+  {
     size_t end = i + 1;
-    while (end < keys.size() && keys[end] == keys[i]) {
+    while (end < keys.size() && keys[end] == keys[i])
+    {
       ++end;
     }
-    if (end - i > 1) {
+    if (end - i > 1)
+    {
       coincident += static_cast<vtkIdType>(end - i);
     }
     i = end;
@@ -467,19 +523,26 @@ vtkIdType CountCoincidentTriangles(const FilterList& filters)
 void CountInterfaces(vtkPolyData* mesh, long long backgroundLabel, Measurement& measurement)
 {
   vtkDataArray* boundaryLabels = mesh->GetCellData()->GetArray("BoundaryLabels");
-  if (!boundaryLabels || boundaryLabels->GetNumberOfComponents() != 2) {
+  if (!boundaryLabels || boundaryLabels->GetNumberOfComponents() != 2)
+  {
     return;
   }
   std::set<std::pair<long long, long long>> pairs;
-  for (vtkIdType cell = 0; cell < boundaryLabels->GetNumberOfTuples(); ++cell) {
+  for (vtkIdType cell = 0; cell < boundaryLabels->GetNumberOfTuples(); ++cell)
+  {
     const auto first = static_cast<long long>(boundaryLabels->GetComponent(cell, 0));
     const auto second = static_cast<long long>(boundaryLabels->GetComponent(cell, 1));
     pairs.emplace(first, second);
-    if (first == second) {
+    if (first == second)
+    {
       ++measurement.SameLabelTriangles;
-    } else if (first == backgroundLabel || second == backgroundLabel) {
+    }
+    else if (first == backgroundLabel || second == backgroundLabel)
+    {
       ++measurement.BackgroundTriangles;
-    } else {
+    }
+    else
+    {
       ++measurement.MaterialMaterialTriangles;
     }
   }
@@ -504,10 +567,8 @@ MemoryUsage MeasurePeakMemory(const PipelineFactory& makePipeline)
   return usage;
 }
 
-Measurement MeasureMethod(const std::string& method,
-  const std::string& label,
-  const PipelineFactory& makePipeline,
-  const Options& options)
+Measurement MeasureMethod(const std::string& method, const std::string& label,
+  const PipelineFactory& makePipeline, const Options& options)
 {
   Measurement measurement;
   measurement.Method = method;
@@ -515,10 +576,12 @@ Measurement MeasureMethod(const std::string& method,
 
   FilterList filters = makePipeline();
   measurement.FilterRuns = static_cast<int>(filters.size());
-  for (int i = 0; i < options.Warmup; ++i) {
+  for (int i = 0; i < options.Warmup; ++i)
+  {
     RunFilters(filters);
   }
-  for (int i = 0; i < options.Repeats; ++i) {
+  for (int i = 0; i < options.Repeats; ++i)
+  {
     const auto start = std::chrono::steady_clock::now();
     RunFilters(filters);
     const auto stop = std::chrono::steady_clock::now();
@@ -536,7 +599,8 @@ Measurement MeasureMethod(const std::string& method,
   measurement.Triangles = CountTriangles(filters);
   measurement.Points = CountPoints(filters);
   measurement.CoincidentTriangles = CountCoincidentTriangles(filters);
-  if (method == "m3c") {
+  if (method == "m3c")
+  {
     auto* m3c = vtkMultiMaterialMarchingCubes::SafeDownCast(filters.front());
     CountInterfaces(filters.front()->GetOutput(), m3c->GetBackgroundLabel(), measurement);
   }
@@ -547,8 +611,10 @@ Measurement MeasureMethod(const std::string& method,
 std::string JsonString(const std::string& text)
 {
   std::string quoted = "\"";
-  for (char c : text) {
-    if (c == '"' || c == '\\') {
+  for (char c : text)
+  {
+    if (c == '"' || c == '\\')
+    {
       quoted += '\\';
     }
     quoted += c;
@@ -559,7 +625,8 @@ std::string JsonString(const std::string& text)
 std::string WithThousands(long long value)
 {
   std::string digits = std::to_string(value < 0 ? -value : value);
-  for (int i = static_cast<int>(digits.size()) - 3; i > 0; i -= 3) {
+  for (int i = static_cast<int>(digits.size()) - 3; i > 0; i -= 3)
+  {
     digits.insert(static_cast<size_t>(i), ",");
   }
   return (value < 0 ? "-" : "") + digits;
@@ -572,12 +639,8 @@ std::string Fixed(double value, int decimals)
   return text.str();
 }
 
-void PrintJson(const MachineInfo& machine,
-  const Options& options,
-  const BenchmarkImage& image,
-  size_t materialCount,
-  const Measurement& measurement,
-  double m3cMedian)
+void PrintJson(const MachineInfo& machine, const Options& options, const BenchmarkImage& image,
+  size_t materialCount, const Measurement& measurement, double m3cMedian)
 {
   int dims[3];
   image.Image->GetDimensions(dims);
@@ -593,14 +656,16 @@ void PrintJson(const MachineInfo& machine,
        << ",\"filter_runs\":" << measurement.FilterRuns << ",\"threads\":" << options.Threads
        << ",\"warmup\":" << options.Warmup << ",\"repeats\":" << options.Repeats
        << ",\"times_s\":[";
-  for (size_t i = 0; i < measurement.Seconds.size(); ++i) {
+  for (size_t i = 0; i < measurement.Seconds.size(); ++i)
+  {
     json << (i ? "," : "") << measurement.Seconds[i];
   }
   json << "],\"median_s\":" << measurement.MedianSeconds << ",\"min_s\":" << measurement.MinSeconds
        << ",\"time_ratio_vs_m3c\":" << measurement.MedianSeconds / m3cMedian
        << ",\"triangles\":" << measurement.Triangles << ",\"points\":" << measurement.Points
        << ",\"coincident_triangles\":" << measurement.CoincidentTriangles;
-  if (measurement.HasInterfaceCounts) {
+  if (measurement.HasInterfaceCounts)
+  {
     json << ",\"background_triangles\":" << measurement.BackgroundTriangles
          << ",\"material_material_triangles\":" << measurement.MaterialMaterialTriangles
          << ",\"same_label_triangles\":" << measurement.SameLabelTriangles
@@ -617,11 +682,8 @@ void PrintJson(const MachineInfo& machine,
   std::cout << json.str() << std::endl;
 }
 
-void PrintImageReport(const MachineInfo& machine,
-  const Options& options,
-  const BenchmarkImage& image,
-  size_t materialCount,
-  const std::vector<Measurement>& measurements,
+void PrintImageReport(const MachineInfo& machine, const Options& options,
+  const BenchmarkImage& image, size_t materialCount, const std::vector<Measurement>& measurements,
   const std::string& perLabelSkipReason)
 {
   int dims[3];
@@ -641,7 +703,8 @@ void PrintImageReport(const MachineInfo& machine,
             << "peak+ MiB" << std::setw(11) << "HWM MiB"
             << "\n";
   std::cout << std::string(121, '-') << "\n";
-  for (const Measurement& m : measurements) {
+  for (const Measurement& m : measurements)
+  {
     std::cout << std::left << std::setw(30) << m.Label << std::right << std::setw(10)
               << Fixed(m.MedianSeconds, 3) << std::setw(10) << Fixed(m.MinSeconds, 3)
               << std::setw(9) << Fixed(m.MedianSeconds / m3cMedian, 2) << std::setw(13)
@@ -656,18 +719,21 @@ void PrintImageReport(const MachineInfo& machine,
   const Measurement& m3c = measurements.front();
   std::cout << "\n   Interfaces written once by M3C: " << WithThousands(m3c.Triangles)
             << " triangles, each carrying one BoundaryLabels pair";
-  if (m3c.HasInterfaceCounts) {
+  if (m3c.HasInterfaceCounts)
+  {
     std::cout << " (" << m3c.LabelPairs << " distinct pairs; "
               << WithThousands(m3c.BackgroundTriangles) << " against background, "
               << WithThousands(m3c.MaterialMaterialTriangles) << " between two materials";
-    if (m3c.SameLabelTriangles) {
+    if (m3c.SameLabelTriangles)
+    {
       std::cout << ", " << WithThousands(m3c.SameLabelTriangles)
                 << " with the SAME label on both sides!";
     }
     std::cout << ")";
   }
   std::cout << "; " << WithThousands(m3c.CoincidentTriangles) << " coincident.\n";
-  for (size_t i = 1; i < measurements.size(); ++i) {
+  for (size_t i = 1; i < measurements.size(); ++i)
+  {
     const Measurement& m = measurements[i];
     std::cout << "   " << m.Label << ": " << WithThousands(m.Triangles) << " triangles ("
               << Fixed(static_cast<double>(m.Triangles) / std::max<vtkIdType>(1, m3c.Triangles), 2)
@@ -675,7 +741,8 @@ void PrintImageReport(const MachineInfo& machine,
               << " of them coincide with another triangle (a material-material interface written"
                  " once per side).\n";
   }
-  if (!perLabelSkipReason.empty()) {
+  if (!perLabelSkipReason.empty())
+  {
     std::cout << "   Per-label flying edges loop skipped (" << perLabelSkipReason << ").\n";
   }
   std::cout << "   Columns: times over " << options.Repeats << " runs after " << options.Warmup
@@ -684,30 +751,28 @@ void PrintImageReport(const MachineInfo& machine,
                " method (fresh pipeline, output included); HWM = absolute VmHWM.\n";
   std::cout << std::endl;
 
-  for (const Measurement& m : measurements) {
+  for (const Measurement& m : measurements)
+  {
     PrintJson(machine, options, image, materialCount, m, m3cMedian);
   }
 }
 
 //------------------------------------------------------------------------------
-void BenchmarkOneImage(const MachineInfo& machine,
-  const Options& options,
-  const BenchmarkImage& image)
+void BenchmarkOneImage(
+  const MachineInfo& machine, const Options& options, const BenchmarkImage& image)
 {
   const std::vector<long long> allLabels = LabelsPresent(image.Image);
   std::vector<long long> materials;
-  std::copy_if(
-    allLabels.begin(), allLabels.end(), std::back_inserter(materials), [](long long label) {
-      return label != 0;
-    });
+  std::copy_if(allLabels.begin(), allLabels.end(), std::back_inserter(materials),
+    [](long long label) { return label != 0; });
   vtkImageData* input = image.Image;
 
   std::vector<Measurement> measurements;
   std::cerr << "[" << image.Name << "] M3C ..." << std::endl;
   measurements.push_back(MeasureMethod(
-    "m3c",
-    "M3C (all labels, 1 pass)",
-    [input]() {
+    "m3c", "M3C (all labels, 1 pass)",
+    [input]()
+    {
       auto m3c = vtkSmartPointer<vtkMultiMaterialMarchingCubes>::New();
       m3c->SetInputData(input);
       return FilterList{ m3c };
@@ -716,27 +781,30 @@ void BenchmarkOneImage(const MachineInfo& machine,
 
   std::cerr << "[" << image.Name << "] discrete flying edges, all labels ..." << std::endl;
   measurements.push_back(MeasureMethod(
-    "flying_edges_all",
-    "FlyingEdges (" + std::to_string(materials.size()) + " values)",
-    [input, &materials]() { return FilterList{ MakeFlyingEdges(input, materials) }; },
-    options));
+    "flying_edges_all", "FlyingEdges (" + std::to_string(materials.size()) + " values)",
+    [input, &materials]() { return FilterList{ MakeFlyingEdges(input, materials) }; }, options));
 
   std::string perLabelSkipReason;
-  if (options.SkipPerLabel) {
+  if (options.SkipPerLabel)
+  {
     perLabelSkipReason = "--skip-per-label";
-  } else if (image.Large) {
+  }
+  else if (image.Large)
+  {
     perLabelSkipReason = "large image";
   }
-  if (perLabelSkipReason.empty()) {
+  if (perLabelSkipReason.empty())
+  {
     std::cerr << "[" << image.Name << "] discrete flying edges, one filter per label ..."
               << std::endl;
     measurements.push_back(MeasureMethod(
-      "flying_edges_per_label",
-      "FlyingEdges per label (x" + std::to_string(materials.size()) + ")",
-      [input, &materials]() {
+      "flying_edges_per_label", "FlyingEdges per label (x" + std::to_string(materials.size()) + ")",
+      [input, &materials]()
+      {
         // Every label's surface is kept, as a user collecting the meshes would.
         FilterList filters;
-        for (long long label : materials) {
+        for (long long label : materials)
+        {
           filters.push_back(MakeFlyingEdges(input, { label }));
         }
         return filters;
@@ -752,7 +820,8 @@ void BenchmarkOneImage(const MachineInfo& machine,
 int main(int argc, char* argv[])
 {
   Options options;
-  if (!ParseOptions(argc, argv, options)) {
+  if (!ParseOptions(argc, argv, options))
+  {
     PrintUsage(argv[0]);
     return EXIT_FAILURE;
   }
@@ -781,43 +850,52 @@ int main(int argc, char* argv[])
 
   std::vector<std::string> files = options.Files;
   const bool defaultSet = files.empty();
-  if (defaultSet) {
+  if (defaultSet)
+  {
     files = { std::string(DefaultTemplateDir) + "aal.nii.gz",
       std::string(DefaultTemplateDir) + "HarvardOxford-cort-maxprob-thr0-1mm.nii.gz" };
   }
 
   bool allGood = true;
   vtkSmartPointer<vtkImageData> aal;
-  for (const std::string& file : files) {
+  for (const std::string& file : files)
+  {
     BenchmarkImage image;
     image.Source = file;
     image.Name = BaseName(file);
     image.Image = ReadLabelImage(file);
-    if (!image.Image) {
+    if (!image.Image)
+    {
       allGood = false;
       continue;
     }
     image.Large = image.Image->GetNumberOfPoints() > LargeImageVoxels;
-    if (image.Large && options.SkipLarge) {
+    if (image.Large && options.SkipLarge)
+    {
       std::cerr << "skipping large image " << file << " (--skip-large)\n";
       continue;
     }
     int dims[3];
     image.Image->GetDimensions(dims);
-    if (dims[0] < 2 || dims[1] < 2 || dims[2] < 2) {
+    if (dims[0] < 2 || dims[1] < 2 || dims[2] < 2)
+    {
       std::cerr << "skipping 2D image " << file << ": flying edges 3D needs a volume\n";
       continue;
     }
-    if (defaultSet && image.Name == "aal.nii.gz") {
+    if (defaultSet && image.Name == "aal.nii.gz")
+    {
       image.Name = "AAL";
       aal = image.Image;
-    } else if (defaultSet) {
+    }
+    else if (defaultSet)
+    {
       image.Name = "Harvard-Oxford cortical";
     }
     BenchmarkOneImage(machine, options, image);
   }
 
-  if (defaultSet && aal && !options.SkipLarge) {
+  if (defaultSet && aal && !options.SkipLarge)
+  {
     std::cerr << "building AAL upsampled " << UpsampleFactor << "x ..." << std::endl;
     BenchmarkImage image;
     image.Name = "AAL upsampled 2.5x";
@@ -825,9 +903,12 @@ int main(int argc, char* argv[])
     image.Image = UpsampleNearest(aal);
     image.Large = true;
     aal = nullptr;
-    if (image.Image) {
+    if (image.Image)
+    {
       BenchmarkOneImage(machine, options, image);
-    } else {
+    }
+    else
+    {
       allGood = false;
     }
   }

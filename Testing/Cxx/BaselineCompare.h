@@ -7,15 +7,13 @@
 
 class vtkPolyData;
 
-namespace mmtest {
+namespace mmtest
+{
 // Compares a mesh against a baseline: point and cell counts, point coordinates within `tolerance`
 // (same order), identical cell connectivity and cell types, and equal values of the named
 // cell/point arrays. Returns "" when equal, else a message naming the first difference.
-std::string CompareMeshes(vtkPolyData* actual,
-  vtkPolyData* baseline,
-  double tolerance,
-  const std::vector<std::string>& cellArrays,
-  const std::vector<std::string>& pointArrays);
+std::string CompareMeshes(vtkPolyData* actual, vtkPolyData* baseline, double tolerance,
+  const std::vector<std::string>& cellArrays, const std::vector<std::string>& pointArrays);
 }
 
 #endif

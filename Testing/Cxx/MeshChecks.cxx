@@ -21,8 +21,10 @@
 #include <thread>
 #include <type_traits>
 
-namespace mmtest {
-namespace {
+namespace mmtest
+{
+namespace
+{
 // ---- Orientation kernels ----------------------------------------------------------------
 // The intersection logic below is written once over a kernel that gives the signs of the
 // 3D and projected 2D orientation determinants.
@@ -91,10 +93,12 @@ struct IntegerKernel
   {
     Wide n[3];
     std::copy_n(MakePlane(a, b, c).Normal, 3, n);
-    for (Wide& component : n) {
+    for (Wide& component : n)
+    {
       component = component < 0 ? -component : component;
     }
-    if (n[0] == 0 && n[1] == 0 && n[2] == 0) {
+    if (n[0] == 0 && n[1] == 0 && n[2] == 0)
+    {
       return -1;
     }
     return n[0] >= n[1] ? (n[0] >= n[2] ? 0 : 2) : (n[1] >= n[2] ? 1 : 2);
@@ -124,7 +128,8 @@ struct ToleranceKernel
 
   static int SignWithin(double value, double magnitude)
   {
-    if (std::abs(value) <= RelativeTolerance * magnitude) {
+    if (std::abs(value) <= RelativeTolerance * magnitude)
+    {
       return 0;
     }
     return value > 0 ? 1 : -1;
@@ -152,8 +157,7 @@ struct ToleranceKernel
     const double u[3] = { b[0] - a[0], b[1] - a[1], b[2] - a[2] };
     const double v[3] = { c[0] - a[0], c[1] - a[1], c[2] - a[2] };
     return { { u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0] },
-      Length(u) * Length(v),
-      a };
+      Length(u) * Length(v), a };
   }
 
   static int Side(const Plane& plane, const Coord* p)
@@ -177,10 +181,10 @@ struct ToleranceKernel
   {
     const double u[3] = { b[0] - a[0], b[1] - a[1], b[2] - a[2] };
     const double v[3] = { c[0] - a[0], c[1] - a[1], c[2] - a[2] };
-    const double n[3] = { std::abs(u[1] * v[2] - u[2] * v[1]),
-      std::abs(u[2] * v[0] - u[0] * v[2]),
+    const double n[3] = { std::abs(u[1] * v[2] - u[2] * v[1]), std::abs(u[2] * v[0] - u[0] * v[2]),
       std::abs(u[0] * v[1] - u[1] * v[0]) };
-    if (SignWithin(Length(n), Length(u) * Length(v)) == 0) {
+    if (SignWithin(Length(n), Length(u) * Length(v)) == 0)
+    {
       return -1;
     }
     return n[0] >= n[1] ? (n[0] >= n[2] ? 0 : 2) : (n[1] >= n[2] ? 1 : 2);
@@ -200,17 +204,16 @@ using CoordOf = typename K::Coord;
 // All of points[0..count) strictly on the outer side of t's edge e (the side away from
 // t's third vertex).
 template <typename K>
-bool OutsideEdge2D(const CoordOf<K>* const t[3],
-  int e,
-  const CoordOf<K>* const* points,
-  int count,
-  int drop)
+bool OutsideEdge2D(
+  const CoordOf<K>* const t[3], int e, const CoordOf<K>* const* points, int count, int drop)
 {
   const CoordOf<K>* from = t[e];
   const CoordOf<K>* to = t[(e + 1) % 3];
   const int inner = K::Orient2D(from, to, t[(e + 2) % 3], drop);
-  for (int i = 0; i < count; ++i) {
-    if (K::Orient2D(from, to, points[i], drop) * inner >= 0) {
+  for (int i = 0; i < count; ++i)
+  {
+    if (K::Orient2D(from, to, points[i], drop) * inner >= 0)
+    {
       return false;
     }
   }
@@ -218,10 +221,8 @@ bool OutsideEdge2D(const CoordOf<K>* const t[3],
 }
 
 template <typename K>
-bool SeparatedByAnEdge2D(const CoordOf<K>* const t[3],
-  const CoordOf<K>* const* points,
-  int count,
-  int drop)
+bool SeparatedByAnEdge2D(
+  const CoordOf<K>* const t[3], const CoordOf<K>* const* points, int count, int drop)
 {
   return OutsideEdge2D<K>(t, 0, points, count, drop) ||
     OutsideEdge2D<K>(t, 1, points, count, drop) || OutsideEdge2D<K>(t, 2, points, count, drop);
@@ -237,13 +238,12 @@ bool CoplanarTrianglesMeet(const CoordOf<K>* const a[3], const CoordOf<K>* const
 // Closed segment pq and closed triangle t, coplanar. The segment's own line is the one
 // further candidate for a separating line.
 template <typename K>
-bool CoplanarSegmentMeetsTriangle(const CoordOf<K>* p,
-  const CoordOf<K>* q,
-  const CoordOf<K>* const t[3],
-  int drop)
+bool CoplanarSegmentMeetsTriangle(
+  const CoordOf<K>* p, const CoordOf<K>* q, const CoordOf<K>* const t[3], int drop)
 {
   const CoordOf<K>* const segment[2] = { p, q };
-  if (SeparatedByAnEdge2D<K>(t, segment, 2, drop)) {
+  if (SeparatedByAnEdge2D<K>(t, segment, 2, drop))
+  {
     return false;
   }
   const int s0 = K::Orient2D(p, q, t[0], drop);
@@ -255,17 +255,15 @@ bool CoplanarSegmentMeetsTriangle(const CoordOf<K>* p,
 // Closed segment pq against closed triangle t; sp and sq are the sides of p and q
 // relative to t's plane, tDrop is t's major axis.
 template <typename K>
-bool SegmentMeetsTriangle(const CoordOf<K>* p,
-  const CoordOf<K>* q,
-  int sp,
-  int sq,
-  const CoordOf<K>* const t[3],
-  int tDrop)
+bool SegmentMeetsTriangle(
+  const CoordOf<K>* p, const CoordOf<K>* q, int sp, int sq, const CoordOf<K>* const t[3], int tDrop)
 {
-  if (sp * sq > 0) {
+  if (sp * sq > 0)
+  {
     return false;
   }
-  if (sp == 0 && sq == 0) {
+  if (sp == 0 && sq == 0)
+  {
     return CoplanarSegmentMeetsTriangle<K>(p, q, t, tDrop);
   }
   // The segment reaches the plane; its line passes through the closed triangle when the
@@ -281,11 +279,8 @@ bool SegmentMeetsTriangle(const CoordOf<K>* p,
 // Direction w - v lies in the closed cone at v spanned by e1 - v and e2 - v; all four
 // points coplanar, `drop` keeps the cone's triangle non-degenerate.
 template <typename K>
-bool InCone2D(const CoordOf<K>* v,
-  const CoordOf<K>* e1,
-  const CoordOf<K>* e2,
-  const CoordOf<K>* w,
-  int drop)
+bool InCone2D(
+  const CoordOf<K>* v, const CoordOf<K>* e1, const CoordOf<K>* e2, const CoordOf<K>* w, int drop)
 {
   const int coneSign = K::Orient2D(v, e1, e2, drop);
   return K::Orient2D(v, e1, w, drop) * coneSign >= 0 && K::Orient2D(v, w, e2, drop) * coneSign >= 0;
@@ -308,11 +303,14 @@ struct TrianglePair
 inline bool StrictlyOneSide(const int sides[3], const bool shared[3])
 {
   int side = 0;
-  for (int i = 0; i < 3; ++i) {
-    if (shared[i]) {
+  for (int i = 0; i < 3; ++i)
+  {
+    if (shared[i])
+    {
       continue;
     }
-    if (sides[i] == 0 || (side != 0 && sides[i] != side)) {
+    if (sides[i] == 0 || (side != 0 && sides[i] != side))
+    {
       return false;
     }
     side = sides[i];
@@ -325,15 +323,18 @@ bool ClosedTrianglesMeet(const TrianglePair<K>& pair)
 {
   const int* sa = pair.SideOfA;
   const int* sb = pair.SideOfB;
-  if ((sb[0] == 0 && sb[1] == 0 && sb[2] == 0) || (sa[0] == 0 && sa[1] == 0 && sa[2] == 0)) {
+  if ((sb[0] == 0 && sb[1] == 0 && sb[2] == 0) || (sa[0] == 0 && sa[1] == 0 && sa[2] == 0))
+  {
     return CoplanarTrianglesMeet<K>(pair.A, pair.B, pair.DropA);
   }
   // Non-coplanar: the intersection is a segment whose ends lie on the boundary of one of
   // the two, so it is non-empty iff an edge of one meets the other.
-  for (int i = 0; i < 3; ++i) {
+  for (int i = 0; i < 3; ++i)
+  {
     const int j = (i + 1) % 3;
     if (SegmentMeetsTriangle<K>(pair.A[i], pair.A[j], sa[i], sa[j], pair.B, pair.DropB) ||
-      SegmentMeetsTriangle<K>(pair.B[i], pair.B[j], sb[i], sb[j], pair.A, pair.DropA)) {
+      SegmentMeetsTriangle<K>(pair.B[i], pair.B[j], sb[i], sb[j], pair.A, pair.DropA))
+    {
       return true;
     }
   }
@@ -353,7 +354,8 @@ bool MeetBeyondSharedVertex(const TrianglePair<K>& pair, int aShared, int bShare
   const int b2 = (bShared + 2) % 3;
   const auto& A = pair.A;
   const auto& B = pair.B;
-  if (pair.SideOfB[b1] == 0 && pair.SideOfB[b2] == 0) {
+  if (pair.SideOfB[b1] == 0 && pair.SideOfB[b2] == 0)
+  {
     // Coplanar: near v both triangles are their corners at v, and two such corners (convex,
     // with a common apex) overlap iff a side of one lies in the other.
     return InCone2D<K>(B[bShared], B[b1], B[b2], A[a1], pair.DropB) ||
@@ -362,16 +364,21 @@ bool MeetBeyondSharedVertex(const TrianglePair<K>& pair, int aShared, int bShare
       InCone2D<K>(A[aShared], A[a1], A[a2], B[b2], pair.DropA);
   }
   if (SegmentMeetsTriangle<K>(A[a1], A[a2], pair.SideOfA[a1], pair.SideOfA[a2], B, pair.DropB) ||
-    SegmentMeetsTriangle<K>(B[b1], B[b2], pair.SideOfB[b1], pair.SideOfB[b2], A, pair.DropA)) {
+    SegmentMeetsTriangle<K>(B[b1], B[b2], pair.SideOfB[b1], pair.SideOfB[b2], A, pair.DropA))
+  {
     return true;
   }
-  for (const int w : { a1, a2 }) {
-    if (pair.SideOfA[w] == 0 && InCone2D<K>(B[bShared], B[b1], B[b2], A[w], pair.DropB)) {
+  for (const int w : { a1, a2 })
+  {
+    if (pair.SideOfA[w] == 0 && InCone2D<K>(B[bShared], B[b1], B[b2], A[w], pair.DropB))
+    {
       return true;
     }
   }
-  for (const int w : { b1, b2 }) {
-    if (pair.SideOfB[w] == 0 && InCone2D<K>(A[aShared], A[a1], A[a2], B[w], pair.DropA)) {
+  for (const int w : { b1, b2 })
+  {
+    if (pair.SideOfB[w] == 0 && InCone2D<K>(A[aShared], A[a1], A[a2], B[w], pair.DropA))
+    {
       return true;
     }
   }
@@ -379,32 +386,37 @@ bool MeetBeyondSharedVertex(const TrianglePair<K>& pair, int aShared, int bShare
 }
 
 template <typename K>
-bool IntersectImproperly(const CoordOf<K> aCoords[3][3],
-  const long long aIds[3],
-  const CoordOf<K> bCoords[3][3],
-  const long long bIds[3])
+bool IntersectImproperly(const CoordOf<K> aCoords[3][3], const long long aIds[3],
+  const CoordOf<K> bCoords[3][3], const long long bIds[3])
 {
-  for (const long long* ids : { aIds, bIds }) {
-    if (ids[0] == ids[1] || ids[1] == ids[2] || ids[2] == ids[0]) {
+  for (const long long* ids : { aIds, bIds })
+  {
+    if (ids[0] == ids[1] || ids[1] == ids[2] || ids[2] == ids[0])
+    {
       return false;
     }
   }
   bool aShared[3] = { false, false, false };
   bool bShared[3] = { false, false, false };
   int sharedCount = 0;
-  for (int i = 0; i < 3; ++i) {
-    for (int j = 0; j < 3; ++j) {
-      if (aIds[i] == bIds[j]) {
+  for (int i = 0; i < 3; ++i)
+  {
+    for (int j = 0; j < 3; ++j)
+    {
+      if (aIds[i] == bIds[j])
+      {
         aShared[i] = bShared[j] = true;
         ++sharedCount;
       }
     }
   }
-  if (sharedCount == 3) {
+  if (sharedCount == 3)
+  {
     return true; // the same triangle twice
   }
   TrianglePair<K> pair;
-  for (int i = 0; i < 3; ++i) {
+  for (int i = 0; i < 3; ++i)
+  {
     pair.A[i] = aCoords[i];
     pair.B[i] = bCoords[i];
   }
@@ -412,39 +424,48 @@ bool IntersectImproperly(const CoordOf<K> aCoords[3][3],
   // plane, so the two meet at most in their shared vertices. (A shared vertex lies in both
   // planes by definition.)
   const typename K::Plane planeA = K::MakePlane(pair.A[0], pair.A[1], pair.A[2]);
-  for (int i = 0; i < 3; ++i) {
+  for (int i = 0; i < 3; ++i)
+  {
     pair.SideOfB[i] = bShared[i] ? 0 : K::Side(planeA, pair.B[i]);
   }
-  if (StrictlyOneSide(pair.SideOfB, bShared)) {
+  if (StrictlyOneSide(pair.SideOfB, bShared))
+  {
     return false;
   }
   const typename K::Plane planeB = K::MakePlane(pair.B[0], pair.B[1], pair.B[2]);
-  for (int i = 0; i < 3; ++i) {
+  for (int i = 0; i < 3; ++i)
+  {
     pair.SideOfA[i] = aShared[i] ? 0 : K::Side(planeB, pair.A[i]);
   }
-  if (StrictlyOneSide(pair.SideOfA, aShared)) {
+  if (StrictlyOneSide(pair.SideOfA, aShared))
+  {
     return false;
   }
   // Degeneracy is checked only now because it is rarely needed: a zero-area triangle has
   // no plane, so the rejection above can only have used the other one's.
   pair.DropA = K::MajorAxis(pair.A[0], pair.A[1], pair.A[2]);
   pair.DropB = K::MajorAxis(pair.B[0], pair.B[1], pair.B[2]);
-  if (pair.DropA < 0 || pair.DropB < 0) {
+  if (pair.DropA < 0 || pair.DropB < 0)
+  {
     return false;
   }
 
-  if (sharedCount == 0) {
+  if (sharedCount == 0)
+  {
     return ClosedTrianglesMeet<K>(pair);
   }
-  if (sharedCount == 2) {
+  if (sharedCount == 2)
+  {
     // Reaching here, the two are coplanar (else rejected above): they overlap iff the
     // unshared vertices lie on the same side of the shared edge (folded back).
     int aOther = 0;
     int bOther = 0;
-    while (aShared[aOther]) {
+    while (aShared[aOther])
+    {
       ++aOther;
     }
-    while (bShared[bOther]) {
+    while (bShared[bOther])
+    {
       ++bOther;
     }
     const CoordOf<K>* u = pair.A[(aOther + 1) % 3];
@@ -455,43 +476,45 @@ bool IntersectImproperly(const CoordOf<K> aCoords[3][3],
   }
   int aVertex = 0;
   int bVertex = 0;
-  while (!aShared[aVertex]) {
+  while (!aShared[aVertex])
+  {
     ++aVertex;
   }
-  while (!bShared[bVertex]) {
+  while (!bShared[bVertex])
+  {
     ++bVertex;
   }
   return MeetBeyondSharedVertex<K>(pair, aVertex, bVertex);
 }
 }
 
-bool TrianglesIntersectImproperly(const long long a[3][3],
-  const long long aIds[3],
-  const long long b[3][3],
-  const long long bIds[3])
+bool TrianglesIntersectImproperly(const long long a[3][3], const long long aIds[3],
+  const long long b[3][3], const long long bIds[3])
 {
   long long largest = 0;
-  for (int i = 0; i < 3; ++i) {
-    for (int k = 0; k < 3; ++k) {
+  for (int i = 0; i < 3; ++i)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
       largest = std::max({ largest, std::abs(a[i][k]), std::abs(b[i][k]) });
     }
   }
-  if (largest >= ExactCoordinateLimit) {
+  if (largest >= ExactCoordinateLimit)
+  {
     throw std::out_of_range("TrianglesIntersectImproperly: |coordinate| must be below 2^30");
   }
   return largest < NarrowCoordinateLimit ? IntersectImproperly<NarrowKernel>(a, aIds, b, bIds)
                                          : IntersectImproperly<WideKernel>(a, aIds, b, bIds);
 }
 
-bool TrianglesIntersectImproperly(const double a[3][3],
-  const long long aIds[3],
-  const double b[3][3],
-  const long long bIds[3])
+bool TrianglesIntersectImproperly(
+  const double a[3][3], const long long aIds[3], const double b[3][3], const long long bIds[3])
 {
   return IntersectImproperly<ToleranceKernel>(a, aIds, b, bIds);
 }
 
-namespace {
+namespace
+{
 // ---- Mesh access --------------------------------------------------------------------------
 
 struct CellList
@@ -507,19 +530,20 @@ struct CellList
 // (much faster than a cell iterator on million-cell meshes). vtkPolyData numbers verts,
 // then lines, then polys, then strips, so the cell id is the array's offset plus the index.
 template <typename IdArray>
-void ReadCellStorage(IdArray* offsetArray,
-  IdArray* connectivityArray,
-  vtkIdType firstCellId,
-  CellList& list)
+void ReadCellStorage(
+  IdArray* offsetArray, IdArray* connectivityArray, vtkIdType firstCellId, CellList& list)
 {
   const vtkIdType cellCount = std::max<vtkIdType>(0, offsetArray->GetNumberOfValues() - 1);
   const auto* offsets = offsetArray->GetPointer(0);
   const auto* connectivity = connectivityArray->GetPointer(0);
   list.Points.reserve(static_cast<std::size_t>(cellCount) * list.CellSize);
   list.CellIds.reserve(static_cast<std::size_t>(cellCount));
-  for (vtkIdType cell = 0; cell < cellCount; ++cell) {
-    if (offsets[cell + 1] - offsets[cell] != list.CellSize) {
-      if (list.WrongSizeCount++ == 0) {
+  for (vtkIdType cell = 0; cell < cellCount; ++cell)
+  {
+    if (offsets[cell + 1] - offsets[cell] != list.CellSize)
+    {
+      if (list.WrongSizeCount++ == 0)
+      {
         list.FirstWrongSize = firstCellId + cell;
       }
       continue;
@@ -534,12 +558,16 @@ CellList ReadCells(vtkCellArray* cells, vtkIdType firstCellId, int cellSize)
 {
   CellList list;
   list.CellSize = cellSize;
-  if (!cells) {
+  if (!cells)
+  {
     return list;
   }
-  if (cells->IsStorage64Bit()) {
+  if (cells->IsStorage64Bit())
+  {
     ReadCellStorage(cells->GetOffsetsArray64(), cells->GetConnectivityArray64(), firstCellId, list);
-  } else {
+  }
+  else
+  {
     ReadCellStorage(cells->GetOffsetsArray32(), cells->GetConnectivityArray32(), firstCellId, list);
   }
   return list;
@@ -549,16 +577,19 @@ std::vector<double> ReadPoints(vtkPolyData* mesh)
 {
   const vtkIdType count = mesh->GetNumberOfPoints();
   std::vector<double> coords(3 * static_cast<std::size_t>(count));
-  if (count == 0) {
+  if (count == 0)
+  {
     return coords;
   }
   vtkDataArray* data = mesh->GetPoints()->GetData();
-  if (data->GetDataType() == VTK_DOUBLE && data->HasStandardMemoryLayout()) {
+  if (data->GetDataType() == VTK_DOUBLE && data->HasStandardMemoryLayout())
+  {
     const double* values = static_cast<const double*>(data->GetVoidPointer(0));
     std::copy(values, values + coords.size(), coords.begin());
     return coords;
   }
-  for (vtkIdType i = 0; i < count; ++i) {
+  for (vtkIdType i = 0; i < count; ++i)
+  {
     data->GetTuple(i, &coords[3 * static_cast<std::size_t>(i)]);
   }
   return coords;
@@ -571,10 +602,12 @@ std::vector<double> ReadPoints(vtkPolyData* mesh)
 std::vector<long long> DoubledIntegerCoordinates(const std::vector<double>& coords)
 {
   std::vector<long long> doubled(coords.size());
-  for (std::size_t i = 0; i < coords.size(); ++i) {
+  for (std::size_t i = 0; i < coords.size(); ++i)
+  {
     const double twice = 2.0 * coords[i];
     if (!(std::abs(twice) < static_cast<double>(ExactCoordinateLimit)) ||
-      twice != std::floor(twice)) {
+      twice != std::floor(twice))
+    {
       return {};
     }
     doubled[i] = static_cast<long long>(twice);
@@ -608,12 +641,15 @@ TriangleGrid BuildGrid(const std::vector<double>& boxes, double meanEdge)
   const std::size_t triangleCount = boxes.size() / 6;
   TriangleGrid grid;
   double hi[3];
-  for (int k = 0; k < 3; ++k) {
+  for (int k = 0; k < 3; ++k)
+  {
     grid.Origin[k] = boxes[k];
     hi[k] = boxes[3 + k];
   }
-  for (std::size_t t = 0; t < triangleCount; ++t) {
-    for (int k = 0; k < 3; ++k) {
+  for (std::size_t t = 0; t < triangleCount; ++t)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
       grid.Origin[k] = std::min(grid.Origin[k], boxes[6 * t + k]);
       hi[k] = std::max(hi[k], boxes[6 * t + 3 + k]);
     }
@@ -624,21 +660,26 @@ TriangleGrid BuildGrid(const std::vector<double>& boxes, double meanEdge)
   const double cellBudget = 4.0 * static_cast<double>(triangleCount) + 1024.0;
   const double entryBudget = 16.0 * static_cast<double>(triangleCount) + 1024.0;
   grid.CellRange.resize(6 * triangleCount);
-  for (;;) {
+  for (;;)
+  {
     double cellCount = 1.0;
-    for (int k = 0; k < 3; ++k) {
+    for (int k = 0; k < 3; ++k)
+    {
       grid.Dims[k] =
         static_cast<long long>(std::floor((hi[k] - grid.Origin[k]) / grid.CellSize)) + 1;
       cellCount *= static_cast<double>(grid.Dims[k]);
     }
-    if (cellCount > cellBudget) {
+    if (cellCount > cellBudget)
+    {
       grid.CellSize *= std::cbrt(cellCount / cellBudget) * 1.01;
       continue;
     }
     double entryCount = 0.0;
-    for (std::size_t t = 0; t < triangleCount; ++t) {
+    for (std::size_t t = 0; t < triangleCount; ++t)
+    {
       double span = 1.0;
-      for (int k = 0; k < 3; ++k) {
+      for (int k = 0; k < 3; ++k)
+      {
         const int lo = GridIndex(boxes[6 * t + k], grid.Origin[k], grid.CellSize, grid.Dims[k]);
         const int up = GridIndex(boxes[6 * t + 3 + k], grid.Origin[k], grid.CellSize, grid.Dims[k]);
         grid.CellRange[6 * t + k] = lo;
@@ -647,7 +688,8 @@ TriangleGrid BuildGrid(const std::vector<double>& boxes, double meanEdge)
       }
       entryCount += span;
     }
-    if (entryCount > entryBudget) {
+    if (entryCount > entryBudget)
+    {
       grid.CellSize *= 1.5;
       continue;
     }
@@ -657,24 +699,30 @@ TriangleGrid BuildGrid(const std::vector<double>& boxes, double meanEdge)
   const std::size_t cellCount =
     static_cast<std::size_t>(grid.Dims[0] * grid.Dims[1] * grid.Dims[2]);
   grid.Offsets.assign(cellCount + 1, 0);
-  auto forEachCell = [&](std::size_t t, auto&& visit) {
+  auto forEachCell = [&](std::size_t t, auto&& visit)
+  {
     const int* range = &grid.CellRange[6 * t];
     int c[3];
-    for (c[2] = range[2]; c[2] <= range[5]; ++c[2]) {
-      for (c[1] = range[1]; c[1] <= range[4]; ++c[1]) {
-        for (c[0] = range[0]; c[0] <= range[3]; ++c[0]) {
+    for (c[2] = range[2]; c[2] <= range[5]; ++c[2])
+    {
+      for (c[1] = range[1]; c[1] <= range[4]; ++c[1])
+      {
+        for (c[0] = range[0]; c[0] <= range[3]; ++c[0])
+        {
           visit(static_cast<std::size_t>(grid.CellIndexOf(c)));
         }
       }
     }
   };
-  for (std::size_t t = 0; t < triangleCount; ++t) {
+  for (std::size_t t = 0; t < triangleCount; ++t)
+  {
     forEachCell(t, [&](std::size_t cell) { ++grid.Offsets[cell + 1]; });
   }
   std::partial_sum(grid.Offsets.begin(), grid.Offsets.end(), grid.Offsets.begin());
   grid.Entries.resize(grid.Offsets.back());
   std::vector<std::size_t> fill(grid.Offsets.begin(), grid.Offsets.end() - 1);
-  for (std::size_t t = 0; t < triangleCount; ++t) {
+  for (std::size_t t = 0; t < triangleCount; ++t)
+  {
     forEachCell(
       t, [&](std::size_t cell) { grid.Entries[fill[cell]++] = static_cast<std::uint32_t>(t); });
   }
@@ -682,47 +730,54 @@ TriangleGrid BuildGrid(const std::vector<double>& boxes, double meanEdge)
 }
 }
 
-std::vector<std::pair<vtkIdType, vtkIdType>> FindIntersectingTriangles(vtkPolyData* mesh,
-  std::size_t maxReported)
+std::vector<std::pair<vtkIdType, vtkIdType>> FindIntersectingTriangles(
+  vtkPolyData* mesh, std::size_t maxReported)
 {
   std::vector<std::pair<vtkIdType, vtkIdType>> found;
-  if (!mesh || maxReported == 0 || mesh->GetNumberOfPoints() == 0) {
+  if (!mesh || maxReported == 0 || mesh->GetNumberOfPoints() == 0)
+  {
     return found;
   }
   const vtkIdType firstPolyId =
     mesh->GetVerts()->GetNumberOfCells() + mesh->GetLines()->GetNumberOfCells();
   const CellList triangles = ReadCells(mesh->GetPolys(), firstPolyId, 3);
   const std::size_t triangleCount = triangles.CellIds.size();
-  if (triangleCount < 2) {
+  if (triangleCount < 2)
+  {
     return found;
   }
   const std::vector<double> coords = ReadPoints(mesh);
   const std::size_t pointCount = coords.size() / 3;
-  for (const long long id : triangles.Points) {
-    if (id < 0 || static_cast<std::size_t>(id) >= pointCount) {
+  for (const long long id : triangles.Points)
+  {
+    if (id < 0 || static_cast<std::size_t>(id) >= pointCount)
+    {
       return found; // invalid connectivity; CheckInvariants reports it
     }
   }
-  if (!std::all_of(coords.begin(), coords.end(), [](double x) { return std::isfinite(x); })) {
+  if (!std::all_of(coords.begin(), coords.end(), [](double x) { return std::isfinite(x); }))
+  {
     return found; // no grid over NaN; CheckInvariants reports it
   }
   const std::vector<long long> exactCoords = DoubledIntegerCoordinates(coords);
   const bool exact = !exactCoords.empty();
-  const bool narrow = std::all_of(exactCoords.begin(), exactCoords.end(), [](long long x) {
-    return std::abs(x) < NarrowCoordinateLimit;
-  });
+  const bool narrow = std::all_of(exactCoords.begin(), exactCoords.end(),
+    [](long long x) { return std::abs(x) < NarrowCoordinateLimit; });
 
   std::vector<double> boxes(6 * triangleCount);
   double edgeSum = 0.0;
-  for (std::size_t t = 0; t < triangleCount; ++t) {
+  for (std::size_t t = 0; t < triangleCount; ++t)
+  {
     const long long* ids = &triangles.Points[3 * t];
-    for (int k = 0; k < 3; ++k) {
+    for (int k = 0; k < 3; ++k)
+    {
       boxes[6 * t + k] =
         std::min({ coords[3 * ids[0] + k], coords[3 * ids[1] + k], coords[3 * ids[2] + k] });
       boxes[6 * t + 3 + k] =
         std::max({ coords[3 * ids[0] + k], coords[3 * ids[1] + k], coords[3 * ids[2] + k] });
     }
-    for (int e = 0; e < 3; ++e) {
+    for (int e = 0; e < 3; ++e)
+    {
       const double* p = &coords[3 * ids[e]];
       const double* q = &coords[3 * ids[(e + 1) % 3]];
       edgeSum += std::sqrt((q[0] - p[0]) * (q[0] - p[0]) + (q[1] - p[1]) * (q[1] - p[1]) +
@@ -731,14 +786,18 @@ std::vector<std::pair<vtkIdType, vtkIdType>> FindIntersectingTriangles(vtkPolyDa
   }
   const TriangleGrid grid = BuildGrid(boxes, edgeSum / (3.0 * static_cast<double>(triangleCount)));
 
-  auto intersect = [&](std::size_t s, std::size_t t) {
+  auto intersect = [&](std::size_t s, std::size_t t)
+  {
     const long long* sIds = &triangles.Points[3 * s];
     const long long* tIds = &triangles.Points[3 * t];
-    if (exact) {
+    if (exact)
+    {
       long long a[3][3];
       long long b[3][3];
-      for (int i = 0; i < 3; ++i) {
-        for (int k = 0; k < 3; ++k) {
+      for (int i = 0; i < 3; ++i)
+      {
+        for (int k = 0; k < 3; ++k)
+        {
           a[i][k] = exactCoords[3 * sIds[i] + k];
           b[i][k] = exactCoords[3 * tIds[i] + k];
         }
@@ -748,8 +807,10 @@ std::vector<std::pair<vtkIdType, vtkIdType>> FindIntersectingTriangles(vtkPolyDa
     }
     double a[3][3];
     double b[3][3];
-    for (int i = 0; i < 3; ++i) {
-      for (int k = 0; k < 3; ++k) {
+    for (int i = 0; i < 3; ++i)
+    {
+      for (int k = 0; k < 3; ++k)
+      {
         a[i][k] = coords[3 * sIds[i] + k];
         b[i][k] = coords[3 * tIds[i] + k];
       }
@@ -765,35 +826,44 @@ std::vector<std::pair<vtkIdType, vtkIdType>> FindIntersectingTriangles(vtkPolyDa
   std::atomic<std::size_t> foundCount{ 0 };
   std::mutex foundMutex;
   constexpr std::size_t chunkSize = 256;
-  auto work = [&]() {
+  auto work = [&]()
+  {
     std::vector<std::pair<vtkIdType, vtkIdType>> local;
-    for (;;) {
+    for (;;)
+    {
       const std::size_t begin = nextChunk.fetch_add(chunkSize);
-      if (begin >= gridCellCount || foundCount.load() >= maxReported) {
+      if (begin >= gridCellCount || foundCount.load() >= maxReported)
+      {
         break;
       }
       const std::size_t end = std::min(gridCellCount, begin + chunkSize);
-      for (std::size_t cell = begin; cell < end; ++cell) {
+      for (std::size_t cell = begin; cell < end; ++cell)
+      {
         const int c[3] = { static_cast<int>(cell % grid.Dims[0]),
           static_cast<int>((cell / grid.Dims[0]) % grid.Dims[1]),
           static_cast<int>(cell / (grid.Dims[0] * grid.Dims[1])) };
-        for (std::size_t i = grid.Offsets[cell]; i < grid.Offsets[cell + 1]; ++i) {
+        for (std::size_t i = grid.Offsets[cell]; i < grid.Offsets[cell + 1]; ++i)
+        {
           const std::size_t s = grid.Entries[i];
           const double* sBox = &boxes[6 * s];
           const int* sRange = &grid.CellRange[6 * s];
-          for (std::size_t j = i + 1; j < grid.Offsets[cell + 1]; ++j) {
+          for (std::size_t j = i + 1; j < grid.Offsets[cell + 1]; ++j)
+          {
             const std::size_t t = grid.Entries[j];
             const double* tBox = &boxes[6 * t];
             if (sBox[0] > tBox[3] || tBox[0] > sBox[3] || sBox[1] > tBox[4] || tBox[1] > sBox[4] ||
-              sBox[2] > tBox[5] || tBox[2] > sBox[5]) {
+              sBox[2] > tBox[5] || tBox[2] > sBox[5])
+            {
               continue;
             }
             const int* tRange = &grid.CellRange[6 * t];
             if (std::max(sRange[0], tRange[0]) != c[0] || std::max(sRange[1], tRange[1]) != c[1] ||
-              std::max(sRange[2], tRange[2]) != c[2]) {
+              std::max(sRange[2], tRange[2]) != c[2])
+            {
               continue;
             }
-            if (intersect(s, t)) {
+            if (intersect(s, t))
+            {
               const vtkIdType first = triangles.CellIds[s];
               const vtkIdType second = triangles.CellIds[t];
               local.emplace_back(std::min(first, second), std::max(first, second));
@@ -807,24 +877,29 @@ std::vector<std::pair<vtkIdType, vtkIdType>> FindIntersectingTriangles(vtkPolyDa
     found.insert(found.end(), local.begin(), local.end());
   };
   std::vector<std::thread> threads;
-  for (unsigned i = 1; i < threadCount; ++i) {
+  for (unsigned i = 1; i < threadCount; ++i)
+  {
     threads.emplace_back(work);
   }
   work();
-  for (std::thread& thread : threads) {
+  for (std::thread& thread : threads)
+  {
     thread.join();
   }
   // Sorted so that a report does not depend on thread timing (when all pairs were found).
   std::sort(found.begin(), found.end());
-  if (found.size() > maxReported) {
+  if (found.size() > maxReported)
+  {
     found.resize(maxReported);
   }
   return found;
 }
 }
 
-namespace mmtest {
-namespace {
+namespace mmtest
+{
+namespace
+{
 // ---- Invariant report -------------------------------------------------------------------
 
 constexpr std::size_t MaxProblems = 20;
@@ -848,9 +923,12 @@ public:
 
   void Add(const std::string& problem)
   {
-    if (this->Problems.size() < MaxProblems) {
+    if (this->Problems.size() < MaxProblems)
+    {
       this->Problems.push_back(problem);
-    } else if (this->Problems.size() == MaxProblems) {
+    }
+    else if (this->Problems.size() == MaxProblems)
+    {
       this->Problems.push_back("... more problems not listed");
     }
   }
@@ -862,26 +940,29 @@ private:
 std::string JoinLabels(const long long* begin, const long long* end)
 {
   std::string joined;
-  for (const long long* label = begin; label != end; ++label) {
+  for (const long long* label = begin; label != end; ++label)
+  {
     joined += (label == begin ? "" : ",") + std::to_string(*label);
   }
   return "{" + joined + "}";
 }
 
 template <typename T>
-void CopyLabels(const T* values,
-  const std::vector<vtkIdType>& cellIds,
-  std::vector<long long>& labels,
-  ProblemList& problems)
+void CopyLabels(const T* values, const std::vector<vtkIdType>& cellIds,
+  std::vector<long long>& labels, ProblemList& problems)
 {
   std::size_t nonIntegral = 0;
   vtkIdType firstNonIntegral = -1;
-  for (std::size_t i = 0; i < cellIds.size(); ++i) {
-    for (int component = 0; component < 2; ++component) {
+  for (std::size_t i = 0; i < cellIds.size(); ++i)
+  {
+    for (int component = 0; component < 2; ++component)
+    {
       const T value = values[2 * static_cast<std::size_t>(cellIds[i]) + component];
       if (std::is_floating_point<T>::value &&
-        (value != std::floor(value) || !(std::abs(static_cast<double>(value)) < 9.2e18))) {
-        if (nonIntegral++ == 0) {
+        (value != std::floor(value) || !(std::abs(static_cast<double>(value)) < 9.2e18)))
+      {
+        if (nonIntegral++ == 0)
+        {
           firstNonIntegral = cellIds[i];
         }
         labels[2 * i + component] = 0;
@@ -890,53 +971,58 @@ void CopyLabels(const T* values,
       labels[2 * i + component] = static_cast<long long>(value);
     }
   }
-  if (nonIntegral > 0) {
+  if (nonIntegral > 0)
+  {
     problems.Add(Text(
       "BoundaryLabels: ", nonIntegral, " non-integral values; first in cell ", firstNonIntegral));
   }
 }
 
 // BoundaryLabels of the listed cells as long long, or false when the array is unusable.
-bool ReadBoundaryLabels(vtkPolyData* mesh,
-  const std::vector<vtkIdType>& cellIds,
-  std::vector<long long>& labels,
-  ProblemList& problems)
+bool ReadBoundaryLabels(vtkPolyData* mesh, const std::vector<vtkIdType>& cellIds,
+  std::vector<long long>& labels, ProblemList& problems)
 {
   vtkAbstractArray* abstractArray = mesh->GetCellData()->GetAbstractArray("BoundaryLabels");
-  if (!abstractArray) {
+  if (!abstractArray)
+  {
     problems.Add("cell data BoundaryLabels is missing");
     return false;
   }
   vtkDataArray* array = vtkDataArray::SafeDownCast(abstractArray);
-  if (!array) {
+  if (!array)
+  {
     problems.Add(Text("BoundaryLabels is not numeric (", abstractArray->GetClassName(), ")"));
     return false;
   }
-  if (array->GetNumberOfComponents() != 2) {
+  if (array->GetNumberOfComponents() != 2)
+  {
     problems.Add(
       Text("BoundaryLabels has ", array->GetNumberOfComponents(), " components, expected 2"));
     return false;
   }
-  if (array->GetNumberOfTuples() != mesh->GetNumberOfCells()) {
-    problems.Add(Text("BoundaryLabels has ",
-      array->GetNumberOfTuples(),
-      " tuples for ",
-      mesh->GetNumberOfCells(),
-      " cells"));
+  if (array->GetNumberOfTuples() != mesh->GetNumberOfCells())
+  {
+    problems.Add(Text("BoundaryLabels has ", array->GetNumberOfTuples(), " tuples for ",
+      mesh->GetNumberOfCells(), " cells"));
     return false;
   }
   labels.assign(2 * cellIds.size(), 0);
-  if (array->HasStandardMemoryLayout()) {
-    switch (array->GetDataType()) {
+  if (array->HasStandardMemoryLayout())
+  {
+    switch (array->GetDataType())
+    {
       vtkTemplateMacro(CopyLabels(
         static_cast<const VTK_TT*>(array->GetVoidPointer(0)), cellIds, labels, problems));
       default:
         problems.Add(Text("BoundaryLabels has unsupported type ", array->GetDataTypeAsString()));
         return false;
     }
-  } else {
+  }
+  else
+  {
     std::vector<double> values(2 * static_cast<std::size_t>(array->GetNumberOfTuples()));
-    for (vtkIdType tuple = 0; tuple < array->GetNumberOfTuples(); ++tuple) {
+    for (vtkIdType tuple = 0; tuple < array->GetNumberOfTuples(); ++tuple)
+    {
       array->GetTuple(tuple, &values[2 * static_cast<std::size_t>(tuple)]);
     }
     CopyLabels(values.data(), cellIds, labels, problems);
@@ -944,10 +1030,8 @@ bool ReadBoundaryLabels(vtkPolyData* mesh,
   return true;
 }
 
-void CheckLabelPairs(const std::vector<long long>& labels,
-  const std::vector<vtkIdType>& cellIds,
-  long long background,
-  ProblemList& problems)
+void CheckLabelPairs(const std::vector<long long>& labels, const std::vector<vtkIdType>& cellIds,
+  long long background, ProblemList& problems)
 {
   struct Tally
   {
@@ -958,33 +1042,35 @@ void CheckLabelPairs(const std::vector<long long>& labels,
   Tally same{ "the same material on both sides" };
   Tally backgroundFirst{ "the background as component 0" };
   Tally unordered{ "component 0 > component 1 (and component 1 is not the background)" };
-  for (std::size_t i = 0; i < cellIds.size(); ++i) {
+  for (std::size_t i = 0; i < cellIds.size(); ++i)
+  {
     const long long comp0 = labels[2 * i];
     const long long comp1 = labels[2 * i + 1];
     Tally* tally = nullptr;
-    if (comp0 == comp1) {
+    if (comp0 == comp1)
+    {
       tally = &same;
-    } else if (comp0 == background) {
+    }
+    else if (comp0 == background)
+    {
       tally = &backgroundFirst;
-    } else if (comp0 > comp1 && comp1 != background) {
+    }
+    else if (comp0 > comp1 && comp1 != background)
+    {
       tally = &unordered;
     }
-    if (tally && tally->Count++ == 0) {
+    if (tally && tally->Count++ == 0)
+    {
       tally->First = i;
     }
   }
-  for (const Tally* tally : { &same, &backgroundFirst, &unordered }) {
-    if (tally->Count > 0) {
-      problems.Add(Text(tally->Count,
-        " cells have ",
-        tally->What,
-        "; first: cell ",
-        cellIds[tally->First],
-        " with BoundaryLabels (",
-        labels[2 * tally->First],
-        ",",
-        labels[2 * tally->First + 1],
-        ")"));
+  for (const Tally* tally : { &same, &backgroundFirst, &unordered })
+  {
+    if (tally->Count > 0)
+    {
+      problems.Add(Text(tally->Count, " cells have ", tally->What, "; first: cell ",
+        cellIds[tally->First], " with BoundaryLabels (", labels[2 * tally->First], ",",
+        labels[2 * tally->First + 1], ")"));
     }
   }
 }
@@ -998,31 +1084,35 @@ struct PointIncidence
   std::vector<long long> Materials; // sorted per point
 };
 
-PointIncidence BuildIncidence(const CellList& cells,
-  const std::vector<long long>& labels,
-  std::size_t pointCount)
+PointIncidence BuildIncidence(
+  const CellList& cells, const std::vector<long long>& labels, std::size_t pointCount)
 {
   PointIncidence incidence;
   const std::size_t cellCount = cells.CellIds.size();
   incidence.CellOffsets.assign(pointCount + 1, 0);
-  for (const long long id : cells.Points) {
+  for (const long long id : cells.Points)
+  {
     ++incidence.CellOffsets[static_cast<std::size_t>(id) + 1];
   }
   std::partial_sum(
     incidence.CellOffsets.begin(), incidence.CellOffsets.end(), incidence.CellOffsets.begin());
   incidence.Cells.resize(cells.Points.size());
   std::vector<std::size_t> fill(incidence.CellOffsets.begin(), incidence.CellOffsets.end() - 1);
-  for (std::size_t cell = 0; cell < cellCount; ++cell) {
-    for (int k = 0; k < cells.CellSize; ++k) {
+  for (std::size_t cell = 0; cell < cellCount; ++cell)
+  {
+    for (int k = 0; k < cells.CellSize; ++k)
+    {
       const std::size_t point = static_cast<std::size_t>(cells.Points[cells.CellSize * cell + k]);
       incidence.Cells[fill[point]++] = cell;
     }
   }
   incidence.MaterialOffsets.assign(pointCount + 1, 0);
   std::vector<long long> around;
-  for (std::size_t point = 0; point < pointCount; ++point) {
+  for (std::size_t point = 0; point < pointCount; ++point)
+  {
     around.clear();
-    for (std::size_t i = incidence.CellOffsets[point]; i < incidence.CellOffsets[point + 1]; ++i) {
+    for (std::size_t i = incidence.CellOffsets[point]; i < incidence.CellOffsets[point + 1]; ++i)
+    {
       around.push_back(labels[2 * incidence.Cells[i]]);
       around.push_back(labels[2 * incidence.Cells[i] + 1]);
     }
@@ -1042,23 +1132,29 @@ std::vector<int> ReferenceNodeTypes(const CellList& cells, const PointIncidence&
   const std::size_t pointCount = incidence.CellOffsets.size() - 1;
   std::vector<int> types(pointCount, -1);
   std::vector<long long> neighbours;
-  for (std::size_t point = 0; point < pointCount; ++point) {
+  for (std::size_t point = 0; point < pointCount; ++point)
+  {
     const long long* materials = &incidence.Materials[0] + incidence.MaterialOffsets[point];
     const std::size_t materialCount =
       incidence.MaterialOffsets[point + 1] - incidence.MaterialOffsets[point];
-    if (materialCount < 2) {
+    if (materialCount < 2)
+    {
       continue;
     }
-    if (materialCount == 2) {
+    if (materialCount == 2)
+    {
       types[point] = 0;
       continue;
     }
     // In a triangle or a segment every other point is joined to this one by an edge.
     neighbours.clear();
-    for (std::size_t i = incidence.CellOffsets[point]; i < incidence.CellOffsets[point + 1]; ++i) {
+    for (std::size_t i = incidence.CellOffsets[point]; i < incidence.CellOffsets[point + 1]; ++i)
+    {
       const long long* ids = &cells.Points[cells.CellSize * incidence.Cells[i]];
-      for (int k = 0; k < cells.CellSize; ++k) {
-        if (ids[k] != static_cast<long long>(point)) {
+      for (int k = 0; k < cells.CellSize; ++k)
+      {
+        if (ids[k] != static_cast<long long>(point))
+        {
           neighbours.push_back(ids[k]);
         }
       }
@@ -1066,10 +1162,12 @@ std::vector<int> ReferenceNodeTypes(const CellList& cells, const PointIncidence&
     std::sort(neighbours.begin(), neighbours.end());
     neighbours.erase(std::unique(neighbours.begin(), neighbours.end()), neighbours.end());
     int fullNeighbours = 0;
-    for (const long long neighbour : neighbours) {
+    for (const long long neighbour : neighbours)
+    {
       const long long* begin = &incidence.Materials[0] + incidence.MaterialOffsets[neighbour];
       const long long* end = &incidence.Materials[0] + incidence.MaterialOffsets[neighbour + 1];
-      if (std::includes(begin, end, materials, materials + materialCount)) {
+      if (std::includes(begin, end, materials, materials + materialCount))
+      {
         ++fullNeighbours;
       }
     }
@@ -1082,57 +1180,51 @@ std::vector<int> ReferenceNodeTypes(const CellList& cells, const PointIncidence&
 vtkAbstractArray* NodeTypeArray(vtkPolyData* mesh, ProblemList& problems)
 {
   vtkAbstractArray* array = mesh->GetPointData()->GetAbstractArray("NodeType");
-  if (!array) {
+  if (!array)
+  {
     problems.Add("point data NodeType is missing");
     return nullptr;
   }
-  if (array->GetDataType() != VTK_UNSIGNED_CHAR) {
+  if (array->GetDataType() != VTK_UNSIGNED_CHAR)
+  {
     problems.Add(Text("NodeType is ", array->GetDataTypeAsString(), ", expected unsigned char"));
     return nullptr;
   }
   if (array->GetNumberOfComponents() != 1 ||
-    array->GetNumberOfTuples() != mesh->GetNumberOfPoints()) {
-    problems.Add(Text("NodeType has ",
-      array->GetNumberOfComponents(),
-      " components and ",
-      array->GetNumberOfTuples(),
-      " tuples, expected 1 and ",
-      mesh->GetNumberOfPoints()));
+    array->GetNumberOfTuples() != mesh->GetNumberOfPoints())
+  {
+    problems.Add(Text("NodeType has ", array->GetNumberOfComponents(), " components and ",
+      array->GetNumberOfTuples(), " tuples, expected 1 and ", mesh->GetNumberOfPoints()));
     return nullptr;
   }
   return array;
 }
 
-void CheckNodeTypes(vtkAbstractArray* array,
-  const CellList& cells,
-  const PointIncidence& incidence,
+void CheckNodeTypes(vtkAbstractArray* array, const CellList& cells, const PointIncidence& incidence,
   ProblemList& problems)
 {
   const std::vector<int> expected = ReferenceNodeTypes(cells, incidence);
   std::size_t wrong = 0;
   std::size_t first = 0;
-  for (std::size_t point = 0; point < expected.size(); ++point) {
-    if (expected[point] < 0) {
+  for (std::size_t point = 0; point < expected.size(); ++point)
+  {
+    if (expected[point] < 0)
+    {
       continue;
     }
     const int actual = array->GetVariantValue(static_cast<vtkIdType>(point)).ToInt();
-    if (actual != expected[point] && wrong++ == 0) {
+    if (actual != expected[point] && wrong++ == 0)
+    {
       first = point;
     }
   }
-  if (wrong > 0) {
+  if (wrong > 0)
+  {
     const long long* materials = &incidence.Materials[0] + incidence.MaterialOffsets[first];
     const long long* materialsEnd = &incidence.Materials[0] + incidence.MaterialOffsets[first + 1];
-    problems.Add(Text(wrong,
-      " points have a wrong NodeType; first: point ",
-      first,
-      " has ",
-      array->GetVariantValue(static_cast<vtkIdType>(first)).ToInt(),
-      ", expected ",
-      expected[first],
-      " (materials ",
-      JoinLabels(materials, materialsEnd),
-      ")"));
+    problems.Add(Text(wrong, " points have a wrong NodeType; first: point ", first, " has ",
+      array->GetVariantValue(static_cast<vtkIdType>(first)).ToInt(), ", expected ", expected[first],
+      " (materials ", JoinLabels(materials, materialsEnd), ")"));
   }
 }
 
@@ -1140,9 +1232,7 @@ void CheckNodeTypes(vtkAbstractArray* array,
 // with a (b, a); in 2D every point must have as many outgoing as incoming segments.
 // Entries are grouped by undirected edge (2D: by point) and the signed uses summed per
 // material within each group.
-void CheckClosure(const CellList& cells,
-  const std::vector<long long>& labels,
-  long long background,
+void CheckClosure(const CellList& cells, const std::vector<long long>& labels, long long background,
   ProblemList& problems)
 {
   struct Use
@@ -1158,15 +1248,20 @@ void CheckClosure(const CellList& cells,
   const std::size_t cellCount = cells.CellIds.size();
   std::vector<Use> uses;
   uses.reserve(cellCount * static_cast<std::size_t>(cells.CellSize));
-  for (std::size_t cell = 0; cell < cellCount; ++cell) {
+  for (std::size_t cell = 0; cell < cellCount; ++cell)
+  {
     const long long* ids = &cells.Points[cells.CellSize * cell];
-    if (cells.CellSize == 3) {
-      for (int e = 0; e < 3; ++e) {
+    if (cells.CellSize == 3)
+    {
+      for (int e = 0; e < 3; ++e)
+      {
         const long long from = ids[e];
         const long long to = ids[(e + 1) % 3];
         uses.push_back({ std::min(from, to), std::max(from, to), cell, from < to ? 1 : -1 });
       }
-    } else {
+    }
+    else
+    {
       uses.push_back({ ids[0], -1, cell, 1 });
       uses.push_back({ ids[1], -1, cell, -1 });
     }
@@ -1181,40 +1276,50 @@ void CheckClosure(const CellList& cells,
   };
   std::vector<std::pair<long long, Unmatched>> unmatchedByLabel; // few labels: linear search
   std::vector<std::pair<long long, int>> netByLabel;
-  auto addNet = [&netByLabel](long long label, int sign) {
-    for (auto& entry : netByLabel) {
-      if (entry.first == label) {
+  auto addNet = [&netByLabel](long long label, int sign)
+  {
+    for (auto& entry : netByLabel)
+    {
+      if (entry.first == label)
+      {
         entry.second += sign;
         return;
       }
     }
     netByLabel.emplace_back(label, sign);
   };
-  for (std::size_t begin = 0; begin < uses.size();) {
+  for (std::size_t begin = 0; begin < uses.size();)
+  {
     std::size_t end = begin + 1;
-    while (end < uses.size() && uses[end].Key0 == uses[begin].Key0 &&
-      uses[end].Key1 == uses[begin].Key1) {
+    while (
+      end < uses.size() && uses[end].Key0 == uses[begin].Key0 && uses[end].Key1 == uses[begin].Key1)
+    {
       ++end;
     }
     netByLabel.clear();
-    for (std::size_t i = begin; i < end; ++i) {
+    for (std::size_t i = begin; i < end; ++i)
+    {
       const long long comp0 = labels[2 * uses[i].Cell];
       const long long comp1 = labels[2 * uses[i].Cell + 1];
-      if (comp0 != background) {
+      if (comp0 != background)
+      {
         addNet(comp0, uses[i].Sign);
       }
-      if (comp1 != background) {
+      if (comp1 != background)
+      {
         addNet(comp1, -uses[i].Sign);
       }
     }
-    for (const auto& entry : netByLabel) {
-      if (entry.second == 0) {
+    for (const auto& entry : netByLabel)
+    {
+      if (entry.second == 0)
+      {
         continue;
       }
-      auto found = std::find_if(unmatchedByLabel.begin(),
-        unmatchedByLabel.end(),
+      auto found = std::find_if(unmatchedByLabel.begin(), unmatchedByLabel.end(),
         [&entry](const std::pair<long long, Unmatched>& u) { return u.first == entry.first; });
-      if (found == unmatchedByLabel.end()) {
+      if (found == unmatchedByLabel.end())
+      {
         unmatchedByLabel.push_back(
           { entry.first, { 0, uses[begin].Key0, uses[begin].Key1, entry.second } });
         found = unmatchedByLabel.end() - 1;
@@ -1223,43 +1328,25 @@ void CheckClosure(const CellList& cells,
     }
     begin = end;
   }
-  std::sort(unmatchedByLabel.begin(),
-    unmatchedByLabel.end(),
-    [](const std::pair<long long, Unmatched>& x, const std::pair<long long, Unmatched>& y) {
-      return x.first < y.first;
-    });
-  for (const auto& entry : unmatchedByLabel) {
+  std::sort(unmatchedByLabel.begin(), unmatchedByLabel.end(),
+    [](const std::pair<long long, Unmatched>& x, const std::pair<long long, Unmatched>& y)
+    { return x.first < y.first; });
+  for (const auto& entry : unmatchedByLabel)
+  {
     const Unmatched& u = entry.second;
-    if (cells.CellSize == 3) {
+    if (cells.CellSize == 3)
+    {
       const long long from = u.Net > 0 ? u.Key0 : u.Key1;
       const long long to = u.Net > 0 ? u.Key1 : u.Key0;
-      problems.Add(Text("material ",
-        entry.first,
-        " is not closed and consistently oriented: ",
-        u.Count,
-        " unmatched edges; first: directed edge ",
-        from,
-        "->",
-        to,
-        " (outward of it) ",
-        "occurs ",
-        std::abs(u.Net),
-        " more time(s) than ",
-        to,
-        "->",
-        from));
-    } else {
-      problems.Add(Text("material ",
-        entry.first,
-        " is not closed and consistently oriented: ",
-        u.Count,
-        " unbalanced points; first: point ",
-        u.Key0,
-        " has ",
-        std::abs(u.Net),
-        " more ",
-        u.Net > 0 ? "outgoing than incoming" : "incoming than outgoing",
-        " segments"));
+      problems.Add(Text("material ", entry.first, " is not closed and consistently oriented: ",
+        u.Count, " unmatched edges; first: directed edge ", from, "->", to, " (outward of it) ",
+        "occurs ", std::abs(u.Net), " more time(s) than ", to, "->", from));
+    }
+    else
+    {
+      problems.Add(Text("material ", entry.first, " is not closed and consistently oriented: ",
+        u.Count, " unbalanced points; first: point ", u.Key0, " has ", std::abs(u.Net), " more ",
+        u.Net > 0 ? "outgoing than incoming" : "incoming than outgoing", " segments"));
     }
   }
 }
@@ -1273,46 +1360,48 @@ void CheckDuplicateCells(const CellList& cells, ProblemList& problems)
   };
   const std::size_t cellCount = cells.CellIds.size();
   std::vector<Key> keys(cellCount);
-  for (std::size_t cell = 0; cell < cellCount; ++cell) {
+  for (std::size_t cell = 0; cell < cellCount; ++cell)
+  {
     keys[cell].Ids = { -1, -1, -1 };
     std::copy_n(&cells.Points[cells.CellSize * cell], cells.CellSize, keys[cell].Ids.begin());
     std::sort(keys[cell].Ids.begin(), keys[cell].Ids.begin() + cells.CellSize);
     keys[cell].Cell = cell;
   }
-  std::sort(keys.begin(), keys.end(), [](const Key& x, const Key& y) {
-    return x.Ids != y.Ids ? x.Ids < y.Ids : x.Cell < y.Cell;
-  });
+  std::sort(keys.begin(), keys.end(),
+    [](const Key& x, const Key& y) { return x.Ids != y.Ids ? x.Ids < y.Ids : x.Cell < y.Cell; });
   std::size_t duplicates = 0;
   std::pair<std::size_t, std::size_t> first;
-  for (std::size_t i = 1; i < cellCount; ++i) {
-    if (keys[i].Ids == keys[i - 1].Ids && duplicates++ == 0) {
+  for (std::size_t i = 1; i < cellCount; ++i)
+  {
+    if (keys[i].Ids == keys[i - 1].Ids && duplicates++ == 0)
+    {
       first = { keys[i - 1].Cell, keys[i].Cell };
     }
   }
-  if (duplicates > 0) {
-    problems.Add(Text(duplicates,
-      " duplicate cells (same points); first: cells ",
-      cells.CellIds[first.first],
-      " and ",
-      cells.CellIds[first.second]));
+  if (duplicates > 0)
+  {
+    problems.Add(Text(duplicates, " duplicate cells (same points); first: cells ",
+      cells.CellIds[first.first], " and ", cells.CellIds[first.second]));
   }
 }
 
-void CheckDegenerateCells(const CellList& cells,
-  const std::vector<double>& coords,
-  ProblemList& problems)
+void CheckDegenerateCells(
+  const CellList& cells, const std::vector<double>& coords, ProblemList& problems)
 {
   std::size_t repeated = 0;
   std::size_t zeroSize = 0;
   std::size_t firstRepeated = 0;
   std::size_t firstZeroSize = 0;
-  for (std::size_t cell = 0; cell < cells.CellIds.size(); ++cell) {
+  for (std::size_t cell = 0; cell < cells.CellIds.size(); ++cell)
+  {
     const long long* ids = &cells.Points[cells.CellSize * cell];
     const bool repeats = cells.CellSize == 3
       ? (ids[0] == ids[1] || ids[1] == ids[2] || ids[2] == ids[0])
       : ids[0] == ids[1];
-    if (repeats) {
-      if (repeated++ == 0) {
+    if (repeats)
+    {
+      if (repeated++ == 0)
+      {
         firstRepeated = cell;
       }
       continue;
@@ -1321,35 +1410,36 @@ void CheckDegenerateCells(const CellList& cells,
     const double* q = &coords[3 * ids[1]];
     const double u[3] = { q[0] - p[0], q[1] - p[1], q[2] - p[2] };
     bool zero = false;
-    if (cells.CellSize == 2) {
+    if (cells.CellSize == 2)
+    {
       zero = u[0] == 0 && u[1] == 0 && u[2] == 0;
-    } else {
+    }
+    else
+    {
       // Zero area up to rounding: the sine of the angle at p below 1e-12.
       const double* r = &coords[3 * ids[2]];
       const double v[3] = { r[0] - p[0], r[1] - p[1], r[2] - p[2] };
-      const double n[3] = {
-        u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]
-      };
+      const double n[3] = { u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2],
+        u[0] * v[1] - u[1] * v[0] };
       const double crossLength = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
       const double lengths = std::sqrt(u[0] * u[0] + u[1] * u[1] + u[2] * u[2]) *
         std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
       zero = !(crossLength > 1e-12 * lengths);
     }
-    if (zero && zeroSize++ == 0) {
+    if (zero && zeroSize++ == 0)
+    {
       firstZeroSize = cell;
     }
   }
-  if (repeated > 0) {
-    problems.Add(Text(repeated,
-      " degenerate cells with a repeated point; first: cell ",
+  if (repeated > 0)
+  {
+    problems.Add(Text(repeated, " degenerate cells with a repeated point; first: cell ",
       cells.CellIds[firstRepeated]));
   }
-  if (zeroSize > 0) {
-    problems.Add(Text(zeroSize,
-      " degenerate cells of zero ",
-      cells.CellSize == 3 ? "area" : "length",
-      "; first: cell ",
-      cells.CellIds[firstZeroSize]));
+  if (zeroSize > 0)
+  {
+    problems.Add(Text(zeroSize, " degenerate cells of zero ",
+      cells.CellSize == 3 ? "area" : "length", "; first: cell ", cells.CellIds[firstZeroSize]));
   }
 }
 
@@ -1358,70 +1448,70 @@ void CheckPoints(const CellList& cells, const std::vector<double>& coords, Probl
   const std::size_t pointCount = coords.size() / 3;
   std::size_t nonFinite = 0;
   std::size_t firstNonFinite = 0;
-  for (std::size_t point = 0; point < pointCount; ++point) {
+  for (std::size_t point = 0; point < pointCount; ++point)
+  {
     const double* p = &coords[3 * point];
-    if (!(std::isfinite(p[0]) && std::isfinite(p[1]) && std::isfinite(p[2])) && nonFinite++ == 0) {
+    if (!(std::isfinite(p[0]) && std::isfinite(p[1]) && std::isfinite(p[2])) && nonFinite++ == 0)
+    {
       firstNonFinite = point;
     }
   }
-  if (nonFinite > 0) {
+  if (nonFinite > 0)
+  {
     problems.Add(
       Text(nonFinite, " points with non-finite coordinates; first: point ", firstNonFinite));
   }
 
   std::vector<std::size_t> order(pointCount);
   std::iota(order.begin(), order.end(), std::size_t(0));
-  auto coordinatesOf = [&coords](std::size_t point) {
+  auto coordinatesOf = [&coords](std::size_t point)
+  {
     return std::array<double, 3>{ coords[3 * point], coords[3 * point + 1], coords[3 * point + 2] };
   };
-  std::sort(order.begin(), order.end(), [&](std::size_t x, std::size_t y) {
-    const auto cx = coordinatesOf(x);
-    const auto cy = coordinatesOf(y);
-    return cx != cy ? cx < cy : x < y;
-  });
+  std::sort(order.begin(), order.end(),
+    [&](std::size_t x, std::size_t y)
+    {
+      const auto cx = coordinatesOf(x);
+      const auto cy = coordinatesOf(y);
+      return cx != cy ? cx < cy : x < y;
+    });
   std::size_t coincident = 0;
   std::pair<std::size_t, std::size_t> first;
-  for (std::size_t i = 1; i < pointCount; ++i) {
-    if (coordinatesOf(order[i]) == coordinatesOf(order[i - 1]) && coincident++ == 0) {
+  for (std::size_t i = 1; i < pointCount; ++i)
+  {
+    if (coordinatesOf(order[i]) == coordinatesOf(order[i - 1]) && coincident++ == 0)
+    {
       first = { order[i - 1], order[i] };
     }
   }
-  if (coincident > 0) {
+  if (coincident > 0)
+  {
     const auto c = coordinatesOf(first.first);
-    problems.Add(Text(coincident,
-      " coincident unmerged points; first: points ",
-      first.first,
-      " and ",
-      first.second,
-      " at (",
-      c[0],
-      ", ",
-      c[1],
-      ", ",
-      c[2],
-      ")"));
+    problems.Add(Text(coincident, " coincident unmerged points; first: points ", first.first,
+      " and ", first.second, " at (", c[0], ", ", c[1], ", ", c[2], ")"));
   }
 
   std::vector<bool> used(pointCount, false);
-  for (const long long id : cells.Points) {
+  for (const long long id : cells.Points)
+  {
     used[static_cast<std::size_t>(id)] = true;
   }
   const auto unusedIt = std::find(used.begin(), used.end(), false);
-  if (unusedIt != used.end()) {
-    problems.Add(Text(std::count(used.begin(), used.end(), false),
-      " unused points; first: point ",
+  if (unusedIt != used.end())
+  {
+    problems.Add(Text(std::count(used.begin(), used.end(), false), " unused points; first: point ",
       unusedIt - used.begin()));
   }
 }
 }
 
-InvariantReport CheckInvariants(vtkPolyData* mesh,
-  long long background,
-  const InvariantOptions& options)
+InvariantReport CheckInvariants(
+  vtkPolyData* mesh, long long background, const InvariantOptions& options)
 {
   InvariantReport report;
   ProblemList problems(report.problems);
-  if (!mesh) {
+  if (!mesh)
+  {
     problems.Add("the mesh is null");
     return report;
   }
@@ -1429,48 +1519,44 @@ InvariantReport CheckInvariants(vtkPolyData* mesh,
   const vtkIdType lineCount = mesh->GetLines()->GetNumberOfCells();
   const vtkIdType polyCount = mesh->GetPolys()->GetNumberOfCells();
   const vtkIdType stripCount = mesh->GetStrips()->GetNumberOfCells();
-  if (mesh->GetNumberOfPoints() == 0 && mesh->GetNumberOfCells() == 0) {
+  if (mesh->GetNumberOfPoints() == 0 && mesh->GetNumberOfCells() == 0)
+  {
     return report;
   }
-  if (vertCount > 0 || stripCount > 0) {
-    problems.Add(Text("the mesh has ",
-      vertCount,
-      " vertex cells and ",
-      stripCount,
+  if (vertCount > 0 || stripCount > 0)
+  {
+    problems.Add(Text("the mesh has ", vertCount, " vertex cells and ", stripCount,
       " triangle strips; only triangles or only line segments are allowed"));
   }
-  if (lineCount > 0 && polyCount > 0) {
-    problems.Add(Text("the mesh mixes ",
-      polyCount,
-      " polygons and ",
-      lineCount,
+  if (lineCount > 0 && polyCount > 0)
+  {
+    problems.Add(Text("the mesh mixes ", polyCount, " polygons and ", lineCount,
       " lines; it must hold triangles only (3D) or segments only (2D)"));
     return report;
   }
   const bool is2D = lineCount > 0;
   const CellList cells = is2D ? ReadCells(mesh->GetLines(), vertCount, 2)
                               : ReadCells(mesh->GetPolys(), vertCount + lineCount, 3);
-  if (cells.WrongSizeCount > 0) {
+  if (cells.WrongSizeCount > 0)
+  {
     problems.Add(Text(cells.WrongSizeCount,
-      is2D ? " lines are not 2-point segments" : " polygons are not triangles",
-      "; first: cell ",
+      is2D ? " lines are not 2-point segments" : " polygons are not triangles", "; first: cell ",
       cells.FirstWrongSize));
     return report;
   }
-  if (cells.CellIds.empty()) {
+  if (cells.CellIds.empty())
+  {
     problems.Add(Text("the mesh has ", mesh->GetNumberOfPoints(), " points but no cells"));
     return report;
   }
   const std::vector<double> coords = ReadPoints(mesh);
   const std::size_t pointCount = coords.size() / 3;
-  for (std::size_t i = 0; i < cells.Points.size(); ++i) {
-    if (cells.Points[i] < 0 || static_cast<std::size_t>(cells.Points[i]) >= pointCount) {
-      problems.Add(Text("cell ",
-        cells.CellIds[i / cells.CellSize],
-        " refers to point ",
-        cells.Points[i],
-        " of ",
-        pointCount));
+  for (std::size_t i = 0; i < cells.Points.size(); ++i)
+  {
+    if (cells.Points[i] < 0 || static_cast<std::size_t>(cells.Points[i]) >= pointCount)
+    {
+      problems.Add(Text("cell ", cells.CellIds[i / cells.CellSize], " refers to point ",
+        cells.Points[i], " of ", pointCount));
       return report;
     }
   }
@@ -1478,33 +1564,31 @@ InvariantReport CheckInvariants(vtkPolyData* mesh,
   std::vector<long long> labels;
   const bool haveLabels = ReadBoundaryLabels(mesh, cells.CellIds, labels, problems);
   vtkAbstractArray* nodeTypes = NodeTypeArray(mesh, problems);
-  if (haveLabels) {
+  if (haveLabels)
+  {
     CheckLabelPairs(labels, cells.CellIds, background, problems);
-    if (nodeTypes) {
+    if (nodeTypes)
+    {
       CheckNodeTypes(nodeTypes, cells, BuildIncidence(cells, labels, pointCount), problems);
     }
-    try {
-      report.materials = m3c::MeasureMaterials(coords.data(),
-        pointCount,
-        cells.Points.data(),
-        cells.CellSize,
-        cells.CellIds.size(),
-        labels.data(),
-        background,
-        options.planeNormal);
-    } catch (const std::exception& error) {
+    try
+    {
+      report.materials = m3c::MeasureMaterials(coords.data(), pointCount, cells.Points.data(),
+        cells.CellSize, cells.CellIds.size(), labels.data(), background, options.planeNormal);
+    }
+    catch (const std::exception& error)
+    {
       problems.Add(Text("cannot measure the materials: ", error.what()));
     }
-    if (options.expectClosed) {
+    if (options.expectClosed)
+    {
       CheckClosure(cells, labels, background, problems);
-      for (const m3c::MaterialMeasure& material : report.materials) {
-        if (!(material.volume > 0)) {
-          problems.Add(Text("material ",
-            material.label,
-            " encloses a non-positive ",
-            is2D ? "area " : "volume ",
-            material.volume,
-            " (inside out or open)"));
+      for (const m3c::MaterialMeasure& material : report.materials)
+      {
+        if (!(material.volume > 0))
+        {
+          problems.Add(Text("material ", material.label, " encloses a non-positive ",
+            is2D ? "area " : "volume ", material.volume, " (inside out or open)"));
         }
       }
     }
@@ -1512,14 +1596,13 @@ InvariantReport CheckInvariants(vtkPolyData* mesh,
   CheckDuplicateCells(cells, problems);
   CheckDegenerateCells(cells, coords, problems);
   CheckPoints(cells, coords, problems);
-  if (options.checkIntersections && !is2D) {
+  if (options.checkIntersections && !is2D)
+  {
     const auto pairs = FindIntersectingTriangles(mesh, 10);
-    if (!pairs.empty()) {
-      problems.Add(Text(pairs.size(),
-        pairs.size() >= 10 ? " or more" : "",
-        " pairs of triangles intersect improperly; first: cells ",
-        pairs[0].first,
-        " and ",
+    if (!pairs.empty())
+    {
+      problems.Add(Text(pairs.size(), pairs.size() >= 10 ? " or more" : "",
+        " pairs of triangles intersect improperly; first: cells ", pairs[0].first, " and ",
         pairs[0].second));
     }
   }
@@ -1529,18 +1612,35 @@ InvariantReport CheckInvariants(vtkPolyData* mesh,
 std::string Describe(const InvariantReport& report)
 {
   std::ostringstream text;
-  if (report.ok()) {
+  if (report.ok())
+  {
     text << "all invariants hold\n";
-  } else {
+  }
+  else
+  {
     text << report.problems.size() << " problem(s):\n";
-    for (const std::string& problem : report.problems) {
+    for (const std::string& problem : report.problems)
+    {
       text << "  - " << problem << "\n";
     }
   }
-  for (const m3c::MaterialMeasure& material : report.materials) {
+  for (const m3c::MaterialMeasure& material : report.materials)
+  {
     text << "  material " << material.label << ": " << material.cells << " cells, area "
          << material.area << ", volume " << material.volume << "\n";
   }
   return text.str();
+}
+
+std::set<long long> MaterialsOf(vtkPolyData* mesh)
+{
+  std::set<long long> materials;
+  vtkDataArray* labels = mesh->GetCellData()->GetArray("BoundaryLabels");
+  for (vtkIdType c = 0; labels && c < labels->GetNumberOfTuples(); ++c)
+  {
+    materials.insert(static_cast<long long>(labels->GetComponent(c, 0)));
+    materials.insert(static_cast<long long>(labels->GetComponent(c, 1)));
+  }
+  return materials;
 }
 }

@@ -11,13 +11,15 @@
 #include <vtkType.h>
 
 #include <cstddef>
+#include <set>
 #include <string>
 #include <utility>
 #include <vector>
 
 class vtkPolyData;
 
-namespace mmtest {
+namespace mmtest
+{
 /// True when two closed triangles meet anywhere other than in the vertices/edge they
 /// share. Shared vertices are recognised by id (equal ids = same point); a vertex of one
 /// triangle that merely coincides with a vertex of the other counts as a contact.
@@ -27,10 +29,8 @@ namespace mmtest {
 /// degeneracy is a separate defect.
 /// Exact (integer predicates only) for |coordinate| < 2^30, so in particular < 2^16;
 /// throws std::out_of_range for larger coordinates.
-bool TrianglesIntersectImproperly(const long long a[3][3],
-  const long long aIds[3],
-  const long long b[3][3],
-  const long long bIds[3]);
+bool TrianglesIntersectImproperly(const long long a[3][3], const long long aIds[3],
+  const long long b[3][3], const long long bIds[3]);
 
 /// The same question for arbitrary coordinates, with the same shared-id rules and a
 /// relative tolerance: an orientation determinant below 1e-10 of the product of its
@@ -38,17 +38,15 @@ bool TrianglesIntersectImproperly(const long long a[3][3],
 /// lies on it). So contacts survive rounding (after smoothing or an anisotropic spacing)
 /// and near-coplanar fold-backs count as overlaps; a triangle of zero area up to the
 /// tolerance gives false.
-bool TrianglesIntersectImproperly(const double a[3][3],
-  const long long aIds[3],
-  const double b[3][3],
-  const long long bIds[3]);
+bool TrianglesIntersectImproperly(
+  const double a[3][3], const long long aIds[3], const double b[3][3], const long long bIds[3]);
 
 /// Pairs of triangles of `mesh` (its Polys; cell ids, smaller first) that intersect
 /// improperly; stops after maxReported pairs. When every coordinate * 2 is an integer
 /// (half-voxel grid, identity spacing) the exact test is used, else the double one.
 /// Uses a uniform grid over the triangles' bounding boxes, so it scales linearly.
-std::vector<std::pair<vtkIdType, vtkIdType>> FindIntersectingTriangles(vtkPolyData* mesh,
-  std::size_t maxReported = 10);
+std::vector<std::pair<vtkIdType, vtkIdType>> FindIntersectingTriangles(
+  vtkPolyData* mesh, std::size_t maxReported = 10);
 
 struct InvariantOptions
 {
@@ -73,12 +71,14 @@ struct InvariantReport
 /// duplicate or degenerate cells, no coincident or unused points; and when
 /// checkIntersections (3D), no improperly intersecting triangles.
 /// A mesh without points and cells is valid (the empty output of a failed filter).
-InvariantReport CheckInvariants(vtkPolyData* mesh,
-  long long background,
-  const InvariantOptions& options = {});
+InvariantReport CheckInvariants(
+  vtkPolyData* mesh, long long background, const InvariantOptions& options = {});
 
 /// The report as text for a gtest failure message.
 std::string Describe(const InvariantReport& report);
+
+/// The labels that appear in a mesh's BoundaryLabels.
+std::set<long long> MaterialsOf(vtkPolyData* mesh);
 }
 
 #endif

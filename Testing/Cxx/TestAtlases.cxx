@@ -21,14 +21,16 @@
 #include <map>
 #include <sstream>
 
-namespace {
+namespace
+{
 const std::string AtlasDirectory = MULTIMATERIAL_ATLAS_DIR;
 const std::string CountsFile = std::string(MULTIMATERIAL_DATA_DIR) + "/Baseline/atlas-counts.txt";
 
 vtkSmartPointer<vtkImageData> ReadAtlas(const std::string& name)
 {
   const std::string path = AtlasDirectory + "/" + name;
-  if (!std::ifstream(path)) {
+  if (!std::ifstream(path))
+  {
     return nullptr;
   }
   vtkNew<vtkNIFTIImageReader> reader;
@@ -46,14 +48,16 @@ std::map<std::string, std::pair<long long, long long>> ReadCounts()
   std::ifstream in(CountsFile);
   std::string name;
   long long triangles, points;
-  while (in >> name >> triangles >> points) {
+  while (in >> name >> triangles >> points)
+  {
     counts[name] = { triangles, points };
   }
   return counts;
 }
 
 class Atlas : public ::testing::TestWithParam<std::string>
-{};
+{
+};
 
 TEST_P(Atlas, EveryLabelIsClosedAndKeepsItsVolume)
 {
@@ -73,20 +77,24 @@ TEST_P(Atlas, EveryLabelIsClosedAndKeepsItsVolume)
   // Voxel counts per label.
   std::map<long long, long long> voxels;
   vtkDataArray* labels = image->GetPointData()->GetScalars();
-  for (vtkIdType i = 0; i < labels->GetNumberOfTuples(); ++i) {
+  for (vtkIdType i = 0; i < labels->GetNumberOfTuples(); ++i)
+  {
     ++voxels[static_cast<long long>(labels->GetTuple1(i))];
   }
   voxels.erase(0);
   const double* spacing = image->GetSpacing();
   const double voxelVolume = spacing[0] * spacing[1] * spacing[2];
   std::map<long long, double> enclosed;
-  for (const auto& material : report.materials) {
+  for (const auto& material : report.materials)
+  {
     enclosed[material.label] = material.volume;
   }
   int compared = 0;
-  for (const auto& [label, count] : voxels) {
+  for (const auto& [label, count] : voxels)
+  {
     ASSERT_TRUE(enclosed.count(label)) << "label " << label << " has no surface";
-    if (count >= 1000) {
+    if (count >= 1000)
+    {
       const double expected = count * voxelVolume;
       EXPECT_NEAR(enclosed[label], expected, 0.1 * expected) << "label " << label;
       ++compared;
@@ -96,11 +104,13 @@ TEST_P(Atlas, EveryLabelIsClosedAndKeepsItsVolume)
   EXPECT_GT(compared, 0);
 
   const auto counts = ReadCounts();
-  if (std::getenv("MULTIMATERIAL_UPDATE_BASELINES")) {
+  if (std::getenv("MULTIMATERIAL_UPDATE_BASELINES"))
+  {
     auto updated = counts;
     updated[name] = { mesh->GetNumberOfCells(), mesh->GetNumberOfPoints() };
     std::ofstream out(CountsFile);
-    for (const auto& [atlas, numbers] : updated) {
+    for (const auto& [atlas, numbers] : updated)
+    {
       out << atlas << " " << numbers.first << " " << numbers.second << "\n";
     }
     std::cout << "updated " << CountsFile << " for " << name << "\n";
@@ -111,18 +121,17 @@ TEST_P(Atlas, EveryLabelIsClosedAndKeepsItsVolume)
   EXPECT_EQ(mesh->GetNumberOfPoints(), counts.at(name).second);
 }
 
-INSTANTIATE_TEST_SUITE_P(MricronData,
-  Atlas,
+INSTANTIATE_TEST_SUITE_P(MricronData, Atlas,
   ::testing::Values("aal.nii.gz", "HarvardOxford-cort-maxprob-thr0-1mm.nii.gz"),
-  [](const ::testing::TestParamInfo<std::string>& info) {
-    return info.param.substr(0, 3) == "aal" ? std::string("AAL") : std::string("HarvardOxford");
-  });
+  [](const ::testing::TestParamInfo<std::string>& info)
+  { return info.param.substr(0, 3) == "aal" ? std::string("AAL") : std::string("HarvardOxford"); });
 
 TEST(AtlasThreads, SameOutputForOneAndTwoThreads)
 {
   auto image = ReadAtlas("aal.nii.gz");
   ASSERT_TRUE(image);
-  auto run = [&](int threads) {
+  auto run = [&](int threads)
+  {
     vtkSMPTools::Initialize(threads);
     vtkNew<vtkMultiMaterialMarchingCubes> m3c;
     m3c->SetInputData(image);

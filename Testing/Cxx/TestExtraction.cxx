@@ -42,7 +42,8 @@
 #include <random>
 #include <set>
 
-namespace {
+namespace
+{
 struct Geometry
 {
   double Spacing[3] = { 1, 1, 1 };
@@ -51,9 +52,8 @@ struct Geometry
 };
 
 template <typename ArrayType>
-vtkSmartPointer<vtkImageData> MakeImage(const int dims[3],
-  const std::vector<long long>& labels,
-  const Geometry& geometry = {})
+vtkSmartPointer<vtkImageData> MakeImage(
+  const int dims[3], const std::vector<long long>& labels, const Geometry& geometry = {})
 {
   auto image = vtkSmartPointer<vtkImageData>::New();
   image->SetDimensions(dims[0], dims[1], dims[2]);
@@ -63,7 +63,8 @@ vtkSmartPointer<vtkImageData> MakeImage(const int dims[3],
   auto values = vtkSmartPointer<ArrayType>::New();
   values->SetName("labels");
   values->SetNumberOfValues(static_cast<vtkIdType>(labels.size()));
-  for (std::size_t i = 0; i < labels.size(); ++i) {
+  for (std::size_t i = 0; i < labels.size(); ++i)
+  {
     values->SetValue(
       static_cast<vtkIdType>(i), static_cast<typename ArrayType::ValueType>(labels[i]));
   }
@@ -84,24 +85,31 @@ std::vector<long long> RandomLabels(const int dims[3], int count, double noise, 
     int Label;
   };
   std::vector<Seed> seeds;
-  for (int s = 0; s < 2 * count; ++s) {
+  for (int s = 0; s < 2 * count; ++s)
+  {
     seeds.push_back(
       { unit(random) * dims[0], unit(random) * dims[1], unit(random) * dims[2], s % count });
   }
   std::vector<long long> labels(std::size_t(dims[0]) * dims[1] * dims[2]);
   std::size_t index = 0;
-  for (int k = 0; k < dims[2]; ++k) {
-    for (int j = 0; j < dims[1]; ++j) {
-      for (int i = 0; i < dims[0]; ++i, ++index) {
+  for (int k = 0; k < dims[2]; ++k)
+  {
+    for (int j = 0; j < dims[1]; ++j)
+    {
+      for (int i = 0; i < dims[0]; ++i, ++index)
+      {
         double best = 1e300;
-        for (const Seed& s : seeds) {
+        for (const Seed& s : seeds)
+        {
           const double d = (i - s.X) * (i - s.X) + (j - s.Y) * (j - s.Y) + (k - s.Z) * (k - s.Z);
-          if (d < best) {
+          if (d < best)
+          {
             best = d;
             labels[index] = s.Label;
           }
         }
-        if (unit(random) < noise) {
+        if (unit(random) < noise)
+        {
           labels[index] = anyLabel(random);
         }
       }
@@ -110,8 +118,8 @@ std::vector<long long> RandomLabels(const int dims[3], int count, double noise, 
   return labels;
 }
 
-vtkSmartPointer<vtkPolyData> Extract(vtkImageData* image,
-  vtkMultiMaterialMarchingCubes* filter = nullptr)
+vtkSmartPointer<vtkPolyData> Extract(
+  vtkImageData* image, vtkMultiMaterialMarchingCubes* filter = nullptr)
 {
   vtkNew<vtkMultiMaterialMarchingCubes> own;
   vtkMultiMaterialMarchingCubes* m3c = filter ? filter : own.Get();
@@ -122,26 +130,14 @@ vtkSmartPointer<vtkPolyData> Extract(vtkImageData* image,
   return output;
 }
 
-std::set<long long> MaterialsOf(vtkPolyData* mesh)
-{
-  std::set<long long> materials;
-  vtkDataArray* labels = mesh->GetCellData()->GetArray("BoundaryLabels");
-  for (vtkIdType c = 0; labels && c < labels->GetNumberOfTuples(); ++c) {
-    materials.insert(static_cast<long long>(labels->GetComponent(c, 0)));
-    materials.insert(static_cast<long long>(labels->GetComponent(c, 1)));
-  }
-  return materials;
-}
-
 // Silences the expected errors of a filter and counts them.
 struct ErrorCounter
 {
   int Errors = 0;
   void Watch(vtkObject* object)
   {
-    auto callback = [](vtkObject*, unsigned long, void* clientData, void*) {
-      ++static_cast<ErrorCounter*>(clientData)->Errors;
-    };
+    auto callback = [](vtkObject*, unsigned long, void* clientData, void*)
+    { ++static_cast<ErrorCounter*>(clientData)->Errors; };
     vtkNew<vtkCallbackCommand> command;
     command->SetCallback(callback);
     command->SetClientData(this);
@@ -155,11 +151,14 @@ Geometry Rotated(bool mirrored)
   Geometry g;
   const double axis[3] = { 1 / std::sqrt(14.0), 2 / std::sqrt(14.0), 3 / std::sqrt(14.0) };
   const double c = std::cos(0.7), s = std::sin(0.7);
-  for (int r = 0; r < 3; ++r) {
-    for (int col = 0; col < 3; ++col) {
+  for (int r = 0; r < 3; ++r)
+  {
+    for (int col = 0; col < 3; ++col)
+    {
       double value = (1 - c) * axis[r] * axis[col] + (r == col ? c : 0.0);
       const int k = 3 - r - col;
-      if (r != col) {
+      if (r != col)
+      {
         const double sign = ((r + 1) % 3 == col) ? -1.0 : 1.0;
         value += sign * s * axis[k];
       }
@@ -178,7 +177,8 @@ Geometry Rotated(bool mirrored)
 TEST(Extraction, RandomVolumesKeepTheContract)
 {
   int volumes = 0;
-  for (unsigned seed = 1; seed <= 24; ++seed) {
+  for (unsigned seed = 1; seed <= 24; ++seed)
+  {
     const int dims[3] = { 5 + int(seed % 7) * 2, 4 + int(seed % 5) * 3, 3 + int(seed % 4) * 4 };
     const int labelCount = 2 + int(seed % 7);
     const double noise = (seed % 3) * 0.15;
@@ -192,9 +192,10 @@ TEST(Extraction, RandomVolumesKeepTheContract)
     // half a voxel on every side (the closing layer's mid-edges).
     std::set<long long> present(labels.begin(), labels.end());
     present.insert(0);
-    EXPECT_EQ(MaterialsOf(mesh), present) << "seed " << seed;
+    EXPECT_EQ(mmtest::MaterialsOf(mesh), present) << "seed " << seed;
     double total = 0.0;
-    for (const auto& material : report.materials) {
+    for (const auto& material : report.materials)
+    {
       total += material.volume;
     }
     EXPECT_LE(total, double(dims[0]) * dims[1] * dims[2] + 1e-6) << "seed " << seed;
@@ -209,19 +210,23 @@ TEST(Extraction, SpacingAndDirectionOnlyMovePoints)
   const int dims[3] = { 11, 9, 8 };
   const auto labels = RandomLabels(dims, 5, 0.2, 77);
   const auto plain = Extract(MakeImage<vtkTypeUInt8Array>(dims, labels));
-  for (const bool mirrored : { false, true }) {
+  for (const bool mirrored : { false, true })
+  {
     const Geometry g = Rotated(mirrored);
     const auto placed = Extract(MakeImage<vtkTypeUInt8Array>(dims, labels, g));
     ASSERT_EQ(placed->GetNumberOfPoints(), plain->GetNumberOfPoints());
     ASSERT_EQ(placed->GetNumberOfCells(), plain->GetNumberOfCells());
     double worst = 0.0;
-    for (vtkIdType p = 0; p < plain->GetNumberOfPoints(); ++p) {
+    for (vtkIdType p = 0; p < plain->GetNumberOfPoints(); ++p)
+    {
       double index[3], expected[3], actual[3];
       plain->GetPoint(p, index);
       placed->GetPoint(p, actual);
-      for (int r = 0; r < 3; ++r) {
+      for (int r = 0; r < 3; ++r)
+      {
         expected[r] = g.Origin[r];
-        for (int c = 0; c < 3; ++c) {
+        for (int c = 0; c < 3; ++c)
+        {
           expected[r] += g.Direction[3 * r + c] * g.Spacing[c] * index[c];
         }
         worst = std::max(worst, std::fabs(expected[r] - actual[r]));
@@ -256,12 +261,14 @@ std::multiset<std::vector<double>> TriangleSet(vtkPolyData* mesh)
 {
   std::multiset<std::vector<double>> triangles;
   vtkDataArray* labels = mesh->GetCellData()->GetArray("BoundaryLabels");
-  for (vtkIdType c = 0; c < mesh->GetNumberOfCells(); ++c) {
+  for (vtkIdType c = 0; c < mesh->GetNumberOfCells(); ++c)
+  {
     vtkIdType count;
     const vtkIdType* ids;
     mesh->GetCellPoints(c, count, ids);
     std::vector<std::vector<double>> corners;
-    for (vtkIdType k = 0; k < count; ++k) {
+    for (vtkIdType k = 0; k < count; ++k)
+    {
       double x[3];
       mesh->GetPoint(ids[k], x);
       corners.push_back({ x[0], x[1], x[2] });
@@ -269,7 +276,8 @@ std::multiset<std::vector<double>> TriangleSet(vtkPolyData* mesh)
     // Rotate so that the smallest corner comes first: keeps the orientation.
     std::rotate(corners.begin(), std::min_element(corners.begin(), corners.end()), corners.end());
     std::vector<double> key{ labels->GetComponent(c, 0), labels->GetComponent(c, 1) };
-    for (const auto& corner : corners) {
+    for (const auto& corner : corners)
+    {
       key.insert(key.end(), corner.begin(), corner.end());
     }
     triangles.insert(key);
@@ -282,7 +290,8 @@ void ReclassifyNodes(vtkPolyData* mesh)
   const vtkIdType cells = mesh->GetNumberOfCells();
   std::vector<long long> connectivity, pairs;
   vtkDataArray* labels = mesh->GetCellData()->GetArray("BoundaryLabels");
-  for (vtkIdType c = 0; c < cells; ++c) {
+  for (vtkIdType c = 0; c < cells; ++c)
+  {
     vtkIdType count;
     const vtkIdType* ids;
     mesh->GetCellPoints(c, count, ids);
@@ -291,12 +300,8 @@ void ReclassifyNodes(vtkPolyData* mesh)
     pairs.push_back(static_cast<long long>(labels->GetComponent(c, 1)));
   }
   auto* types = vtkUnsignedCharArray::SafeDownCast(mesh->GetPointData()->GetArray("NodeType"));
-  m3c::ClassifyNodes(static_cast<std::size_t>(mesh->GetNumberOfPoints()),
-    connectivity.data(),
-    3,
-    static_cast<std::size_t>(cells),
-    pairs.data(),
-    types->GetPointer(0));
+  m3c::ClassifyNodes(static_cast<std::size_t>(mesh->GetNumberOfPoints()), connectivity.data(), 3,
+    static_cast<std::size_t>(cells), pairs.data(), types->GetPointer(0));
 }
 
 TEST(Extraction, BlocksAppendToTheWholeSurface)
@@ -305,10 +310,12 @@ TEST(Extraction, BlocksAppendToTheWholeSurface)
   const auto labels = RandomLabels(dims, 6, 0.1, 11);
   auto image = MakeImage<vtkTypeInt32Array>(dims, labels);
   const auto whole = Extract(image);
-  for (const int pieces : { 2, 3, 5 }) {
+  for (const int pieces : { 2, 3, 5 })
+  {
     vtkNew<vtkAppendPolyData> append;
     vtkIdType cells = 0;
-    for (int piece = 0; piece < pieces; ++piece) {
+    for (int piece = 0; piece < pieces; ++piece)
+    {
       vtkNew<vtkMultiMaterialMarchingCubes> m3c;
       m3c->SetInputData(image);
       m3c->UpdatePiece(piece, pieces, 0);
@@ -327,7 +334,7 @@ TEST(Extraction, BlocksAppendToTheWholeSurface)
     EXPECT_EQ(cells, whole->GetNumberOfCells()) << pieces << " pieces";
     EXPECT_EQ(merged->GetNumberOfCells(), whole->GetNumberOfCells()) << pieces << " pieces";
     EXPECT_EQ(merged->GetNumberOfPoints(), whole->GetNumberOfPoints()) << pieces << " pieces";
-    EXPECT_EQ(MaterialsOf(merged), MaterialsOf(whole));
+    EXPECT_EQ(mmtest::MaterialsOf(merged), mmtest::MaterialsOf(whole));
     EXPECT_EQ(TriangleSet(merged), TriangleSet(whole)) << pieces << " pieces";
     // A seam node's class depends on cells of both blocks: classify the merged mesh anew.
     ReclassifyNodes(merged);
@@ -338,8 +345,10 @@ TEST(Extraction, BlocksAppendToTheWholeSurface)
 
 TEST(Extraction, PlanesGiveClosedOrientedContours)
 {
-  for (int flat = 0; flat < 3; ++flat) {
-    for (unsigned seed = 1; seed <= 6; ++seed) {
+  for (int flat = 0; flat < 3; ++flat)
+  {
+    for (unsigned seed = 1; seed <= 6; ++seed)
+    {
       int dims[3] = { 13 + int(seed), 9 + 2 * int(seed), 7 + int(seed) };
       dims[flat] = 1;
       const auto labels = RandomLabels(dims, 2 + int(seed % 5), 0.2, 100 * flat + seed);
@@ -354,7 +363,7 @@ TEST(Extraction, PlanesGiveClosedOrientedContours)
                                << mmtest::Describe(report);
       std::set<long long> present(labels.begin(), labels.end());
       present.insert(0);
-      EXPECT_EQ(MaterialsOf(mesh), present);
+      EXPECT_EQ(mmtest::MaterialsOf(mesh), present);
     }
   }
 }
@@ -364,20 +373,24 @@ TEST(Extraction, PlanesGiveClosedOrientedContours)
 std::multiset<long long> CutCornerLabels(vtkPolyData* mesh, vtkImageData* image)
 {
   std::multiset<long long> cut;
-  for (vtkIdType c = 0; c < mesh->GetNumberOfCells(); ++c) {
+  for (vtkIdType c = 0; c < mesh->GetNumberOfCells(); ++c)
+  {
     vtkIdType count;
     const vtkIdType* ids;
     mesh->GetCellPoints(c, count, ids);
     double centroid[3] = { 0, 0, 0 };
-    for (vtkIdType k = 0; k < count; ++k) {
+    for (vtkIdType k = 0; k < count; ++k)
+    {
       double x[3];
       mesh->GetPoint(ids[k], x);
-      for (int a = 0; a < 3; ++a) {
+      for (int a = 0; a < 3; ++a)
+      {
         centroid[a] += x[a] / count;
       }
     }
     int ijk[3];
-    for (int a = 0; a < 3; ++a) {
+    for (int a = 0; a < 3; ++a)
+    {
       ijk[a] = static_cast<int>(std::lround(centroid[a]));
     }
     cut.insert(
@@ -389,7 +402,8 @@ std::multiset<long long> CutCornerLabels(vtkPolyData* mesh, vtkImageData* image)
 TEST(Extraction, PriorityDecidesWhichDiagonalStaysConnected)
 {
   // Checkerboards of labels 1 and 2, where both diagonals of every face qualify.
-  for (const int depth : { 1, 2 }) {
+  for (const int depth : { 1, 2 })
+  {
     const int dims[3] = { 2, 2, depth };
     std::vector<long long> labels;
     for (int k = 0; k < depth; ++k)
@@ -398,10 +412,12 @@ TEST(Extraction, PriorityDecidesWhichDiagonalStaysConnected)
           labels.push_back(1 + (i + j + k) % 2);
     auto image = MakeImage<vtkTypeUInt8Array>(dims, labels);
     const std::size_t cells = depth == 1 ? 2 : 4;
-    for (const long long winner : { 1, 2 }) {
+    for (const long long winner : { 1, 2 })
+    {
       vtkNew<vtkMultiMaterialMarchingCubes> m3c;
       m3c->CloseBoundaryOff();
-      if (winner == 2) {
+      if (winner == 2)
+      {
         m3c->SetPriorityLabel(0, 2);
       }
       const auto mesh = Extract(image, m3c);
@@ -435,7 +451,7 @@ TEST(Extraction, SelectedLabelsAndBackground)
   subset->SetSelectedLabel(0, 2);
   subset->SetSelectedLabel(1, 4);
   const auto selected = Extract(image, subset);
-  EXPECT_EQ(MaterialsOf(selected), (std::set<long long>{ 0, 2, 4 }));
+  EXPECT_EQ(mmtest::MaterialsOf(selected), (std::set<long long>{ 0, 2, 4 }));
   EXPECT_TRUE(mmtest::CheckInvariants(selected, 0).ok());
 
   // Another background: label 3 surrounds everything and is component 1.
@@ -465,23 +481,22 @@ TEST(Extraction, OpenBoundaryLeavesBorderMaterialsOpen)
   vtkNew<vtkMultiMaterialMarchingCubes> m3c;
   m3c->CloseBoundaryOff();
   const auto open = Extract(image, m3c);
-  EXPECT_EQ(MaterialsOf(open), (std::set<long long>{ 1, 2 }));
+  EXPECT_EQ(mmtest::MaterialsOf(open), (std::set<long long>{ 1, 2 }));
   mmtest::InvariantOptions options;
   options.expectClosed = false;
   EXPECT_TRUE(mmtest::CheckInvariants(open, 0, options).ok());
   const auto closed = Extract(image);
-  EXPECT_EQ(MaterialsOf(closed), (std::set<long long>{ 0, 1, 2 }));
+  EXPECT_EQ(mmtest::MaterialsOf(closed), (std::set<long long>{ 0, 1, 2 }));
   EXPECT_GT(closed->GetNumberOfCells(), open->GetNumberOfCells());
 }
 
 template <typename ArrayType>
-void ExpectSameSurfaceForType(const std::vector<long long>& labels,
-  const int dims[3],
-  const vtkPolyData* reference,
-  const std::map<long long, long long>& relabel)
+void ExpectSameSurfaceForType(const std::vector<long long>& labels, const int dims[3],
+  const vtkPolyData* reference, const std::map<long long, long long>& relabel)
 {
   std::vector<long long> mapped;
-  for (const long long l : labels) {
+  for (const long long l : labels)
+  {
     mapped.push_back(relabel.at(l));
   }
   auto image = MakeImage<ArrayType>(dims, mapped);
@@ -500,9 +515,8 @@ TEST(Extraction, EveryLabelTypeGivesTheSameSurface)
   const auto reference = Extract(MakeImage<vtkTypeUInt8Array>(dims, labels));
   // Order-preserving relabellings keep the priority order, hence the surface.
   const std::map<long long, long long> same{ { 0, 0 }, { 1, 1 }, { 2, 2 }, { 3, 3 } };
-  const std::map<long long, long long> wide{
-    { 0, 0 }, { 1, 70000 }, { 2, 5000000000LL }, { 3, 9000000000000000000LL }
-  };
+  const std::map<long long, long long> wide{ { 0, 0 }, { 1, 70000 }, { 2, 5000000000LL },
+    { 3, 9000000000000000000LL } };
   ExpectSameSurfaceForType<vtkTypeInt8Array>(labels, dims, reference, same);
   ExpectSameSurfaceForType<vtkTypeUInt16Array>(labels, dims, reference, same);
   ExpectSameSurfaceForType<vtkTypeInt16Array>(labels, dims, reference, same);
@@ -514,7 +528,8 @@ TEST(Extraction, EveryLabelTypeGivesTheSameSurface)
   // Negative labels with the background 0 in the middle of the order.
   vtkNew<vtkMultiMaterialMarchingCubes> m3c;
   std::vector<long long> negative;
-  for (const long long l : labels) {
+  for (const long long l : labels)
+  {
     negative.push_back(l == 0 ? 0 : -l);
   }
   const auto mesh = Extract(MakeImage<vtkTypeInt32Array>(dims, negative), m3c);
@@ -540,11 +555,9 @@ TEST(Extraction, BadInputGivesAnErrorAndEmptyOutput)
   vtkDoubleArray::SafeDownCast(notANumber->GetPointData()->GetScalars())->SetValue(0, std::nan(""));
   const int line[3] = { 1, 1, 8 };
   auto oneDimensional = MakeImage<vtkTypeUInt8Array>(line, std::vector<long long>(8, 1));
-  for (vtkImageData* bad : { fractional.Get(),
-         noScalars.Get(),
-         twoComponents.Get(),
-         notANumber.Get(),
-         oneDimensional.Get() }) {
+  for (vtkImageData* bad : { fractional.Get(), noScalars.Get(), twoComponents.Get(),
+         notANumber.Get(), oneDimensional.Get() })
+  {
     vtkNew<vtkMultiMaterialMarchingCubes> m3c;
     ErrorCounter errors;
     errors.Watch(m3c);
@@ -564,9 +577,8 @@ TEST(Extraction, ReportsProgressAndHonoursPrecision)
   std::vector<double> progress;
   vtkNew<vtkCallbackCommand> command;
   command->SetClientData(&progress);
-  command->SetCallback([](vtkObject*, unsigned long, void* clientData, void* callData) {
-    static_cast<std::vector<double>*>(clientData)->push_back(*static_cast<double*>(callData));
-  });
+  command->SetCallback([](vtkObject*, unsigned long, void* clientData, void* callData)
+    { static_cast<std::vector<double>*>(clientData)->push_back(*static_cast<double*>(callData)); });
   m3c->AddObserver(vtkCommand::ProgressEvent, command);
   m3c->SetOutputPointsPrecision(vtkAlgorithm::DOUBLE_PRECISION);
   const auto mesh = Extract(image, m3c);
@@ -584,7 +596,8 @@ TEST(Extraction, JunctionNodesAreClassified)
   std::vector<long long> labels;
   for (int k = 0; k < dims[2]; ++k)
     for (int j = 0; j < dims[1]; ++j)
-      for (int i = 0; i < dims[0]; ++i) {
+      for (int i = 0; i < dims[0]; ++i)
+      {
         const double angle = std::atan2(j - 5.5, i - 5.5);
         labels.push_back(angle < -1.0 ? 1 : (angle < 1.2 ? 2 : 3));
       }
@@ -592,10 +605,12 @@ TEST(Extraction, JunctionNodesAreClassified)
   auto* types = vtkUnsignedCharArray::SafeDownCast(mesh->GetPointData()->GetArray("NodeType"));
   ASSERT_NE(types, nullptr);
   int edgeOnAxis = 0, cornerCount = 0;
-  for (vtkIdType p = 0; p < mesh->GetNumberOfPoints(); ++p) {
+  for (vtkIdType p = 0; p < mesh->GetNumberOfPoints(); ++p)
+  {
     double x[3];
     mesh->GetPoint(p, x);
-    if (types->GetValue(p) == 1 && std::fabs(x[0] - 5.5) <= 0.5 && std::fabs(x[1] - 5.5) <= 0.5) {
+    if (types->GetValue(p) == 1 && std::fabs(x[0] - 5.5) <= 0.5 && std::fabs(x[1] - 5.5) <= 0.5)
+    {
       ++edgeOnAxis;
     }
     cornerCount += types->GetValue(p) == 2;

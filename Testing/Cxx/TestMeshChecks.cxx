@@ -27,7 +27,8 @@
 #include <unordered_map>
 #include <vector>
 
-namespace {
+namespace
+{
 // ---- Triangle pairs -------------------------------------------------------------------------
 
 struct IntTriangle
@@ -40,7 +41,8 @@ struct IntTriangle
 IntTriangle Permuted(const IntTriangle& t, int rotation, bool reversed)
 {
   IntTriangle result;
-  for (int i = 0; i < 3; ++i) {
+  for (int i = 0; i < 3; ++i)
+  {
     const int source = reversed ? (rotation + 3 - i) % 3 : (rotation + i) % 3;
     result.P[i] = t.P[source];
     result.Ids[i] = t.Ids[source];
@@ -52,8 +54,10 @@ bool ExactTest(const IntTriangle& a, const IntTriangle& b)
 {
   long long pa[3][3];
   long long pb[3][3];
-  for (int i = 0; i < 3; ++i) {
-    for (int k = 0; k < 3; ++k) {
+  for (int i = 0; i < 3; ++i)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
       pa[i][k] = a.P[i][k];
       pb[i][k] = b.P[i][k];
     }
@@ -67,8 +71,10 @@ bool DoubleTest(const IntTriangle& a, const IntTriangle& b, bool transformed)
 {
   const double matrix[3][3] = { { 0.7, 0.2, 0.1 }, { -0.3, 0.9, 0.05 }, { 0.15, -0.1, 1.1 } };
   const double offset[3] = { 1000.3, -7.7, 3.1 };
-  auto map = [&](const std::array<long long, 3>& p, double out[3]) {
-    for (int r = 0; r < 3; ++r) {
+  auto map = [&](const std::array<long long, 3>& p, double out[3])
+  {
+    for (int r = 0; r < 3; ++r)
+    {
       out[r] = transformed
         ? matrix[r][0] * p[0] + matrix[r][1] * p[1] + matrix[r][2] * p[2] + offset[r]
         : static_cast<double>(p[r]);
@@ -76,7 +82,8 @@ bool DoubleTest(const IntTriangle& a, const IntTriangle& b, bool transformed)
   };
   double pa[3][3];
   double pb[3][3];
-  for (int i = 0; i < 3; ++i) {
+  for (int i = 0; i < 3; ++i)
+  {
     map(a.P[i], pa[i]);
     map(b.P[i], pb[i]);
   }
@@ -86,9 +93,12 @@ bool DoubleTest(const IntTriangle& a, const IntTriangle& b, bool transformed)
 // The answer must not depend on vertex order, orientation, argument order or kernel.
 void ExpectPair(const IntTriangle& a, const IntTriangle& b, bool expected)
 {
-  for (int rotationA = 0; rotationA < 3; ++rotationA) {
-    for (int rotationB = 0; rotationB < 3; ++rotationB) {
-      for (int flips = 0; flips < 4; ++flips) {
+  for (int rotationA = 0; rotationA < 3; ++rotationA)
+  {
+    for (int rotationB = 0; rotationB < 3; ++rotationB)
+    {
+      for (int flips = 0; flips < 4; ++flips)
+      {
         const IntTriangle pa = Permuted(a, rotationA, flips & 1);
         const IntTriangle pb = Permuted(b, rotationB, flips & 2);
         SCOPED_TRACE(testing::Message()
@@ -107,10 +117,8 @@ void ExpectPair(const IntTriangle& a, const IntTriangle& b, bool expected)
 // Base triangle of most cases: in z = 0, legs along x and y.
 const IntTriangle Base{ { { { 0, 0, 0 }, { 4, 0, 0 }, { 0, 4, 0 } } }, { 0, 1, 2 } };
 
-IntTriangle Other(std::array<long long, 3> p,
-  std::array<long long, 3> q,
-  std::array<long long, 3> r,
-  std::array<long long, 3> ids)
+IntTriangle Other(std::array<long long, 3> p, std::array<long long, 3> q,
+  std::array<long long, 3> r, std::array<long long, 3> ids)
 {
   return { { { p, q, r } }, ids };
 }
@@ -220,17 +228,21 @@ TEST(TrianglePair, KernelsAgreeOnRandomPairs)
   std::uniform_int_distribution<int> sharedCount(0, 3);
   int improper = 0;
   int compared = 0;
-  for (int trial = 0; trial < 20000; ++trial) {
+  for (int trial = 0; trial < 20000; ++trial)
+  {
     IntTriangle a{ {}, { 0, 1, 2 } };
     IntTriangle b{ {}, { 3, 4, 5 } };
     const bool flat = trial % 3 == 0; // many coplanar pairs
-    for (IntTriangle* t : { &a, &b }) {
-      for (auto& p : t->P) {
+    for (IntTriangle* t : { &a, &b })
+    {
+      for (auto& p : t->P)
+      {
         p = { coordinate(random), coordinate(random), flat ? 0 : coordinate(random) };
       }
     }
     const int shared = sharedCount(random);
-    for (int s = 0; s < shared; ++s) {
+    for (int s = 0; s < shared; ++s)
+    {
       const int slot = (s + trial) % 3;
       b.P[slot] = a.P[s];
       b.Ids[slot] = a.Ids[s];
@@ -254,9 +266,8 @@ TEST(TrianglePair, DoubleToleranceIsRelative)
   const long long edgeIds[3] = { 0, 1, 3 };
   const double base[3][3] = { { 0, 0, 0 }, { 1e-3, 0, 0 }, { 0, 1e-3, 0 } };
   // Pierces the base by 1e-9 of its size: far above the tolerance, an intersection.
-  const double crossing[3][3] = {
-    { 2e-4, 2e-4, -1e-12 }, { 2e-4, 2e-4, 1e-3 }, { 9e-4, 9e-4, 1e-3 }
-  };
+  const double crossing[3][3] = { { 2e-4, 2e-4, -1e-12 }, { 2e-4, 2e-4, 1e-3 },
+    { 9e-4, 9e-4, 1e-3 } };
   EXPECT_TRUE(mmtest::TrianglesIntersectImproperly(base, ids, crossing, otherIds));
   // Stays 1e-9 of its size above the base: separate.
   const double above[3][3] = { { 2e-4, 2e-4, 1e-12 }, { 2e-4, 2e-4, 1e-3 }, { 9e-4, 9e-4, 1e-3 } };
@@ -283,12 +294,14 @@ vtkSmartPointer<vtkPolyData> Build(const MeshSpec& spec)
 {
   auto points = vtkSmartPointer<vtkPoints>::New();
   points->SetDataTypeToDouble();
-  for (const auto& p : spec.Points) {
+  for (const auto& p : spec.Points)
+  {
     points->InsertNextPoint(p.data());
   }
   auto polys = vtkSmartPointer<vtkCellArray>::New();
   auto lines = vtkSmartPointer<vtkCellArray>::New();
-  for (const auto& cell : spec.Cells) {
+  for (const auto& cell : spec.Cells)
+  {
     std::vector<vtkIdType> ids(cell.begin(), cell.end());
     (cell.size() == 2 ? lines : polys)
       ->InsertNextCell(static_cast<vtkIdType>(ids.size()), ids.data());
@@ -296,23 +309,27 @@ vtkSmartPointer<vtkPolyData> Build(const MeshSpec& spec)
   auto labels = vtkSmartPointer<vtkIntArray>::New(); // any integer type is allowed
   labels->SetName("BoundaryLabels");
   labels->SetNumberOfComponents(2);
-  for (const auto& pair : spec.Labels) {
+  for (const auto& pair : spec.Labels)
+  {
     labels->InsertNextTypedTuple(
       std::array<int, 2>{ static_cast<int>(pair[0]), static_cast<int>(pair[1]) }.data());
   }
   auto nodeTypes = vtkSmartPointer<vtkUnsignedCharArray>::New();
   nodeTypes->SetName("NodeType");
   nodeTypes->SetNumberOfValues(static_cast<vtkIdType>(spec.Points.size()));
-  for (std::size_t i = 0; i < spec.Points.size(); ++i) {
+  for (std::size_t i = 0; i < spec.Points.size(); ++i)
+  {
     nodeTypes->SetValue(static_cast<vtkIdType>(i),
       static_cast<unsigned char>(spec.NodeTypes.empty() ? 0 : spec.NodeTypes[i]));
   }
   auto mesh = vtkSmartPointer<vtkPolyData>::New();
   mesh->SetPoints(points);
-  if (polys->GetNumberOfCells() > 0) {
+  if (polys->GetNumberOfCells() > 0)
+  {
     mesh->SetPolys(polys);
   }
-  if (lines->GetNumberOfCells() > 0) {
+  if (lines->GetNumberOfCells() > 0)
+  {
     mesh->SetLines(lines);
   }
   mesh->GetCellData()->AddArray(labels);
@@ -333,8 +350,10 @@ MeshSpec Tetrahedron()
 
 bool HasProblem(const mmtest::InvariantReport& report, const std::string& fragment)
 {
-  for (const std::string& problem : report.problems) {
-    if (problem.find(fragment) != std::string::npos) {
+  for (const std::string& problem : report.problems)
+  {
+    if (problem.find(fragment) != std::string::npos)
+    {
       return true;
     }
   }
@@ -344,18 +363,17 @@ bool HasProblem(const mmtest::InvariantReport& report, const std::string& fragme
 // Voxel boundary surface of a label volume (grid-vertex coordinates, one quad per face
 // between different labels, the outside counting as the background), oriented and labelled
 // per CONVENTIONS.md. Each quad is split along the diagonal from its first corner.
-MeshSpec VoxelSurface(int nx,
-  int ny,
-  int nz,
-  const std::function<long long(int, int, int)>& label,
+MeshSpec VoxelSurface(int nx, int ny, int nz, const std::function<long long(int, int, int)>& label,
   long long background)
 {
   MeshSpec spec;
   std::unordered_map<long long, long long> pointOfVertex;
-  auto vertex = [&](int i, int j, int k) {
+  auto vertex = [&](int i, int j, int k)
+  {
     const long long key = (static_cast<long long>(k) * (ny + 1) + j) * (nx + 1) + i;
     auto found = pointOfVertex.find(key);
-    if (found != pointOfVertex.end()) {
+    if (found != pointOfVertex.end())
+    {
       return found->second;
     }
     const long long id = static_cast<long long>(spec.Points.size());
@@ -364,30 +382,39 @@ MeshSpec VoxelSurface(int nx,
     return id;
   };
   const int dims[3] = { nx, ny, nz };
-  auto labelAt = [&](const int c[3]) {
-    for (int axis = 0; axis < 3; ++axis) {
-      if (c[axis] < 0 || c[axis] >= dims[axis]) {
+  auto labelAt = [&](const int c[3])
+  {
+    for (int axis = 0; axis < 3; ++axis)
+    {
+      if (c[axis] < 0 || c[axis] >= dims[axis])
+      {
         return background;
       }
     }
     return label(c[0], c[1], c[2]);
   };
-  for (int axis = 0; axis < 3; ++axis) {
+  for (int axis = 0; axis < 3; ++axis)
+  {
     const int u = (axis + 1) % 3;
     const int v = (axis + 2) % 3;
     int c[3];
-    for (c[axis] = 0; c[axis] <= dims[axis]; ++c[axis]) {
-      for (c[u] = 0; c[u] < dims[u]; ++c[u]) {
-        for (c[v] = 0; c[v] < dims[v]; ++c[v]) {
+    for (c[axis] = 0; c[axis] <= dims[axis]; ++c[axis])
+    {
+      for (c[u] = 0; c[u] < dims[u]; ++c[u])
+      {
+        for (c[v] = 0; c[v] < dims[v]; ++c[v])
+        {
           int below[3] = { c[0], c[1], c[2] };
           --below[axis];
           long long first = labelAt(below); // the quad's normal +axis points out of it
           long long second = labelAt(c);
-          if (first == second) {
+          if (first == second)
+          {
             continue;
           }
           int corner[4][3];
-          for (int q = 0; q < 4; ++q) {
+          for (int q = 0; q < 4; ++q)
+          {
             corner[q][0] = c[0];
             corner[q][1] = c[1];
             corner[q][2] = c[2];
@@ -397,15 +424,19 @@ MeshSpec VoxelSurface(int nx,
           ++corner[2][v];
           ++corner[3][v];
           long long ids[4];
-          for (int q = 0; q < 4; ++q) {
+          for (int q = 0; q < 4; ++q)
+          {
             ids[q] = vertex(corner[q][0], corner[q][1], corner[q][2]);
           }
           const bool swap = first == background || (second != background && first > second);
-          if (swap) {
+          if (swap)
+          {
             std::swap(first, second);
             spec.Cells.push_back({ ids[0], ids[2], ids[1] });
             spec.Cells.push_back({ ids[0], ids[3], ids[2] });
-          } else {
+          }
+          else
+          {
             spec.Cells.push_back({ ids[0], ids[1], ids[2] });
             spec.Cells.push_back({ ids[0], ids[2], ids[3] });
           }
@@ -420,8 +451,10 @@ MeshSpec VoxelSurface(int nx,
 
 long long PointAt(const MeshSpec& spec, std::array<double, 3> p)
 {
-  for (std::size_t i = 0; i < spec.Points.size(); ++i) {
-    if (spec.Points[i] == p) {
+  for (std::size_t i = 0; i < spec.Points.size(); ++i)
+  {
+    if (spec.Points[i] == p)
+    {
       return static_cast<long long>(i);
     }
   }
@@ -461,7 +494,8 @@ TEST(CheckInvariants, FlippedTriangleIsNotClosed)
 TEST(CheckInvariants, InsideOutIsNotPositive)
 {
   MeshSpec spec = Tetrahedron();
-  for (auto& cell : spec.Cells) {
+  for (auto& cell : spec.Cells)
+  {
     std::swap(cell[1], cell[2]);
   }
   const mmtest::InvariantReport report = mmtest::CheckInvariants(Build(spec), 0);
@@ -546,7 +580,8 @@ TEST(CheckInvariants, NodeTypeArrayMustExistAsUnsignedChar)
 
 TEST(CheckInvariants, BoundaryLabelRules)
 {
-  auto expectProblem = [](std::array<long long, 2> labels, const std::string& fragment) {
+  auto expectProblem = [](std::array<long long, 2> labels, const std::string& fragment)
+  {
     MeshSpec spec = Tetrahedron();
     spec.Labels[2] = labels;
     const mmtest::InvariantReport report =
@@ -572,7 +607,8 @@ TEST(CheckInvariants, BoundaryLabelRules)
   wide->SetName("BoundaryLabels");
   wide->SetNumberOfComponents(2);
   const long long huge = (1LL << 62) + 1;
-  for (int i = 0; i < 4; ++i) {
+  for (int i = 0; i < 4; ++i)
+  {
     wide->InsertNextTypedTuple(std::array<vtkTypeInt64, 2>{ huge, 0 }.data());
   }
   mesh->GetCellData()->RemoveArray("BoundaryLabels");
@@ -600,11 +636,13 @@ TEST(CheckInvariants, IntersectingClosedSurfaces)
 {
   // Two closed tetrahedra of different materials, the second piercing the first.
   MeshSpec spec = Tetrahedron();
-  for (int i = 0; i < 4; ++i) {
+  for (int i = 0; i < 4; ++i)
+  {
     const auto& p = spec.Points[i];
     spec.Points.push_back({ p[0] + 0.5, p[1] + 0.5, p[2] + 0.5 });
     std::vector<long long> cell = spec.Cells[i];
-    for (long long& id : cell) {
+    for (long long& id : cell)
+    {
       id += 4;
     }
     spec.Cells.push_back(cell);
@@ -624,7 +662,8 @@ TEST(CheckInvariants, IntersectingClosedSurfaces)
 TEST(CheckInvariants, ThreeMaterialJunctionLine)
 {
   MeshSpec spec;
-  for (int z = 0; z <= 2; ++z) {
+  for (int z = 0; z <= 2; ++z)
+  {
     spec.Points.push_back({ 0, 0, double(z) });
   }
   // Half-plane directions, the materials on each side and the direction from the smaller
@@ -636,28 +675,30 @@ TEST(CheckInvariants, ThreeMaterialJunctionLine)
     std::array<double, 3> Normal;
   };
   const Sheet sheets[3] = { { { 0, 2, 0 }, { 1, 2 }, { -1, 0, 0 } },
-    { { -2, 0, 0 }, { 2, 3 }, { 0, -1, 0 } },
-    { { 2, -2, 0 }, { 1, 3 }, { -1, -1, 0 } } };
-  auto addOriented = [&](long long p, long long q, long long r, const Sheet& sheet) {
+    { { -2, 0, 0 }, { 2, 3 }, { 0, -1, 0 } }, { { 2, -2, 0 }, { 1, 3 }, { -1, -1, 0 } } };
+  auto addOriented = [&](long long p, long long q, long long r, const Sheet& sheet)
+  {
     const auto& a = spec.Points[p];
     const auto& b = spec.Points[q];
     const auto& c = spec.Points[r];
     const double u[3] = { b[0] - a[0], b[1] - a[1], b[2] - a[2] };
     const double v[3] = { c[0] - a[0], c[1] - a[1], c[2] - a[2] };
-    const double n[3] = {
-      u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]
-    };
+    const double n[3] = { u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2],
+      u[0] * v[1] - u[1] * v[0] };
     const bool along = n[0] * sheet.Normal[0] + n[1] * sheet.Normal[1] + n[2] * sheet.Normal[2] > 0;
     spec.Cells.push_back(
       along ? std::vector<long long>{ p, q, r } : std::vector<long long>{ p, r, q });
     spec.Labels.push_back(sheet.Labels);
   };
-  for (const Sheet& sheet : sheets) {
+  for (const Sheet& sheet : sheets)
+  {
     const long long outer = static_cast<long long>(spec.Points.size());
-    for (int z = 0; z <= 2; ++z) {
+    for (int z = 0; z <= 2; ++z)
+    {
       spec.Points.push_back({ sheet.Direction[0], sheet.Direction[1], double(z) });
     }
-    for (int z = 0; z < 2; ++z) {
+    for (int z = 0; z < 2; ++z)
+    {
       addOriented(z, outer + z, outer + z + 1, sheet);
       addOriented(z, outer + z + 1, z + 1, sheet);
     }
@@ -695,7 +736,8 @@ TEST(CheckInvariants, TwoVoxelBoxWithJunctionSquare)
   const mmtest::InvariantReport report = mmtest::CheckInvariants(Build(spec), 0);
   ASSERT_TRUE(report.ok()) << mmtest::Describe(report);
   ASSERT_EQ(report.materials.size(), 2u);
-  for (const auto& material : report.materials) {
+  for (const auto& material : report.materials)
+  {
     EXPECT_EQ(material.cells, 12u);
     EXPECT_EQ(material.volume, 1.0);
     EXPECT_DOUBLE_EQ(material.area, 6.0);
@@ -738,27 +780,24 @@ TEST(CheckInvariants, SquareOutline2D)
 
 TEST(MeasureMaterials, UnitCubeSurface)
 {
-  for (const double shift : { 0.0, 1e6 }) {
+  for (const double shift : { 0.0, 1e6 })
+  {
     MeshSpec spec = VoxelSurface(
       1, 1, 1, [](int, int, int) { return 7LL; }, 0);
     std::vector<double> points;
-    for (const auto& p : spec.Points) {
+    for (const auto& p : spec.Points)
+    {
       points.insert(points.end(), { p[0] + shift, p[1] - shift, p[2] + shift });
     }
     std::vector<long long> ids;
     std::vector<long long> labels;
-    for (std::size_t i = 0; i < spec.Cells.size(); ++i) {
+    for (std::size_t i = 0; i < spec.Cells.size(); ++i)
+    {
       ids.insert(ids.end(), spec.Cells[i].begin(), spec.Cells[i].end());
       labels.insert(labels.end(), spec.Labels[i].begin(), spec.Labels[i].end());
     }
-    const auto measures = m3c::MeasureMaterials(points.data(),
-      spec.Points.size(),
-      ids.data(),
-      3,
-      spec.Cells.size(),
-      labels.data(),
-      0,
-      nullptr);
+    const auto measures = m3c::MeasureMaterials(points.data(), spec.Points.size(), ids.data(), 3,
+      spec.Cells.size(), labels.data(), 0, nullptr);
     ASSERT_EQ(measures.size(), 1u);
     EXPECT_EQ(measures[0].label, 7);
     EXPECT_EQ(measures[0].cells, 12u);
@@ -766,14 +805,8 @@ TEST(MeasureMaterials, UnitCubeSurface)
     EXPECT_DOUBLE_EQ(measures[0].volume, 1.0);
 
     // With the background taken as an ordinary label, it sees the cube from outside.
-    const auto both = m3c::MeasureMaterials(points.data(),
-      spec.Points.size(),
-      ids.data(),
-      3,
-      spec.Cells.size(),
-      labels.data(),
-      -1,
-      nullptr);
+    const auto both = m3c::MeasureMaterials(points.data(), spec.Points.size(), ids.data(), 3,
+      spec.Cells.size(), labels.data(), -1, nullptr);
     ASSERT_EQ(both.size(), 2u);
     EXPECT_EQ(both[0].label, 0);
     EXPECT_DOUBLE_EQ(both[0].volume, -1.0);
@@ -817,58 +850,40 @@ double SecondsSince(std::chrono::steady_clock::time_point start)
 vtkSmartPointer<vtkPolyData> Icosphere(int levels)
 {
   const double t = (1.0 + std::sqrt(5.0)) / 2.0;
-  std::vector<std::array<double, 3>> points = { { -1, t, 0 },
-    { 1, t, 0 },
-    { -1, -t, 0 },
-    { 1, -t, 0 },
-    { 0, -1, t },
-    { 0, 1, t },
-    { 0, -1, -t },
-    { 0, 1, -t },
-    { t, 0, -1 },
-    { t, 0, 1 },
-    { -t, 0, -1 },
-    { -t, 0, 1 } };
-  std::vector<std::array<long long, 3>> faces = { { 0, 11, 5 },
-    { 0, 5, 1 },
-    { 0, 1, 7 },
-    { 0, 7, 10 },
-    { 0, 10, 11 },
-    { 1, 5, 9 },
-    { 5, 11, 4 },
-    { 11, 10, 2 },
-    { 10, 7, 6 },
-    { 7, 1, 8 },
-    { 3, 9, 4 },
-    { 3, 4, 2 },
-    { 3, 2, 6 },
-    { 3, 6, 8 },
-    { 3, 8, 9 },
-    { 4, 9, 5 },
-    { 2, 4, 11 },
-    { 6, 2, 10 },
-    { 8, 6, 7 },
-    { 9, 8, 1 } };
-  auto normalize = [](std::array<double, 3>& p) {
+  std::vector<std::array<double, 3>> points = { { -1, t, 0 }, { 1, t, 0 }, { -1, -t, 0 },
+    { 1, -t, 0 }, { 0, -1, t }, { 0, 1, t }, { 0, -1, -t }, { 0, 1, -t }, { t, 0, -1 }, { t, 0, 1 },
+    { -t, 0, -1 }, { -t, 0, 1 } };
+  std::vector<std::array<long long, 3>> faces = { { 0, 11, 5 }, { 0, 5, 1 }, { 0, 1, 7 },
+    { 0, 7, 10 }, { 0, 10, 11 }, { 1, 5, 9 }, { 5, 11, 4 }, { 11, 10, 2 }, { 10, 7, 6 },
+    { 7, 1, 8 }, { 3, 9, 4 }, { 3, 4, 2 }, { 3, 2, 6 }, { 3, 6, 8 }, { 3, 8, 9 }, { 4, 9, 5 },
+    { 2, 4, 11 }, { 6, 2, 10 }, { 8, 6, 7 }, { 9, 8, 1 } };
+  auto normalize = [](std::array<double, 3>& p)
+  {
     const double length = std::sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]);
-    for (double& x : p) {
+    for (double& x : p)
+    {
       x /= length;
     }
   };
-  for (auto& p : points) {
+  for (auto& p : points)
+  {
     normalize(p);
   }
-  for (int level = 0; level < levels; ++level) {
+  for (int level = 0; level < levels; ++level)
+  {
     std::unordered_map<std::uint64_t, long long> midpoints;
-    auto midpoint = [&](long long a, long long b) {
+    auto midpoint = [&](long long a, long long b)
+    {
       const std::uint64_t key = (static_cast<std::uint64_t>(std::min(a, b)) << 32) |
         static_cast<std::uint64_t>(std::max(a, b));
       auto found = midpoints.find(key);
-      if (found != midpoints.end()) {
+      if (found != midpoints.end())
+      {
         return found->second;
       }
       std::array<double, 3> m;
-      for (int k = 0; k < 3; ++k) {
+      for (int k = 0; k < 3; ++k)
+      {
         m[k] = 0.5 * (points[a][k] + points[b][k]);
       }
       normalize(m);
@@ -879,7 +894,8 @@ vtkSmartPointer<vtkPolyData> Icosphere(int levels)
     };
     std::vector<std::array<long long, 3>> finer;
     finer.reserve(4 * faces.size());
-    for (const auto& f : faces) {
+    for (const auto& f : faces)
+    {
       const long long ab = midpoint(f[0], f[1]);
       const long long bc = midpoint(f[1], f[2]);
       const long long ca = midpoint(f[2], f[0]);
@@ -893,13 +909,15 @@ vtkSmartPointer<vtkPolyData> Icosphere(int levels)
   auto vtkPointsOut = vtkSmartPointer<vtkPoints>::New();
   vtkPointsOut->SetDataTypeToDouble();
   vtkPointsOut->SetNumberOfPoints(static_cast<vtkIdType>(points.size()));
-  for (std::size_t i = 0; i < points.size(); ++i) {
+  for (std::size_t i = 0; i < points.size(); ++i)
+  {
     vtkPointsOut->SetPoint(static_cast<vtkIdType>(i), points[i].data());
   }
   auto polys = vtkSmartPointer<vtkCellArray>::New();
   polys->AllocateExact(
     static_cast<vtkIdType>(faces.size()), 3 * static_cast<vtkIdType>(faces.size()));
-  for (const auto& f : faces) {
+  for (const auto& f : faces)
+  {
     const vtkIdType ids[3] = { f[0], f[1], f[2] };
     polys->InsertNextCell(3, ids);
   }
@@ -946,7 +964,8 @@ TEST(FindIntersectingTriangles, MillionTriangleSphereIsClean)
   mesh->Modified();
   const auto found = mmtest::FindIntersectingTriangles(mesh);
   ASSERT_FALSE(found.empty());
-  for (const auto& pair : found) {
+  for (const auto& pair : found)
+  {
     EXPECT_EQ(pair.second, 1310720);
   }
 }
@@ -958,9 +977,12 @@ TEST(FindIntersectingTriangles, MillionTriangleVoxelBallIsClean)
   const int n = 330;
   const double radius = 163.0;
   std::vector<unsigned char> inside(static_cast<std::size_t>(n) * n * n);
-  for (int k = 0; k < n; ++k) {
-    for (int j = 0; j < n; ++j) {
-      for (int i = 0; i < n; ++i) {
+  for (int k = 0; k < n; ++k)
+  {
+    for (int j = 0; j < n; ++j)
+    {
+      for (int i = 0; i < n; ++i)
+      {
         const double x = i + 0.5 - n / 2.0;
         const double y = j + 0.5 - n / 2.0;
         const double z = k + 0.5 - n / 2.0;
@@ -970,12 +992,9 @@ TEST(FindIntersectingTriangles, MillionTriangleVoxelBallIsClean)
     }
   }
   MeshSpec spec = VoxelSurface(
-    n,
-    n,
-    n,
-    [&](int i, int j, int k) {
-      return static_cast<long long>(inside[(static_cast<std::size_t>(k) * n + j) * n + i]);
-    },
+    n, n, n,
+    [&](int i, int j, int k)
+    { return static_cast<long long>(inside[(static_cast<std::size_t>(k) * n + j) * n + i]); },
     0);
   const auto mesh = Build(spec);
   std::cout << "[ timing ] voxel ball " << mesh->GetNumberOfCells() << " triangles" << std::endl;
@@ -1001,7 +1020,8 @@ TEST(FindIntersectingTriangles, MillionTriangleVoxelBallIsClean)
   // Anisotropic spacing: the same surface through the double test, where coplanar
   // neighbours are coplanar only up to rounding.
   vtkPoints* points = mesh->GetPoints();
-  for (vtkIdType i = 0; i < points->GetNumberOfPoints(); ++i) {
+  for (vtkIdType i = 0; i < points->GetNumberOfPoints(); ++i)
+  {
     double p[3];
     points->GetPoint(i, p);
     points->SetPoint(i, 0.3 * p[0] + 12.7, 0.45 * p[1] - 3.1, 1.1 * p[2]);

@@ -36,7 +36,8 @@
 #error "MULTIMATERIAL_DATA_DIR must be defined as the path of the project's Data folder"
 #endif
 
-namespace {
+namespace
+{
 const std::vector<std::string> ComparedCellArrays{ "BoundaryLabels" };
 const std::vector<std::string> ComparedPointArrays{ "NodeType" };
 constexpr double CoordinateTolerance = 1e-6;
@@ -62,7 +63,8 @@ bool UpdatingBaselines()
 vtkSmartPointer<vtkImageData> ReadPhantom(const std::string& name)
 {
   const std::string path = DataPath(name + ".vti");
-  if (!std::filesystem::exists(path)) {
+  if (!std::filesystem::exists(path))
+  {
     return nullptr;
   }
   vtkNew<vtkXMLImageDataReader> reader;
@@ -78,7 +80,8 @@ vtkSmartPointer<vtkPolyData> Extract(vtkImageData* image, const std::vector<long
   vtkNew<vtkMultiMaterialMarchingCubes> m3c;
   m3c->SetInputData(image);
   m3c->SetNumberOfPriorityLabels(static_cast<int>(priority.size()));
-  for (size_t i = 0; i < priority.size(); ++i) {
+  for (size_t i = 0; i < priority.size(); ++i)
+  {
     m3c->SetPriorityLabel(static_cast<int>(i), priority[i]);
   }
   m3c->Update();
@@ -111,19 +114,9 @@ std::set<long long> MaterialsInImage(vtkImageData* image)
 {
   std::set<long long> labels;
   vtkDataArray* scalars = image->GetPointData()->GetScalars();
-  for (vtkIdType i = 0; i < scalars->GetNumberOfTuples(); ++i) {
+  for (vtkIdType i = 0; i < scalars->GetNumberOfTuples(); ++i)
+  {
     labels.insert(static_cast<long long>(scalars->GetComponent(i, 0)));
-  }
-  return labels;
-}
-
-std::set<long long> MaterialsInMesh(vtkPolyData* mesh)
-{
-  std::set<long long> labels;
-  vtkDataArray* boundaryLabels = mesh->GetCellData()->GetArray("BoundaryLabels");
-  for (vtkIdType i = 0; boundaryLabels && i < boundaryLabels->GetNumberOfTuples(); ++i) {
-    labels.insert(static_cast<long long>(boundaryLabels->GetComponent(i, 0)));
-    labels.insert(static_cast<long long>(boundaryLabels->GetComponent(i, 1)));
   }
   return labels;
 }
@@ -137,19 +130,23 @@ void ExpectPlausibleMesh(vtkImageData* image, vtkPolyData* mesh)
   int dims[3];
   image->GetDimensions(dims);
   const bool flat = dims[0] == 1 || dims[1] == 1 || dims[2] == 1;
-  if (flat) {
+  if (flat)
+  {
     EXPECT_EQ(mesh->GetNumberOfLines(), mesh->GetNumberOfCells())
       << "a 2D image gives segments only";
-  } else {
+  }
+  else
+  {
     EXPECT_EQ(mesh->GetNumberOfPolys(), mesh->GetNumberOfCells())
       << "a 3D image gives triangles only";
   }
   ASSERT_NE(mesh->GetCellData()->GetArray("BoundaryLabels"), nullptr);
   ASSERT_NE(mesh->GetPointData()->GetArray("NodeType"), nullptr);
-  EXPECT_EQ(MaterialsInMesh(mesh), MaterialsInImage(image))
+  EXPECT_EQ(mmtest::MaterialsOf(mesh), MaterialsInImage(image))
     << "every material of the image should bound some cell";
   mmtest::InvariantOptions options;
-  if (flat) {
+  if (flat)
+  {
     options.planeNormal[0] = dims[0] == 1 ? 1.0 : 0.0;
     options.planeNormal[1] = dims[1] == 1 ? 1.0 : 0.0;
     options.planeNormal[2] = dims[2] == 1 ? 1.0 : 0.0;
@@ -164,11 +161,14 @@ int CountSurfacePieces(vtkPolyData* mesh, long long material)
 {
   vtkDataArray* boundaryLabels = mesh->GetCellData()->GetArray("BoundaryLabels");
   std::vector<vtkIdType> parent(static_cast<size_t>(mesh->GetNumberOfCells()));
-  for (size_t i = 0; i < parent.size(); ++i) {
+  for (size_t i = 0; i < parent.size(); ++i)
+  {
     parent[i] = static_cast<vtkIdType>(i);
   }
-  auto root = [&parent](vtkIdType cell) {
-    while (parent[cell] != cell) {
+  auto root = [&parent](vtkIdType cell)
+  {
+    while (parent[cell] != cell)
+    {
       cell = parent[cell] = parent[parent[cell]];
     }
     return cell;
@@ -176,24 +176,29 @@ int CountSurfacePieces(vtkPolyData* mesh, long long material)
   std::map<std::pair<vtkIdType, vtkIdType>, vtkIdType> firstCellOfEdge;
   std::vector<vtkIdType> materialCells;
   vtkNew<vtkIdList> ids;
-  for (vtkIdType cell = 0; cell < mesh->GetNumberOfCells(); ++cell) {
+  for (vtkIdType cell = 0; cell < mesh->GetNumberOfCells(); ++cell)
+  {
     if (boundaryLabels->GetComponent(cell, 0) != material &&
-      boundaryLabels->GetComponent(cell, 1) != material) {
+      boundaryLabels->GetComponent(cell, 1) != material)
+    {
       continue;
     }
     materialCells.push_back(cell);
     mesh->GetCellPoints(cell, ids);
-    for (vtkIdType i = 0; i < ids->GetNumberOfIds(); ++i) {
+    for (vtkIdType i = 0; i < ids->GetNumberOfIds(); ++i)
+    {
       const vtkIdType a = ids->GetId(i);
       const vtkIdType b = ids->GetId((i + 1) % ids->GetNumberOfIds());
       const auto inserted = firstCellOfEdge.emplace(std::minmax(a, b), cell);
-      if (!inserted.second) {
+      if (!inserted.second)
+      {
         parent[root(cell)] = root(inserted.first->second);
       }
     }
   }
   std::set<vtkIdType> pieces;
-  for (vtkIdType cell : materialCells) {
+  for (vtkIdType cell : materialCells)
+  {
     pieces.insert(root(cell));
   }
   return static_cast<int>(pieces.size());
@@ -203,7 +208,8 @@ int CountSurfacePieces(vtkPolyData* mesh, long long material)
 void CheckAgainstBaseline(vtkPolyData* mesh, const std::string& baselineName)
 {
   const std::string path = BaselinePath(baselineName);
-  if (UpdatingBaselines()) {
+  if (UpdatingBaselines())
+  {
     ASSERT_TRUE(WriteBaseline(mesh, path)) << "could not write " << path;
     // Skipped rather than passed: nothing was compared.
     GTEST_SKIP() << "MULTIMATERIAL_UPDATE_BASELINES=1: wrote baseline " << path << " ("
@@ -221,7 +227,8 @@ void CheckAgainstBaseline(vtkPolyData* mesh, const std::string& baselineName)
 }
 
 class RegressionTest : public ::testing::TestWithParam<std::string>
-{};
+{
+};
 
 TEST_P(RegressionTest, MatchesBaseline)
 {
@@ -234,8 +241,7 @@ TEST_P(RegressionTest, MatchesBaseline)
   CheckAgainstBaseline(mesh, name);
 }
 
-INSTANTIATE_TEST_SUITE_P(Phantoms,
-  RegressionTest,
+INSTANTIATE_TEST_SUITE_P(Phantoms, RegressionTest,
   ::testing::Values("nested_spheres", "four_junction", "thin_sheet", "slice_2d"),
   [](const ::testing::TestParamInfo<std::string>& info) { return info.param; });
 
@@ -256,9 +262,8 @@ TEST(RegressionPriority, ReversedPriorityChangesTheResult)
   ASSERT_NE(image, nullptr);
   vtkSmartPointer<vtkPolyData> defaultMesh = Extract(image, {});
   vtkSmartPointer<vtkPolyData> reversedMesh = Extract(image, ReversedPriority);
-  EXPECT_NE(
-    mmtest::CompareMeshes(
-      reversedMesh, defaultMesh, CoordinateTolerance, ComparedCellArrays, ComparedPointArrays),
+  EXPECT_NE(mmtest::CompareMeshes(reversedMesh, defaultMesh, CoordinateTolerance,
+              ComparedCellArrays, ComparedPointArrays),
     "")
     << "reversing the priority list did not change the output";
   // The lower half's ambiguous squares decide whether 1 or 2 stays connected across the
@@ -268,18 +273,16 @@ TEST(RegressionPriority, ReversedPriorityChangesTheResult)
   EXPECT_EQ(CountSurfacePieces(reversedMesh, 1), 2);
   EXPECT_EQ(CountSurfacePieces(reversedMesh, 2), 1);
 
-  if (UpdatingBaselines()) {
+  if (UpdatingBaselines())
+  {
     return; // The baselines may not be written yet; the meshes above are what they hold.
   }
   const std::string defaultPath = BaselinePath("four_junction");
   const std::string reversedPath = BaselinePath("four_junction_priority");
   ASSERT_TRUE(std::filesystem::exists(defaultPath)) << defaultPath << " is missing";
   ASSERT_TRUE(std::filesystem::exists(reversedPath)) << reversedPath << " is missing";
-  EXPECT_NE(mmtest::CompareMeshes(ReadBaseline(reversedPath),
-              ReadBaseline(defaultPath),
-              CoordinateTolerance,
-              ComparedCellArrays,
-              ComparedPointArrays),
+  EXPECT_NE(mmtest::CompareMeshes(ReadBaseline(reversedPath), ReadBaseline(defaultPath),
+              CoordinateTolerance, ComparedCellArrays, ComparedPointArrays),
     "")
     << "the two four_junction baselines are identical";
 }
