@@ -32,7 +32,7 @@ option(MULTIMATERIAL_BUILD_TOOL "Build the m3c command-line tool" ON)
 
 find_package(VTK REQUIRED COMPONENTS
   CommonCore CommonDataModel CommonExecutionModel CommonMath
-  FiltersCore FiltersGeneral IOImage IOXML IOLegacy IOPLY IOGeometry)
+  FiltersCore FiltersGeneral IOImage IOXML IOLegacy IOGeometry)
 
 vtk_module_scan(
   MODULE_FILES "${CMAKE_CURRENT_SOURCE_DIR}/Filters/vtk.module"

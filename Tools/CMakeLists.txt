@@ -2,27 +2,16 @@
 # MaterialClosure and MeshMeasures (Filters/Core) come with the module library.
 add_executable(m3c m3c.cxx)
 target_compile_definitions(m3c PRIVATE "M3C_VERSION=\"${PROJECT_VERSION}\"")
-target_link_libraries(m3c
-  PRIVATE
-    MultiMaterial::FiltersMultiMaterial
-    VTK::CommonCore
-    VTK::CommonDataModel
-    VTK::CommonExecutionModel
-    VTK::IOImage
-    VTK::IOXML
-    VTK::IOLegacy
-    VTK::IOGeometry)
-
-vtk_module_autoinit(
-  TARGETS m3c
-  MODULES
-    MultiMaterial::FiltersMultiMaterial
-    VTK::CommonCore
-    VTK::CommonDataModel
-    VTK::CommonExecutionModel
-    VTK::IOImage
-    VTK::IOXML
-    VTK::IOLegacy
-    VTK::IOGeometry)
+set(m3c_modules
+  MultiMaterial::FiltersMultiMaterial
+  VTK::CommonCore
+  VTK::CommonDataModel
+  VTK::CommonExecutionModel
+  VTK::IOImage
+  VTK::IOXML
+  VTK::IOLegacy
+  VTK::IOGeometry)
+target_link_libraries(m3c PRIVATE ${m3c_modules})
+vtk_module_autoinit(TARGETS m3c MODULES ${m3c_modules})
 
 install(TARGETS m3c RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")
