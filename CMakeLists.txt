@@ -29,6 +29,7 @@ option(BUILD_SHARED_LIBS "Build the module as a shared library (needed by the Py
 option(MULTIMATERIAL_BUILD_TESTING "Build the GoogleTest suite" ON)
 option(MULTIMATERIAL_BUILD_BENCHMARK "Build the benchmark program" ON)
 option(MULTIMATERIAL_BUILD_TOOL "Build the m3c command-line tool" ON)
+option(MULTIMATERIAL_BUILD_FUZZERS "Build the libFuzzer harnesses (needs clang; see Testing/Fuzz)" OFF)
 
 find_package(VTK REQUIRED COMPONENTS
   CommonCore CommonDataModel CommonExecutionModel CommonMath

@@ -28,6 +28,7 @@
 #include "vtkTypeInt64Array.h"
 #include "vtkUnsignedCharArray.h"
 
+#include <cmath>
 #include <memory>
 #include <string>
 #include <type_traits>
@@ -69,6 +70,18 @@ vtkSmartPointer<vtkIdTypeArray> RegularOffsets(vtkIdType cells, vtkIdType cellSi
   return offsets;
 }
 
+// BoundaryLabels has the input's type, so the background must be a value of it.
+template <typename Value>
+bool Representable(long long label)
+{
+  const Value value = static_cast<Value>(label);
+  if (std::is_floating_point<Value>::value)
+  {
+    return std::fabs(static_cast<double>(value)) < 9.2e18 && static_cast<long long>(value) == label;
+  }
+  return (label >= 0 || std::is_signed<Value>::value) && static_cast<long long>(value) == label;
+}
+
 class Extraction
 {
 public:
@@ -106,6 +119,12 @@ public:
     std::vector<long long> present;
     if (!m3c::CollectLabels(block, present, this->Error))
     {
+      return false;
+    }
+    if (!Representable<Value>(this->Work.Background))
+    {
+      this->Error = "BackgroundLabel " + std::to_string(this->Work.Background) +
+        " cannot be stored in labels of this type";
       return false;
     }
     this->Table = m3c::MakeMaterialTable(
@@ -514,17 +533,42 @@ int vtkMultiMaterialMarchingCubes::RequestData(
   input->GetOrigin(job.Origin);
   input->GetSpacing(job.Spacing);
   const double* direction = input->GetDirectionMatrix()->GetData();
+  double axes[3][3]; // world step per index step; a flat axis only orients
   for (int r = 0; r < 3; ++r)
   {
     for (int c = 0; c < 3; ++c)
     {
       job.Direction[r][c] = direction[3 * r + c];
+      axes[c][r] = direction[3 * r + c] * (c == job.FlatAxis ? 1.0 : job.Spacing[c]);
     }
+  }
+  const double volumeElement = vtkMath::Determinant3x3(axes[0], axes[1], axes[2]);
+  if (!std::isfinite(volumeElement) || volumeElement == 0.0 || !std::isfinite(job.Origin[0]) ||
+    !std::isfinite(job.Origin[1]) || !std::isfinite(job.Origin[2]))
+  {
+    vtkErrorMacro("The image geometry is degenerate: origin ("
+      << job.Origin[0] << ", " << job.Origin[1] << ", " << job.Origin[2] << "), spacing ("
+      << job.Spacing[0] << ", " << job.Spacing[1] << ", " << job.Spacing[2]
+      << ") and the direction matrix must be finite and span space.");
+    return 0;
   }
   job.Priority = this->PriorityLabels;
   job.Selected = this->SelectedLabels;
   job.Background = this->BackgroundLabel;
-  job.PointsType = this->OutputPointsPrecision == DOUBLE_PRECISION ? VTK_DOUBLE : VTK_FLOAT;
+  // Float keeps every plane of an axis-aligned grid exactly flat (points on it round
+  // alike); under a rotation, rounding would tilt coplanar neighbours against each other.
+  bool axisAligned = true;
+  for (int r = 0; r < 3; ++r)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      const double entry = std::fabs(job.Direction[r][c]);
+      axisAligned = axisAligned && (entry == 0.0 || entry == 1.0);
+    }
+  }
+  const bool doublePoints = this->OutputPointsPrecision == DOUBLE_PRECISION ||
+    (this->OutputPointsPrecision == DEFAULT_PRECISION && !axisAligned);
+  job.PointsType = doublePoints ? VTK_DOUBLE : VTK_FLOAT;
 
   this->UpdateProgress(0.0);
   Extraction extraction(this, job, output);

@@ -94,8 +94,10 @@ public:
 
   ///@{
   /**
-   * Precision of the output points: vtkAlgorithm::SINGLE_PRECISION (default) or
-   * DOUBLE_PRECISION. DEFAULT_PRECISION means single.
+   * Precision of the output points. DEFAULT_PRECISION (default): single precision for
+   * axis-aligned images (direction matrix a signed permutation), double precision for
+   * rotated ones, where rounding to float could make nearly coplanar triangles cross.
+   * SINGLE_PRECISION or DOUBLE_PRECISION force one.
    */
   vtkSetClampMacro(OutputPointsPrecision, int, SINGLE_PRECISION, DEFAULT_PRECISION);
   vtkGetMacro(OutputPointsPrecision, int);
@@ -116,7 +118,7 @@ protected:
 
   long long BackgroundLabel = 0;
   bool CloseBoundary = true;
-  int OutputPointsPrecision = SINGLE_PRECISION;
+  int OutputPointsPrecision = DEFAULT_PRECISION;
   std::vector<long long> PriorityLabels;
   std::vector<long long> SelectedLabels;
   int NumberOfMaterials = 0;

@@ -6,6 +6,7 @@ add_executable(MultiMaterialTests
   Cxx/BaselineCompare.cxx
   Cxx/MeshChecks.cxx
   Cxx/TestAtlases.cxx
+  Cxx/TestBadInput.cxx
   Cxx/TestCubeCases.cxx
   Cxx/TestExtraction.cxx
   Cxx/TestMeshChecks.cxx
@@ -37,6 +38,7 @@ vtk_module_autoinit(
 gtest_discover_tests(MultiMaterialTests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
 
 add_subdirectory(Tool)
+add_subdirectory(Fuzz) # only with MULTIMATERIAL_BUILD_FUZZERS and clang
 if (MULTIMATERIAL_BUILD_BENCHMARK)
   add_subdirectory(Benchmark)
 endif ()

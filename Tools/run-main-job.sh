@@ -4,7 +4,7 @@
 set -euo pipefail
 
 source_dir=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
-"$source_dir/Tools/setup.sh" -DMULTIMATERIAL_BUILD_TESTING=OFF
+"$source_dir/Tools/setup.sh" m3c
 
 output_dir="$source_dir/build/aal"
 mkdir -p "$output_dir"

@@ -1,9 +1,14 @@
 #!/usr/bin/env bash
-# Installs what is missing, builds everything the tests need and runs every test.
+# Installs what is missing, builds everything the tests need and runs every test: the
+# whole suite in build/, then the C++ suite again under AddressSanitizer and
+# UndefinedBehaviorSanitizer in build-asan/.
 set -euo pipefail
 
 source_dir=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
-"$source_dir/Tools/setup.sh" -DMULTIMATERIAL_BUILD_TESTING=ON
+"$source_dir/Tools/setup.sh"
+(cd "$source_dir/build" && ctest --output-on-failure -j"$(nproc)" --timeout 1200)
 
-cd "$source_dir/build"
-ctest --output-on-failure -j"$(nproc)" --timeout 1200
+MULTIMATERIAL_SANITIZE=1 MULTIMATERIAL_BUILD_DIR="$source_dir/build-asan" \
+  "$source_dir/Tools/setup.sh" MultiMaterialTests
+(cd "$source_dir/build-asan" && ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 \
+  UBSAN_OPTIONS=print_stacktrace=1 ctest --output-on-failure -j"$(nproc)" --timeout 1800)

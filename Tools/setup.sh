@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Installs the Debian packages the project needs (when missing; as root, or through sudo),
-# then configures and builds the project in build/. Used by run-main-job.sh, run-tests.sh
-# and CI.
+# then configures the project in build/ and builds the targets named as arguments
+# (everything when none). Used by run-main-job.sh, run-tests.sh and CI.
 set -euo pipefail
 
 source_dir=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
@@ -22,9 +22,22 @@ if [ ${#missing[@]} -gt 0 ]; then
   DEBIAN_FRONTEND=noninteractive "${as_root[@]}" apt-get install -y -qq "${missing[@]}" >/dev/null
 fi
 
-launcher=()
-command -v ccache >/dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache -DCMAKE_C_COMPILER_LAUNCHER=ccache)
+options=(-DMULTIMATERIAL_BUILD_TESTING=ON)
+command -v ccache >/dev/null && options+=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache -DCMAKE_C_COMPILER_LAUNCHER=ccache)
+if [ "${MULTIMATERIAL_SANITIZE:-0}" = 1 ]; then
+  # AddressSanitizer and UndefinedBehaviorSanitizer over the C++ test suite; any report
+  # aborts the test that triggers it.
+  sanitize="-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer"
+  options+=(-DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS=$sanitize" "-DCMAKE_C_FLAGS=$sanitize"
+    "-DCMAKE_EXE_LINKER_FLAGS=-fsanitize=address,undefined"
+    "-DCMAKE_SHARED_LINKER_FLAGS=-fsanitize=address,undefined"
+    -DMULTIMATERIAL_BUILD_TOOL=OFF -DMULTIMATERIAL_BUILD_BENCHMARK=OFF)
+else
+  options+=(-DCMAKE_BUILD_TYPE=Release)
+fi
 echo "== configuring $build_dir"
-cmake -S "$source_dir" -B "$build_dir" -DCMAKE_BUILD_TYPE=Release "${launcher[@]}" "$@" >/dev/null
-echo "== building"
-cmake --build "$build_dir" -j"$(nproc)"
+cmake -S "$source_dir" -B "$build_dir" "${options[@]}" >/dev/null
+echo "== building ${*:-everything}"
+targets=()
+for target in "$@"; do targets+=(--target "$target"); done
+cmake --build "$build_dir" -j"$(nproc)" "${targets[@]}"

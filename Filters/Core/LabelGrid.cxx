@@ -22,9 +22,11 @@ bool ToLabel(Value value, long long& label)
 {
   if constexpr (std::is_floating_point<Value>::value)
   {
-    // Labels in floating-point arrays must be whole numbers that a long long holds.
-    constexpr double limit = 9.2233720368547748e18;
-    if (!std::isfinite(value) || std::floor(value) != value || std::fabs(double(value)) >= limit)
+    // Labels in floating-point arrays must be whole numbers that a long long holds:
+    // [-2^63, 2^63).
+    constexpr double limit = 9223372036854775808.0;
+    if (!std::isfinite(value) || std::floor(value) != value || double(value) >= limit ||
+      double(value) < -limit)
     {
       return false;
     }

@@ -958,8 +958,10 @@ void CopyLabels(const T* values, const std::vector<vtkIdType>& cellIds,
     for (int component = 0; component < 2; ++component)
     {
       const T value = values[2 * static_cast<std::size_t>(cellIds[i]) + component];
+      // Whole numbers in [-2^63, 2^63), the range a long long holds.
       if (std::is_floating_point<T>::value &&
-        (value != std::floor(value) || !(std::abs(static_cast<double>(value)) < 9.2e18)))
+        (value != std::floor(value) || !(static_cast<double>(value) < 9223372036854775808.0) ||
+          static_cast<double>(value) < -9223372036854775808.0))
       {
         if (nonIntegral++ == 0)
         {
@@ -1634,13 +1636,17 @@ std::string Describe(const InvariantReport& report)
 
 std::set<long long> MaterialsOf(vtkPolyData* mesh)
 {
-  std::set<long long> materials;
-  vtkDataArray* labels = mesh->GetCellData()->GetArray("BoundaryLabels");
-  for (vtkIdType c = 0; labels && c < labels->GetNumberOfTuples(); ++c)
+  // Read through the array's own type: 64-bit labels do not survive a trip through double.
+  std::vector<vtkIdType> cellIds(static_cast<std::size_t>(mesh->GetNumberOfCells()));
+  std::iota(cellIds.begin(), cellIds.end(), 0);
+  std::vector<long long> labels;
+  std::vector<std::string> ignored;
+  ProblemList problems(ignored);
+  if (!mesh->GetCellData()->GetAbstractArray("BoundaryLabels") ||
+    !ReadBoundaryLabels(mesh, cellIds, labels, problems))
   {
-    materials.insert(static_cast<long long>(labels->GetComponent(c, 0)));
-    materials.insert(static_cast<long long>(labels->GetComponent(c, 1)));
+    return {};
   }
-  return materials;
+  return std::set<long long>(labels.begin(), labels.end());
 }
 }

@@ -234,9 +234,9 @@ TEST(Extraction, SpacingAndDirectionOnlyMovePoints)
     }
     EXPECT_LT(worst, 1e-4);
     // Orientation is a world-space promise: a mirroring direction flips the triangles.
-    mmtest::InvariantOptions options;
-    options.checkIntersections = false; // the same triangles as the plain mesh, moved
-    const auto report = mmtest::CheckInvariants(placed, 0, options);
+    // Rotated images get double-precision points by default, which keeps them disjoint.
+    EXPECT_EQ(placed->GetPoints()->GetDataType(), VTK_DOUBLE);
+    const auto report = mmtest::CheckInvariants(placed, 0);
     EXPECT_TRUE(report.ok()) << (mirrored ? "mirrored: " : "rotated: ") << mmtest::Describe(report);
   }
 }

@@ -1,0 +1,416 @@
+// libFuzzer harness of vtkMultiMaterialMarchingCubes: bytes -> a small label image (dims
+// 1..8 per axis, uint8/int16/int32/int64/float labels, sometimes spacing, origin and a
+// rotated or mirrored direction matrix) and random filter properties. Either the filter
+// fails with an error and an empty output, or its output keeps every invariant of
+// CONVENTIONS.md (mmtest::CheckInvariants) and is the same with sequential execution.
+#include "MeshChecks.h"
+#include "vtkMultiMaterialMarchingCubes.h"
+
+#include <vtkAOSDataArrayTemplate.h>
+#include <vtkCellArray.h>
+#include <vtkCellData.h>
+#include <vtkCommand.h>
+#include <vtkDataArray.h>
+#include <vtkImageData.h>
+#include <vtkLogger.h>
+#include <vtkNew.h>
+#include <vtkObject.h>
+#include <vtkOutputWindow.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkSMPTools.h>
+#include <vtkSmartPointer.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <limits>
+#include <set>
+#include <string>
+#include <vector>
+
+namespace
+{
+struct ByteStream
+{
+  const std::uint8_t* Data;
+  std::size_t Size;
+  std::uint8_t Next()
+  {
+    if (this->Size == 0)
+    {
+      return 0;
+    }
+    --this->Size;
+    return *this->Data++;
+  }
+};
+
+// Swallows VTK's messages (expected errors would flood the fuzzer's output) and counts
+// errors, so that a failure without an error message is caught.
+class QuietOutput : public vtkOutputWindow
+{
+public:
+  static QuietOutput* New();
+  vtkTypeMacro(QuietOutput, vtkOutputWindow);
+  void DisplayText(const char*) override {}
+  void DisplayErrorText(const char*) override { ++this->Errors; }
+  void DisplayWarningText(const char*) override {}
+  void DisplayGenericWarningText(const char*) override {}
+  void DisplayDebugText(const char*) override {}
+  int Errors = 0;
+};
+vtkStandardNewMacro(QuietOutput);
+
+[[noreturn]] void Fail(const std::string& what, const std::string& where)
+{
+  std::fprintf(stderr, "FuzzFilterChain: %s\n  input: %s\n", what.c_str(), where.c_str());
+  std::fflush(stderr);
+  std::abort();
+}
+
+// Candidate labels: small ones (dense junctions) and extremes of the wider types.
+const long long LabelPool[] = { 0, 1, 2, 3, 4, 5, 7, 9, -1, -2, 100, 127, 255, -128, 1000, 32767,
+  -32768, 65535, 70000, 2147483647LL, -2147483647LL - 1, 1LL << 40, -(1LL << 40), (1LL << 24) };
+
+template <typename T>
+bool Representable(long long v)
+{
+  if (std::is_floating_point<T>::value)
+  {
+    return std::llabs(v) <= (1LL << 24); // exact in float
+  }
+  return v >= static_cast<long long>(std::numeric_limits<T>::lowest()) &&
+    v <= static_cast<long long>(std::numeric_limits<T>::max());
+}
+
+struct Case
+{
+  std::string Text;
+  int Dims[3];
+  bool NonIntegral = false;
+  std::set<long long> Present;
+};
+
+template <typename T>
+vtkSmartPointer<vtkDataArray> MakeLabels(ByteStream& in, Case& c)
+{
+  std::vector<long long> labels;
+  const int count = 1 + in.Next() % 8;
+  for (int i = 0; i < count; ++i)
+  {
+    const std::uint8_t b = in.Next();
+    // Mostly small labels; the pool's extremes now and then.
+    long long v = b < 200 ? b % 10 : LabelPool[b % (sizeof(LabelPool) / sizeof(LabelPool[0]))];
+    if (!Representable<T>(v))
+    {
+      v = b % 10;
+    }
+    labels.push_back(v);
+  }
+  auto array = vtkSmartPointer<vtkAOSDataArrayTemplate<T>>::New();
+  array->SetName("labels");
+  const vtkIdType n = static_cast<vtkIdType>(c.Dims[0]) * c.Dims[1] * c.Dims[2];
+  array->SetNumberOfValues(n);
+  const std::uint8_t pattern = in.Next() % 3;
+  for (vtkIdType p = 0; p < n; ++p)
+  {
+    const std::uint8_t b = in.Next();
+    const long long v = pattern == 0 ? labels[b % count]
+      : pattern == 1                 ? labels[b < 160 ? 0 : b % count]
+                                     : labels[(p / (1 + b % 3)) % count];
+    array->SetValue(p, static_cast<T>(v));
+    c.Present.insert(v);
+  }
+  if (std::is_floating_point<T>::value && n > 0 && in.Next() == 0xA5)
+  {
+    // A non-integral or NaN value: the filter must refuse the array.
+    const std::uint8_t b = in.Next();
+    array->SetValue(b % n, b & 1 ? static_cast<T>(0.5) : std::numeric_limits<T>::quiet_NaN());
+    c.NonIntegral = true;
+  }
+  return array;
+}
+
+struct Output
+{
+  std::vector<double> Points;
+  std::vector<vtkIdType> Cells;
+  std::vector<double> Labels;
+};
+
+Output Snapshot(vtkPolyData* mesh)
+{
+  Output o;
+  for (vtkIdType p = 0; p < mesh->GetNumberOfPoints(); ++p)
+  {
+    double x[3];
+    mesh->GetPoint(p, x);
+    o.Points.insert(o.Points.end(), x, x + 3);
+  }
+  for (vtkCellArray* cells : { mesh->GetPolys(), mesh->GetLines() })
+  {
+    vtkIdType npts;
+    const vtkIdType* pts;
+    for (cells->InitTraversal(); cells->GetNextCell(npts, pts);)
+    {
+      o.Cells.push_back(npts);
+      o.Cells.insert(o.Cells.end(), pts, pts + npts);
+    }
+  }
+  if (vtkDataArray* labels = mesh->GetCellData()->GetArray("BoundaryLabels"))
+  {
+    for (vtkIdType i = 0; i < labels->GetNumberOfValues(); ++i)
+    {
+      o.Labels.push_back(labels->GetVariantValue(i).ToDouble());
+    }
+  }
+  return o;
+}
+}
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size)
+{
+  static QuietOutput* quiet = []
+  {
+    QuietOutput* w = QuietOutput::New();
+    vtkOutputWindow::SetInstance(w);
+    vtkLogger::SetStderrVerbosity(vtkLogger::VERBOSITY_OFF);
+    return w;
+  }();
+  ByteStream in{ data, size };
+  Case c;
+  const int type = in.Next() % 5;
+  for (int& d : c.Dims)
+  {
+    d = 1 + in.Next() % 8;
+  }
+  vtkNew<vtkImageData> image;
+  image->SetDimensions(c.Dims);
+  const std::uint8_t geometry = in.Next();
+  double spacing[3] = { 1, 1, 1 }, origin[3] = { 0, 0, 0 };
+  if (geometry & 1)
+  {
+    const double choices[] = { 0.5, 1, 2, 0.3, 1.7, 3 };
+    for (int a = 0; a < 3; ++a)
+    {
+      spacing[a] = choices[in.Next() % 6];
+      origin[a] = (static_cast<int>(in.Next()) - 128) / 8.0;
+    }
+  }
+  image->SetSpacing(spacing);
+  image->SetOrigin(origin);
+  double direction[9] = { 1, 0, 0, 0, 1, 0, 0, 0, 1 };
+  if (geometry & 2)
+  {
+    // A signed permutation (mirrors included) or a rotation about one axis.
+    const std::uint8_t b = in.Next();
+    if (b & 1)
+    {
+      const int perms[6][3] = { { 0, 1, 2 }, { 0, 2, 1 }, { 1, 0, 2 }, { 1, 2, 0 }, { 2, 0, 1 },
+        { 2, 1, 0 } };
+      const int* perm = perms[(b >> 1) % 6];
+      std::fill(direction, direction + 9, 0.0);
+      for (int r = 0; r < 3; ++r)
+      {
+        direction[3 * r + perm[r]] = (b >> (4 + r)) & 1 ? -1.0 : 1.0;
+      }
+    }
+    else
+    {
+      const double angle = (b >> 1) * 0.1;
+      const int axis = (b >> 6) % 3, u = (axis + 1) % 3, v = (axis + 2) % 3;
+      std::fill(direction, direction + 9, 0.0);
+      direction[3 * axis + axis] = 1;
+      direction[3 * u + u] = std::cos(angle);
+      direction[3 * u + v] = -std::sin(angle);
+      direction[3 * v + u] = std::sin(angle);
+      direction[3 * v + v] = std::cos(angle);
+    }
+    image->SetDirectionMatrix(direction);
+  }
+  const char* typeNames[] = { "uint8", "int16", "int32", "int64", "float" };
+  vtkSmartPointer<vtkDataArray> labels;
+  switch (type)
+  {
+    case 0:
+      labels = MakeLabels<std::uint8_t>(in, c);
+      break;
+    case 1:
+      labels = MakeLabels<std::int16_t>(in, c);
+      break;
+    case 2:
+      labels = MakeLabels<std::int32_t>(in, c);
+      break;
+    case 3:
+      labels = MakeLabels<long long>(in, c);
+      break;
+    default:
+      labels = MakeLabels<float>(in, c);
+      break;
+  }
+  image->GetPointData()->SetScalars(labels);
+
+  vtkNew<vtkMultiMaterialMarchingCubes> filter;
+  filter->SetInputData(image);
+  const std::uint8_t props = in.Next();
+  const std::vector<long long> present(c.Present.begin(), c.Present.end());
+  auto pick = [&](std::uint8_t b) -> long long
+  {
+    return b < 220 && !present.empty() ? present[b % present.size()]
+                                       : static_cast<long long>(b % 12) - 2;
+  };
+  long long background = 0;
+  if (props & 1)
+  {
+    background = pick(in.Next());
+  }
+  filter->SetBackgroundLabel(background);
+  const bool close = !(props & 2);
+  filter->SetCloseBoundary(close);
+  std::string text = std::string(typeNames[type]) + " dims " + std::to_string(c.Dims[0]) + "x" +
+    std::to_string(c.Dims[1]) + "x" + std::to_string(c.Dims[2]) + " background " +
+    std::to_string(background) + (close ? " closed" : " open") + " priority";
+  const int priorities = (props >> 2) & 3;
+  for (int i = 0; i < priorities; ++i)
+  {
+    const long long label = pick(in.Next());
+    filter->SetPriorityLabel(i, label);
+    text += " " + std::to_string(label);
+  }
+  std::set<long long> selected;
+  const int selections = (props >> 4) & 3;
+  text += " selected";
+  for (int i = 0; i < selections; ++i)
+  {
+    const long long label = pick(in.Next());
+    filter->SetSelectedLabel(i, label);
+    selected.insert(label);
+    text += " " + std::to_string(label);
+  }
+  // regressions/FuzzFilterChain/rotated-box-single-precision-intersections: float
+  // rounding of rotated output makes the checker see crossings; skipped when fuzzing.
+  const bool rotated = (geometry & 2) &&
+    std::fabs(std::fabs(direction[0]) + std::fabs(direction[4]) + std::fabs(direction[8]) -
+      std::round(std::fabs(direction[0]) + std::fabs(direction[4]) + std::fabs(direction[8]))) >
+      1e-12;
+  if ((props & 64) || (rotated && std::getenv("M3C_FUZZ_SKIP_KNOWN")))
+  {
+    filter->SetOutputPointsPrecision(vtkAlgorithm::DOUBLE_PRECISION);
+  }
+  const bool compareSequential = props & 128;
+  text += " labels";
+  for (long long v : present)
+  {
+    text += " " + std::to_string(v);
+  }
+  c.Text = text;
+
+  quiet->Errors = 0;
+  filter->Update();
+  vtkPolyData* output = filter->GetOutput();
+  const int flatAxes = (c.Dims[0] == 1) + (c.Dims[1] == 1) + (c.Dims[2] == 1);
+  const bool failed = filter->GetErrorCode() != 0 || quiet->Errors > 0;
+  const bool mustFail = c.NonIntegral || flatAxes > 1;
+  if (failed || mustFail)
+  {
+    if (!failed)
+    {
+      Fail("bad input accepted without an error", c.Text);
+    }
+    if (!mustFail)
+    {
+      Fail("valid input refused", c.Text);
+    }
+    if (output->GetNumberOfPoints() != 0 || output->GetNumberOfCells() != 0)
+    {
+      Fail("error with a non-empty output", c.Text);
+    }
+    return 0;
+  }
+
+  mmtest::InvariantOptions options;
+  options.expectClosed = close;
+  if (flatAxes == 1)
+  {
+    const int flat = c.Dims[0] == 1 ? 0 : (c.Dims[1] == 1 ? 1 : 2);
+    for (int r = 0; r < 3; ++r)
+    {
+      options.planeNormal[r] = direction[3 * r + flat];
+    }
+  }
+  const mmtest::InvariantReport report = mmtest::CheckInvariants(output, background, options);
+  if (!report.ok())
+  {
+    Fail("invariants: " + mmtest::Describe(report), c.Text);
+  }
+  if (flatAxes == 0 && output->GetNumberOfLines() != 0)
+  {
+    Fail("lines in a 3D output", c.Text);
+  }
+  if (flatAxes == 1 && output->GetNumberOfPolys() != 0)
+  {
+    Fail("triangles in a 2D output", c.Text);
+  }
+
+  // The materials in the output: present (or the background), selected when a selection
+  // is set, and with closed boundaries every present material other than the background.
+  const std::set<long long> materials = mmtest::MaterialsOf(output);
+  std::set<long long> expected;
+  for (long long v : present)
+  {
+    const bool kept = selected.empty() || selected.count(v);
+    if (v != background && kept)
+    {
+      expected.insert(v);
+    }
+  }
+  for (long long m : materials)
+  {
+    if (m != background && !expected.count(m))
+    {
+      Fail("label " + std::to_string(m) + " in the output is not an extracted label", c.Text);
+    }
+  }
+  if (close)
+  {
+    for (long long m : expected)
+    {
+      if (!materials.count(m))
+      {
+        Fail("label " + std::to_string(m) + " has no surface", c.Text);
+      }
+    }
+  }
+
+  if (compareSequential)
+  {
+    // Thread independence: the same output from the sequential backend.
+    const Output threaded = Snapshot(output);
+    vtkNew<vtkMultiMaterialMarchingCubes> again;
+    again->SetInputData(image);
+    again->SetBackgroundLabel(background);
+    again->SetCloseBoundary(close);
+    for (int i = 0; i < filter->GetNumberOfPriorityLabels(); ++i)
+    {
+      again->SetPriorityLabel(i, filter->GetPriorityLabel(i));
+    }
+    for (int i = 0; i < filter->GetNumberOfSelectedLabels(); ++i)
+    {
+      again->SetSelectedLabel(i, filter->GetSelectedLabel(i));
+    }
+    again->SetOutputPointsPrecision(filter->GetOutputPointsPrecision());
+    vtkSMPTools::LocalScope(
+      vtkSMPTools::Config(std::string("Sequential")), [&] { again->Update(); });
+    const Output sequential = Snapshot(again->GetOutput());
+    if (threaded.Points != sequential.Points || threaded.Cells != sequential.Cells ||
+      threaded.Labels != sequential.Labels)
+    {
+      Fail("output differs with the sequential backend", c.Text);
+    }
+  }
+  return 0;
+}

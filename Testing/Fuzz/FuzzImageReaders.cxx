@@ -1,0 +1,218 @@
+// libFuzzer harness of the m3c tool's input path: bytes -> an image file (.nii, .mha,
+// .mhd + .raw, .nrrd, .vti) -> the VTK reader the tool uses -> vtkMultiMaterialMarchingCubes.
+// Nothing may crash or hang; errors are expected and silenced.
+//
+// Input layout: byte 0 picks the format; for .mhd the next two bytes give the header
+// length (little endian), the header goes to in.mhd and the rest to in.raw (the seeds'
+// headers say "ElementDataFile = in.raw"); for the others the rest is the file.
+#include "vtkMultiMaterialMarchingCubes.h"
+
+#include <vtkAlgorithm.h>
+#include <vtkDataArray.h>
+#include <vtkImageData.h>
+#include <vtkInformation.h>
+#include <vtkLogger.h>
+#include <vtkMetaImageReader.h>
+#include <vtkNIFTIImageReader.h>
+#include <vtkNew.h>
+#include <vtkNrrdReader.h>
+#include <vtkObjectFactory.h>
+#include <vtkOutputWindow.h>
+#include <vtkPointData.h>
+#include <vtkSmartPointer.h>
+#include <vtkStreamingDemandDrivenPipeline.h>
+#include <vtkXMLImageDataReader.h>
+
+#include <algorithm>
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+#include <unistd.h>
+
+namespace
+{
+class QuietOutput : public vtkOutputWindow
+{
+public:
+  static QuietOutput* New();
+  vtkTypeMacro(QuietOutput, vtkOutputWindow);
+  void DisplayText(const char*) override {}
+};
+vtkStandardNewMacro(QuietOutput);
+
+// One scratch directory per process: parallel fuzzing jobs must not share files.
+const std::string& ScratchDir()
+{
+  static const std::string dir = []
+  {
+    char pattern[] = "/tmp/m3c-fuzz-XXXXXX";
+    const char* made = mkdtemp(pattern);
+    if (!made)
+    {
+      std::perror("mkdtemp");
+      std::abort();
+    }
+    return std::string(made);
+  }();
+  return dir;
+}
+
+void WriteFile(const std::string& path, const std::uint8_t* data, std::size_t size)
+{
+  FILE* f = std::fopen(path.c_str(), "wb");
+  if (!f)
+  {
+    std::perror(path.c_str());
+    std::abort();
+  }
+  if (size > 0 && std::fwrite(data, 1, size, f) != size)
+  {
+    std::perror(path.c_str());
+    std::abort();
+  }
+  std::fclose(f);
+}
+
+// Set by the bounded ctest runs: avoid the defects already stored under regressions/, so
+// that fuzzing looks for new ones (the replay tests still run the stored inputs).
+bool SkipKnown()
+{
+  static const bool skip = std::getenv("M3C_FUZZ_SKIP_KNOWN") != nullptr;
+  return skip;
+}
+
+// A NRRD header ends with an empty line; without one vtkNrrdReader (VTK 9.1) loops.
+bool NrrdHeaderEnds(const std::uint8_t* data, std::size_t size)
+{
+  for (std::size_t i = 0; i + 1 < size; ++i)
+  {
+    if (data[i] == '\n' &&
+      (data[i + 1] == '\n' || (data[i + 1] == '\r' && i + 2 < size && data[i + 2] == '\n')))
+    {
+      return true;
+    }
+  }
+  return false;
+}
+
+// Readers allocate what the header claims; past this the input is skipped so that the
+// fuzzer explores parsing instead of out-of-memory reports.
+constexpr double MaxImageBytes = 64.0 * 1024 * 1024;
+// Past this the sweep is too slow for a fuzzing iteration.
+constexpr double MaxFilterPoints = 1 << 20;
+}
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size)
+{
+  static const bool silenced = []
+  {
+    vtkNew<QuietOutput> quiet;
+    vtkOutputWindow::SetInstance(quiet);
+    // VTK 9.1 also logs errors through loguru, past the output window.
+    vtkLogger::SetStderrVerbosity(vtkLogger::VERBOSITY_OFF);
+    return true;
+  }();
+  (void)silenced;
+  if (size < 1)
+  {
+    return 0;
+  }
+  const std::string dir = ScratchDir();
+  const int format = data[0] % 5;
+  ++data;
+  --size;
+  vtkSmartPointer<vtkAlgorithm> reader;
+  std::string path;
+  switch (format)
+  {
+    case 0:
+    {
+      path = dir + "/in.nii";
+      auto r = vtkSmartPointer<vtkNIFTIImageReader>::New();
+      r->SetFileName(path.c_str());
+      reader = r;
+      break;
+    }
+    case 1:
+    {
+      path = dir + "/in.mha";
+      auto r = vtkSmartPointer<vtkMetaImageReader>::New();
+      r->SetFileName(path.c_str());
+      reader = r;
+      break;
+    }
+    case 2:
+    {
+      path = dir + "/in.mhd";
+      std::size_t headerSize = 0;
+      if (size >= 2)
+      {
+        headerSize = std::min<std::size_t>(data[0] | (data[1] << 8), size - 2);
+        data += 2;
+        size -= 2;
+      }
+      WriteFile(dir + "/in.raw", data + headerSize, size - headerSize);
+      size = headerSize;
+      auto r = vtkSmartPointer<vtkMetaImageReader>::New();
+      r->SetFileName(path.c_str());
+      reader = r;
+      break;
+    }
+    case 3:
+    {
+      path = dir + "/in.nrrd";
+      auto r = vtkSmartPointer<vtkNrrdReader>::New();
+      r->SetFileName(path.c_str());
+      reader = r;
+      break;
+    }
+    default:
+    {
+      path = dir + "/in.vti";
+      auto r = vtkSmartPointer<vtkXMLImageDataReader>::New();
+      r->SetFileName(path.c_str());
+      reader = r;
+      break;
+    }
+  }
+  WriteFile(path, data, size);
+  if (format == 3 && SkipKnown() && !NrrdHeaderEnds(data, size))
+  {
+    return 0; // regressions/FuzzImageReaders/nrrd-header-hang: vtkNrrdReader never returns
+  }
+
+  // The header first: skip images the reader would need too much memory for.
+  reader->UpdateInformation();
+  vtkInformation* info = reader->GetOutputInformation(0);
+  int extent[6];
+  if (!info || !info->Has(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()))
+  {
+    return 0;
+  }
+  info->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), extent);
+  double points = 1;
+  for (int a = 0; a < 3; ++a)
+  {
+    points *= std::max(0.0, static_cast<double>(extent[2 * a + 1]) - extent[2 * a] + 1);
+  }
+  // 8 bytes x 4 components per point bounds what a header can ask for.
+  if (points * 32 > MaxImageBytes)
+  {
+    return 0;
+  }
+  reader->Update();
+  vtkImageData* image = vtkImageData::SafeDownCast(reader->GetOutputDataObject(0));
+  if (!image || image->GetNumberOfPoints() > MaxFilterPoints)
+  {
+    return 0;
+  }
+
+  vtkNew<vtkMultiMaterialMarchingCubes> filter;
+  filter->SetInputData(image);
+  filter->Update();
+  filter->SetCloseBoundary(false);
+  filter->SetSelectedLabel(0, 1);
+  filter->Update();
+  return 0;
+}
