@@ -23,7 +23,10 @@ if [ ${#missing[@]} -gt 0 ]; then
 fi
 
 options=(-DMULTIMATERIAL_BUILD_TESTING=ON)
-command -v ccache >/dev/null && options+=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache -DCMAKE_C_COMPILER_LAUNCHER=ccache)
+if command -v ccache >/dev/null; then
+  options+=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache -DCMAKE_C_COMPILER_LAUNCHER=ccache)
+  export CCACHE_BASEDIR="$source_dir" # cache hits across clones in other folders
+fi
 if [ "${MULTIMATERIAL_SANITIZE:-0}" = 1 ]; then
   # AddressSanitizer and UndefinedBehaviorSanitizer over the C++ test suite; any report
   # aborts the test that triggers it.
