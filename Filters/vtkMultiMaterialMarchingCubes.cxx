@@ -28,6 +28,8 @@
 #include "vtkTypeInt64Array.h"
 #include "vtkUnsignedCharArray.h"
 
+#include <unistd.h>
+
 #include <cmath>
 #include <memory>
 #include <string>
@@ -52,6 +54,7 @@ struct Job
   std::vector<long long> Priority, Selected;
   long long Background;
   int PointsType;
+  double MemoryLimit; // bytes the output may take
 };
 
 vtkSmartPointer<vtkIdTypeArray> RegularOffsets(vtkIdType cells, vtkIdType cellSize)
@@ -161,6 +164,12 @@ private:
       gridDims[k] = block.Dims[k] + padLow[k] + padHigh[k];
       gridSize *= gridDims[k];
     }
+    if (double(gridSize) * sizeof(Material) > this->Work.MemoryLimit)
+    {
+      this->Error = "the material grid alone would need " +
+        std::to_string(gridSize * sizeof(Material) >> 20) + " MiB, more than allowed";
+      return false;
+    }
     // Not value-initialised: FillMaterialGrid writes every element.
     std::unique_ptr<Material[]> grid(new Material[gridSize]);
     m3c::FillMaterialGrid(block, this->Table, padLow, padHigh, grid.get());
@@ -214,6 +223,21 @@ private:
         return true;
       }
       const vtkIdType numberOfTriangles = static_cast<vtkIdType>(surface.GetNumberOfTriangles());
+      // Fail before allocating rather than be killed: what the output and the write pass
+      // need per point and per triangle.
+      const double pointBytes = (this->Work.PointsType == VTK_DOUBLE ? 24.0 : 12.0) + 1.0;
+      const double triangleBytes = 4 * sizeof(vtkIdType) + 2 * sizeof(Value) + 2 * sizeof(Material);
+      const double needed =
+        pointBytes * surface.GetNumberOfPoints() + triangleBytes * numberOfTriangles;
+      if (needed > this->Work.MemoryLimit)
+      {
+        this->Error = "the surface (" + std::to_string(surface.GetNumberOfPoints()) + " points, " +
+          std::to_string(numberOfTriangles) + " triangles) would need about " +
+          std::to_string(static_cast<long long>(needed / (1 << 20))) + " MiB, more than the " +
+          std::to_string(static_cast<long long>(this->Work.MemoryLimit / (1 << 20))) +
+          " MiB allowed";
+        return false;
+      }
       points->SetNumberOfPoints(static_cast<vtkIdType>(surface.GetNumberOfPoints()));
       connectivity->SetNumberOfValues(3 * numberOfTriangles);
       pairs.resize(2 * numberOfTriangles);
@@ -555,6 +579,9 @@ int vtkMultiMaterialMarchingCubes::RequestData(
   job.Priority = this->PriorityLabels;
   job.Selected = this->SelectedLabels;
   job.Background = this->BackgroundLabel;
+  job.MemoryLimit = this->MaximumOutputMemory > 0
+    ? this->MaximumOutputMemory * double(1 << 20)
+    : double(sysconf(_SC_AVPHYS_PAGES)) * double(sysconf(_SC_PAGESIZE));
   // Float keeps every plane of an axis-aligned grid exactly flat (points on it round
   // alike); under a rotation, rounding would tilt coplanar neighbours against each other.
   bool axisAligned = true;
@@ -613,6 +640,7 @@ void vtkMultiMaterialMarchingCubes::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "BackgroundLabel: " << this->BackgroundLabel << "\n";
   os << indent << "CloseBoundary: " << (this->CloseBoundary ? "On" : "Off") << "\n";
   os << indent << "OutputPointsPrecision: " << this->OutputPointsPrecision << "\n";
+  os << indent << "MaximumOutputMemory: " << this->MaximumOutputMemory << " MiB\n";
   os << indent << "PriorityLabels:";
   for (const long long label : this->PriorityLabels)
   {

@@ -103,6 +103,16 @@ public:
   vtkGetMacro(OutputPointsPrecision, int);
   ///@}
 
+  ///@{
+  /**
+   * Memory the output may take, in MiB. 0 (default): the physical memory available when
+   * the filter runs. A surface estimated (after the first pass) to need more is refused
+   * with an error instead of exhausting memory.
+   */
+  vtkSetClampMacro(MaximumOutputMemory, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(MaximumOutputMemory, double);
+  ///@}
+
   /**
    * Number of distinct materials (background included) seen in the last run.
    */
@@ -119,6 +129,7 @@ protected:
   long long BackgroundLabel = 0;
   bool CloseBoundary = true;
   int OutputPointsPrecision = DEFAULT_PRECISION;
+  double MaximumOutputMemory = 0.0;
   std::vector<long long> PriorityLabels;
   std::vector<long long> SelectedLabels;
   int NumberOfMaterials = 0;

@@ -619,4 +619,20 @@ TEST(Extraction, JunctionNodesAreClassified)
   EXPECT_GE(cornerCount, 2);
   EXPECT_TRUE(mmtest::CheckInvariants(mesh, 0).ok());
 }
+
+TEST(Extraction, RefusesASurfaceLargerThanTheMemoryAllowed)
+{
+  const int dims[3] = { 24, 24, 24 };
+  auto image = MakeImage<vtkTypeUInt8Array>(dims, RandomLabels(dims, 6, 0.3, 8));
+  vtkNew<vtkMultiMaterialMarchingCubes> limited;
+  limited->SetMaximumOutputMemory(0.25); // MiB; the surface needs several
+  ErrorCounter errors;
+  errors.Watch(limited);
+  limited->SetInputData(image);
+  limited->Update();
+  EXPECT_EQ(errors.Errors, 1);
+  EXPECT_EQ(limited->GetOutput()->GetNumberOfCells(), 0);
+  // The default limit is the memory available, which this surface fits in.
+  EXPECT_GT(Extract(image)->GetNumberOfCells(), 10000);
+}
 }
