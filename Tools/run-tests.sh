@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Installs what is missing, builds everything the tests need and runs every test: the
-# whole suite in build/, then the C++ suite again under AddressSanitizer and
-# UndefinedBehaviorSanitizer in build-asan/.
+# whole suite in build/, the C++ suite again under AddressSanitizer and
+# UndefinedBehaviorSanitizer in build-asan/, then bounded libFuzzer runs and the stored
+# fuzz regressions in build-fuzz/ (clang).
 set -euo pipefail
 
 source_dir=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
@@ -12,3 +13,7 @@ MULTIMATERIAL_SANITIZE=1 MULTIMATERIAL_BUILD_DIR="$source_dir/build-asan" \
   "$source_dir/Tools/setup.sh" MultiMaterialTests
 (cd "$source_dir/build-asan" && ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 \
   UBSAN_OPTIONS=print_stacktrace=1 ctest --output-on-failure -j"$(nproc)" --timeout 1800)
+
+MULTIMATERIAL_FUZZ=1 MULTIMATERIAL_BUILD_DIR="$source_dir/build-fuzz" \
+  "$source_dir/Tools/setup.sh" FuzzCubeCases FuzzFilterChain FuzzImageReaders
+(cd "$source_dir/build-fuzz" && ctest --output-on-failure -L fuzz -j"$(nproc)" --timeout 600)

@@ -7,7 +7,8 @@ set -euo pipefail
 source_dir=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 build_dir="${MULTIMATERIAL_BUILD_DIR:-$source_dir/build}"
 
-packages=(cmake make g++ ccache libvtk9-dev python3-vtk9 python3-numpy libgtest-dev mricron-data)
+packages=(cmake make g++ ccache libvtk9-dev python3-vtk9 python3-numpy libgtest-dev mricron-data
+  clang libclang-rt-14-dev)
 missing=()
 for package in "${packages[@]}"; do
   if ! dpkg-query -W -f='${Status}' "$package" 2>/dev/null | grep -q "install ok installed"; then
@@ -27,7 +28,13 @@ if command -v ccache >/dev/null; then
   options+=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache -DCMAKE_C_COMPILER_LAUNCHER=ccache)
   export CCACHE_BASEDIR="$source_dir" # cache hits across clones in other folders
 fi
-if [ "${MULTIMATERIAL_SANITIZE:-0}" = 1 ]; then
+if [ "${MULTIMATERIAL_FUZZ:-0}" = 1 ]; then
+  # clang with libFuzzer's coverage instrumentation and the sanitizers, fuzzers only.
+  export CC=clang CXX=clang++
+  fuzz="-fsanitize=address,undefined,fuzzer-no-link -fno-sanitize-recover=all -fno-omit-frame-pointer"
+  options+=(-DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS=$fuzz" "-DCMAKE_C_FLAGS=$fuzz"
+    -DMULTIMATERIAL_BUILD_FUZZERS=ON -DMULTIMATERIAL_BUILD_TOOL=OFF -DMULTIMATERIAL_BUILD_BENCHMARK=OFF)
+elif [ "${MULTIMATERIAL_SANITIZE:-0}" = 1 ]; then
   # AddressSanitizer and UndefinedBehaviorSanitizer over the C++ test suite; any report
   # aborts the test that triggers it.
   sanitize="-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer"

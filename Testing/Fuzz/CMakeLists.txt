@@ -26,7 +26,8 @@ foreach (name IN LISTS multimaterial_fuzzers)
   target_compile_options(${name} PRIVATE
     -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
   target_link_options(${name} PRIVATE -fsanitize=fuzzer,address,undefined)
-  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../Cxx)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../Cxx
+    ${PROJECT_SOURCE_DIR}/Tools)
   target_link_libraries(${name}
     PRIVATE
       MultiMaterial::FiltersMultiMaterial

@@ -291,13 +291,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     selected.insert(label);
     text += " " + std::to_string(label);
   }
-  // regressions/FuzzFilterChain/rotated-box-single-precision-intersections: float
-  // rounding of rotated output makes the checker see crossings; skipped when fuzzing.
-  const bool rotated = (geometry & 2) &&
-    std::fabs(std::fabs(direction[0]) + std::fabs(direction[4]) + std::fabs(direction[8]) -
-      std::round(std::fabs(direction[0]) + std::fabs(direction[4]) + std::fabs(direction[8]))) >
-      1e-12;
-  if ((props & 64) || (rotated && std::getenv("M3C_FUZZ_SKIP_KNOWN")))
+  // With the default precision rotated images get double points: float rounding made
+  // nearly coplanar triangles cross (regressions/FuzzFilterChain/rotated-box-*).
+  if (props & 64)
   {
     filter->SetOutputPointsPrecision(vtkAlgorithm::DOUBLE_PRECISION);
   }

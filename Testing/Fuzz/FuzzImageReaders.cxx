@@ -5,6 +5,8 @@
 // Input layout: byte 0 picks the format; for .mhd the next two bytes give the header
 // length (little endian), the header goes to in.mhd and the rest to in.raw (the seeds'
 // headers say "ElementDataFile = in.raw"); for the others the rest is the file.
+#include "NrrdHeaderCheck.h"
+
 #include "vtkMultiMaterialMarchingCubes.h"
 
 #include <vtkAlgorithm.h>
@@ -72,28 +74,6 @@ void WriteFile(const std::string& path, const std::uint8_t* data, std::size_t si
     std::abort();
   }
   std::fclose(f);
-}
-
-// Set by the bounded ctest runs: avoid the defects already stored under regressions/, so
-// that fuzzing looks for new ones (the replay tests still run the stored inputs).
-bool SkipKnown()
-{
-  static const bool skip = std::getenv("M3C_FUZZ_SKIP_KNOWN") != nullptr;
-  return skip;
-}
-
-// A NRRD header ends with an empty line; without one vtkNrrdReader (VTK 9.1) loops.
-bool NrrdHeaderEnds(const std::uint8_t* data, std::size_t size)
-{
-  for (std::size_t i = 0; i + 1 < size; ++i)
-  {
-    if (data[i] == '\n' &&
-      (data[i + 1] == '\n' || (data[i + 1] == '\r' && i + 2 < size && data[i + 2] == '\n')))
-    {
-      return true;
-    }
-  }
-  return false;
 }
 
 // Readers allocate what the header claims; past this the input is skipped so that the
@@ -177,9 +157,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     }
   }
   WriteFile(path, data, size);
-  if (format == 3 && SkipKnown() && !NrrdHeaderEnds(data, size))
+  // What m3c does: vtkNrrdReader (VTK 9.1) can loop forever on a malformed header
+  // (regressions/FuzzImageReaders/nrrd-header-hang*), so the tool checks it first.
+  if (format == 3 && !NrrdHeaderProblem(path).empty())
   {
-    return 0; // regressions/FuzzImageReaders/nrrd-header-hang: vtkNrrdReader never returns
+    return 0;
   }
 
   // The header first: skip images the reader would need too much memory for.

@@ -10,8 +10,6 @@ set(common -timeout=10 -rss_limit_mb=2048 "-artifact_prefix=${WORK}/artifacts/")
 set(ENV{UBSAN_OPTIONS} "print_stacktrace=1:halt_on_error=1")
 
 if (MODE STREQUAL "fuzz")
-  # Steer clear of the defects stored under regressions/ (the replay test covers them).
-  set(ENV{M3C_FUZZ_SKIP_KNOWN} 1)
   file(GLOB seeds "${SEEDS}/*")
   if (seeds)
     file(COPY ${seeds} DESTINATION "${WORK}/corpus")
