@@ -310,7 +310,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   vtkPolyData* output = filter->GetOutput();
   const int flatAxes = (c.Dims[0] == 1) + (c.Dims[1] == 1) + (c.Dims[2] == 1);
   const bool failed = filter->GetErrorCode() != 0 || quiet->Errors > 0;
-  const bool mustFail = c.NonIntegral || flatAxes > 1;
+  // BoundaryLabels has the label type, so the background must be one of its values.
+  const long long lowest[] = { 0, -32768, INT32_MIN, INT64_MIN, -16777216 };
+  const long long highest[] = { 255, 32767, INT32_MAX, INT64_MAX, 16777216 };
+  const bool backgroundFits = background >= lowest[type] && background <= highest[type];
+  const bool mustFail = c.NonIntegral || flatAxes > 1 || !backgroundFits;
   if (failed || mustFail)
   {
     if (!failed)

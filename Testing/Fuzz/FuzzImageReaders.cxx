@@ -11,6 +11,8 @@
 
 #include <vtkAlgorithm.h>
 #include <vtkDataArray.h>
+#include <vtkDataObject.h>
+#include <vtkDataSetAttributes.h>
 #include <vtkImageData.h>
 #include <vtkInformation.h>
 #include <vtkLogger.h>
@@ -178,8 +180,18 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   {
     points *= std::max(0.0, static_cast<double>(extent[2 * a + 1]) - extent[2 * a] + 1);
   }
-  // 8 bytes x 4 components per point bounds what a header can ask for.
-  if (points * 32 > MaxImageBytes)
+  // The scalar information the header announces (NIfTI vectors can have many
+  // components); 8 bytes a component bounds any type.
+  int components = 4;
+  if (vtkInformation* scalars = vtkDataObject::GetActiveFieldInformation(
+        info, vtkDataObject::FIELD_ASSOCIATION_POINTS, vtkDataSetAttributes::SCALARS))
+  {
+    if (scalars->Has(vtkDataObject::FIELD_NUMBER_OF_COMPONENTS()))
+    {
+      components = std::max(components, scalars->Get(vtkDataObject::FIELD_NUMBER_OF_COMPONENTS()));
+    }
+  }
+  if (points * components * 8 > MaxImageBytes)
   {
     return 0;
   }

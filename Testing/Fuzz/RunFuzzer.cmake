@@ -8,6 +8,8 @@ file(MAKE_DIRECTORY "${WORK}/corpus" "${WORK}/artifacts")
 set(common -timeout=10 -rss_limit_mb=2048 "-artifact_prefix=${WORK}/artifacts/")
 # UBSan reports must stop the run; the harness flags already make them fatal.
 set(ENV{UBSAN_OPTIONS} "print_stacktrace=1:halt_on_error=1")
+# Leaks in VTK's bundled readers are not ours to fix; ours still fail the run.
+set(ENV{LSAN_OPTIONS} "suppressions=${CMAKE_CURRENT_LIST_DIR}/lsan.supp:print_suppressions=0")
 
 if (MODE STREQUAL "fuzz")
   file(GLOB seeds "${SEEDS}/*")
