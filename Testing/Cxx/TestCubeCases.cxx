@@ -2,6 +2,7 @@
 // up to relabelling by rank (75 weak orderings of 4 corners, 545,835 of 8 corners).
 #include "CubeCases.h"
 #include "MeshChecks.h"
+#include "SquareRegions.h"
 
 #include <gtest/gtest.h>
 
@@ -51,41 +52,6 @@ std::string Describe(const std::uint8_t* ranks, int n)
     s << int(ranks[i]) << (i + 1 < n ? "," : "");
   }
   return s.str();
-}
-
-// Twice the signed area enclosed by each material's region of a square, from Green's
-// theorem over the square's boundary pieces and the segments, in doubled coordinates.
-std::map<int, long long> TwiceRegionAreas(const SquareCase& square, const std::uint8_t r[4])
-{
-  std::map<int, long long> twiceArea;
-  auto add = [&](int material, std::array<int, 2> p, std::array<int, 2> q)
-  {
-    twiceArea[material] +=
-      static_cast<long long>(p[0]) * q[1] - static_cast<long long>(p[1]) * q[0];
-  };
-  const std::array<std::array<int, 2>, 4> corners = { { { 0, 0 }, { 2, 0 }, { 2, 2 }, { 0, 2 } } };
-  for (int k = 0; k < 4; ++k)
-  {
-    const int next = (k + 1) % 4;
-    if (r[k] == r[next])
-    {
-      add(r[k], corners[k], corners[next]);
-    }
-    else
-    {
-      const auto mid = m3c::SquareNodePosition(k);
-      add(r[k], corners[k], mid);
-      add(r[next], mid, corners[next]);
-    }
-  }
-  for (int s = 0; s < square.NumberOfSegments; ++s)
-  {
-    const auto& seg = square.Segments[s];
-    const auto a = m3c::SquareNodePosition(seg.From), b = m3c::SquareNodePosition(seg.To);
-    add(seg.Left, a, b);
-    add(seg.Right, b, a);
-  }
-  return twiceArea;
 }
 
 TEST(SquareCases, AllWeakOrderingsFollowTheM3SRules)
@@ -140,7 +106,7 @@ TEST(SquareCases, AllWeakOrderingsFollowTheM3SRules)
       // The regions partition the square (area 4 in doubled units, so twice-area 8) and
       // each material present owns a region of positive area.
       long long total = 0;
-      for (const auto& [material, twiceArea] : TwiceRegionAreas(square, r))
+      for (const auto& [material, twiceArea] : mmtest::TwiceRegionAreas(square, r))
       {
         EXPECT_GT(twiceArea, 0) << name << " material " << material;
         total += twiceArea;
@@ -208,7 +174,7 @@ std::string CheckCube(const std::uint8_t r[8], CubeCheckTotals& totals)
         faceRanks[k] = r[corners[k]];
       }
       for (const auto& [material, twiceArea] :
-        TwiceRegionAreas(m3c::ComputeSquareCase(faceRanks), faceRanks))
+        mmtest::TwiceRegionAreas(m3c::ComputeSquareCase(faceRanks), faceRanks))
       {
         sixVolume[material] += 2 * twiceArea; // 6V = 2 x (x_axis = 2) x area
       }

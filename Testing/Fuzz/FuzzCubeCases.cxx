@@ -5,6 +5,7 @@
 // so that libFuzzer keeps the input.
 #include "CubeCases.h"
 #include "MeshChecks.h"
+#include "SquareRegions.h"
 #include "SurfaceExtraction.h"
 
 #include <vtkCellArray.h>
@@ -70,40 +71,6 @@ void CompressRanks(const std::uint8_t raw[N], std::uint8_t out[N], std::vector<i
   }
 }
 
-// Twice the area of each material's region of a square (doubled coordinates, Green).
-std::map<int, long long> TwiceRegionAreas(const m3c::SquareCase& square, const std::uint8_t r[4])
-{
-  std::map<int, long long> twiceArea;
-  auto add = [&](int material, std::array<int, 2> p, std::array<int, 2> q)
-  {
-    twiceArea[material] +=
-      static_cast<long long>(p[0]) * q[1] - static_cast<long long>(p[1]) * q[0];
-  };
-  const std::array<std::array<int, 2>, 4> corners = { { { 0, 0 }, { 2, 0 }, { 2, 2 }, { 0, 2 } } };
-  for (int k = 0; k < 4; ++k)
-  {
-    const int next = (k + 1) % 4;
-    if (r[k] == r[next])
-    {
-      add(r[k], corners[k], corners[next]);
-    }
-    else
-    {
-      const auto mid = m3c::SquareNodePosition(k);
-      add(r[k], corners[k], mid);
-      add(r[next], mid, corners[next]);
-    }
-  }
-  for (int s = 0; s < square.NumberOfSegments; ++s)
-  {
-    const auto& seg = square.Segments[s];
-    const auto a = m3c::SquareNodePosition(seg.From), b = m3c::SquareNodePosition(seg.To);
-    add(seg.Left, a, b);
-    add(seg.Right, b, a);
-  }
-  return twiceArea;
-}
-
 void CheckSquare(ByteStream& in)
 {
   std::uint8_t raw[4], r[4];
@@ -138,7 +105,7 @@ void CheckSquare(ByteStream& in)
     }
   }
   long long total = 0;
-  for (const auto& [material, twiceArea] : TwiceRegionAreas(square, r))
+  for (const auto& [material, twiceArea] : mmtest::TwiceRegionAreas(square, r))
   {
     if (twiceArea <= 0)
     {
@@ -209,7 +176,7 @@ void CheckCube(ByteStream& in)
         faceRanks[k] = r[corners[k]];
       }
       for (const auto& [material, twiceArea] :
-        TwiceRegionAreas(m3c::ComputeSquareCase(faceRanks), faceRanks))
+        mmtest::TwiceRegionAreas(m3c::ComputeSquareCase(faceRanks), faceRanks))
       {
         sixVolume[material] += 2 * twiceArea;
       }
