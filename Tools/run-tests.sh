@@ -16,4 +16,4 @@ MULTIMATERIAL_SANITIZE=1 MULTIMATERIAL_BUILD_DIR="$source_dir/build-asan" \
 
 MULTIMATERIAL_FUZZ=1 MULTIMATERIAL_BUILD_DIR="$source_dir/build-fuzz" \
   "$source_dir/Tools/setup.sh" FuzzCubeCases FuzzFilterChain FuzzImageReaders
-(cd "$source_dir/build-fuzz" && ctest --output-on-failure -L fuzz -j"$(nproc)" --timeout 600)
+(cd "$source_dir/build-fuzz" && ctest --output-on-failure -L '^fuzz$' -j"$(nproc)" --timeout 600)
