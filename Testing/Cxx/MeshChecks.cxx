@@ -1,5 +1,7 @@
 #include "MeshChecks.h"
 
+#include <vtkObjectFactory.h>
+
 #include <vtkAbstractArray.h>
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
@@ -1649,4 +1651,6 @@ std::set<long long> MaterialsOf(vtkPolyData* mesh)
   }
   return std::set<long long>(labels.begin(), labels.end());
 }
+
+vtkStandardNewMacro(SilentOutputWindow);
 }

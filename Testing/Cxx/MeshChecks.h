@@ -8,6 +8,7 @@
 
 #include "MeshMeasures.h"
 
+#include <vtkOutputWindow.h>
 #include <vtkType.h>
 
 #include <cstddef>
@@ -79,6 +80,24 @@ std::string Describe(const InvariantReport& report);
 
 /// The labels that appear in a mesh's BoundaryLabels.
 std::set<long long> MaterialsOf(vtkPolyData* mesh);
+
+/// An output window that prints nothing and counts errors: tests and fuzzers install it
+/// so that expected errors stay quiet while unexpected ones are still counted.
+class SilentOutputWindow : public vtkOutputWindow
+{
+public:
+  static SilentOutputWindow* New();
+  vtkTypeMacro(SilentOutputWindow, vtkOutputWindow);
+  void DisplayText(const char*) override {}
+  void DisplayErrorText(const char*) override { ++this->Errors; }
+  void DisplayWarningText(const char*) override {}
+  void DisplayGenericWarningText(const char*) override {}
+  void DisplayDebugText(const char*) override {}
+  int Errors = 0;
+
+protected:
+  SilentOutputWindow() = default;
+};
 }
 
 #endif

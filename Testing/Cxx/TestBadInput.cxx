@@ -57,25 +57,6 @@ namespace
 // Seconds a single filter run may take; the matrix is about "never hangs".
 constexpr double TimeBound = 5.0;
 
-// Swallows everything VTK would print (the executive's "returned failure" among it) and
-// counts the errors, so a test run stays quiet and unobserved errors are still seen.
-class SilentOutputWindow : public vtkOutputWindow
-{
-public:
-  static SilentOutputWindow* New();
-  vtkTypeMacro(SilentOutputWindow, vtkOutputWindow);
-  void DisplayText(const char*) override {}
-  void DisplayErrorText(const char*) override { ++this->Errors; }
-  void DisplayWarningText(const char*) override {}
-  void DisplayGenericWarningText(const char*) override {}
-  void DisplayDebugText(const char*) override {}
-  int Errors = 0;
-
-protected:
-  SilentOutputWindow() = default;
-};
-vtkStandardNewMacro(SilentOutputWindow);
-
 struct Outcome
 {
   bool Succeeded = false; // the executive's Update(): false when RequestData returned 0
@@ -255,7 +236,7 @@ protected:
 
   vtkSmartPointer<vtkOutputWindow> Previous;
   vtkLogger::Verbosity PreviousVerbosity = vtkLogger::VERBOSITY_WARNING;
-  vtkNew<SilentOutputWindow> Window;
+  vtkNew<mmtest::SilentOutputWindow> Window;
 };
 
 // ---- Shape ---------------------------------------------------------------------------

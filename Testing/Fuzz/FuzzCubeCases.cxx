@@ -3,6 +3,7 @@
 // TestCubeCases checks exhaustively (here also on raw, uncompressed ranks) and, for the
 // sweep, the mesh invariants of CONVENTIONS.md. A violation prints what failed and aborts,
 // so that libFuzzer keeps the input.
+#include "ByteStream.h"
 #include "CubeCases.h"
 #include "MeshChecks.h"
 #include "SquareRegions.h"
@@ -24,22 +25,6 @@
 
 namespace
 {
-// Reads the fuzzer's bytes; past the end it yields zeros so that every input is valid.
-struct ByteStream
-{
-  const std::uint8_t* Data;
-  std::size_t Size;
-  std::uint8_t Next()
-  {
-    if (this->Size == 0)
-    {
-      return 0;
-    }
-    --this->Size;
-    return *this->Data++;
-  }
-};
-
 std::string RanksText(const std::uint8_t* r, int n)
 {
   std::string s;
@@ -71,7 +56,7 @@ void CompressRanks(const std::uint8_t raw[N], std::uint8_t out[N], std::vector<i
   }
 }
 
-void CheckSquare(ByteStream& in)
+void CheckSquare(mmtest::ByteStream& in)
 {
   std::uint8_t raw[4], r[4];
   for (auto& v : raw)
@@ -133,7 +118,7 @@ void CheckSquare(ByteStream& in)
   }
 }
 
-void CheckCube(ByteStream& in)
+void CheckCube(mmtest::ByteStream& in)
 {
   std::uint8_t raw[8], r[8];
   for (auto& v : raw)
@@ -336,7 +321,7 @@ struct Grid
   }
 };
 
-Grid MakeGrid(ByteStream& in, int axes)
+Grid MakeGrid(mmtest::ByteStream& in, int axes)
 {
   Grid g;
   g.Materials = 1 + in.Next() % 8;
@@ -389,7 +374,7 @@ std::string GridText(const Grid& g)
   return s;
 }
 
-void CheckVolume(ByteStream& in)
+void CheckVolume(mmtest::ByteStream& in)
 {
   Grid g = MakeGrid(in, 3);
   const std::string name = GridText(g);
@@ -573,7 +558,7 @@ void CheckVolume(ByteStream& in)
   }
 }
 
-void CheckPlane(ByteStream& in)
+void CheckPlane(mmtest::ByteStream& in)
 {
   Grid g = MakeGrid(in, 2);
   const std::string name = "plane " + GridText(g);
@@ -682,7 +667,7 @@ void CheckPlane(ByteStream& in)
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size)
 {
-  ByteStream in{ data, size };
+  mmtest::ByteStream in{ data, size };
   switch (in.Next() % 4)
   {
     case 0:

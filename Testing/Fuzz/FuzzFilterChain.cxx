@@ -3,6 +3,7 @@
 // rotated or mirrored direction matrix) and random filter properties. Either the filter
 // fails with an error and an empty output, or its output keeps every invariant of
 // CONVENTIONS.md (mmtest::CheckInvariants) and is the same with sequential execution.
+#include "ByteStream.h"
 #include "MeshChecks.h"
 #include "vtkMultiMaterialMarchingCubes.h"
 
@@ -34,37 +35,6 @@
 
 namespace
 {
-struct ByteStream
-{
-  const std::uint8_t* Data;
-  std::size_t Size;
-  std::uint8_t Next()
-  {
-    if (this->Size == 0)
-    {
-      return 0;
-    }
-    --this->Size;
-    return *this->Data++;
-  }
-};
-
-// Swallows VTK's messages (expected errors would flood the fuzzer's output) and counts
-// errors, so that a failure without an error message is caught.
-class QuietOutput : public vtkOutputWindow
-{
-public:
-  static QuietOutput* New();
-  vtkTypeMacro(QuietOutput, vtkOutputWindow);
-  void DisplayText(const char*) override {}
-  void DisplayErrorText(const char*) override { ++this->Errors; }
-  void DisplayWarningText(const char*) override {}
-  void DisplayGenericWarningText(const char*) override {}
-  void DisplayDebugText(const char*) override {}
-  int Errors = 0;
-};
-vtkStandardNewMacro(QuietOutput);
-
 [[noreturn]] void Fail(const std::string& what, const std::string& where)
 {
   std::fprintf(stderr, "FuzzFilterChain: %s\n  input: %s\n", what.c_str(), where.c_str());
@@ -96,7 +66,7 @@ struct Case
 };
 
 template <typename T>
-vtkSmartPointer<vtkDataArray> MakeLabels(ByteStream& in, Case& c)
+vtkSmartPointer<vtkDataArray> MakeLabels(mmtest::ByteStream& in, Case& c)
 {
   std::vector<long long> labels;
   const int count = 1 + in.Next() % 8;
@@ -174,14 +144,14 @@ Output Snapshot(vtkPolyData* mesh)
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size)
 {
-  static QuietOutput* quiet = []
+  static mmtest::SilentOutputWindow* quiet = []
   {
-    QuietOutput* w = QuietOutput::New();
+    mmtest::SilentOutputWindow* w = mmtest::SilentOutputWindow::New();
     vtkOutputWindow::SetInstance(w);
     vtkLogger::SetStderrVerbosity(vtkLogger::VERBOSITY_OFF);
     return w;
   }();
-  ByteStream in{ data, size };
+  mmtest::ByteStream in{ data, size };
   Case c;
   const int type = in.Next() % 5;
   for (int& d : c.Dims)

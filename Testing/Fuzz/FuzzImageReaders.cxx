@@ -5,6 +5,7 @@
 // Input layout: byte 0 picks the format; for .mhd the next two bytes give the header
 // length (little endian), the header goes to in.mhd and the rest to in.raw (the seeds'
 // headers say "ElementDataFile = in.raw"); for the others the rest is the file.
+#include "MeshChecks.h"
 #include "NrrdHeaderCheck.h"
 
 #include "vtkMultiMaterialMarchingCubes.h"
@@ -36,15 +37,6 @@
 
 namespace
 {
-class QuietOutput : public vtkOutputWindow
-{
-public:
-  static QuietOutput* New();
-  vtkTypeMacro(QuietOutput, vtkOutputWindow);
-  void DisplayText(const char*) override {}
-};
-vtkStandardNewMacro(QuietOutput);
-
 // One scratch directory per process: parallel fuzzing jobs must not share files.
 const std::string& ScratchDir()
 {
@@ -89,7 +81,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
 {
   static const bool silenced = []
   {
-    vtkNew<QuietOutput> quiet;
+    vtkNew<mmtest::SilentOutputWindow> quiet;
     vtkOutputWindow::SetInstance(quiet);
     // VTK 9.1 also logs errors through loguru, past the output window.
     vtkLogger::SetStderrVerbosity(vtkLogger::VERBOSITY_OFF);
