@@ -4,9 +4,9 @@
 // sweep, the mesh invariants of CONVENTIONS.md. A violation prints what failed and aborts,
 // so that libFuzzer keeps the input.
 #include "ByteStream.h"
+#include "CaseChecks.h"
 #include "CubeCases.h"
 #include "MeshChecks.h"
-#include "SquareRegions.h"
 #include "SurfaceExtraction.h"
 
 #include <vtkCellArray.h>
@@ -129,154 +129,13 @@ void CheckCube(mmtest::ByteStream& in)
   CompressRanks<8>(raw, r, sorted);
   const std::string name = "cube " + RanksText(raw, 8);
   const m3c::CubeCase cube = m3c::ComputeCubeCase(r);
-  const std::set<int> materials(r, r + 8);
-
-  // Each material's closed boundary: its triangles plus its pieces of the six faces.
-  std::map<int, std::map<std::pair<int, int>, int>> directed;
-  std::set<std::pair<int, int>> faceSegments; // undirected node pairs
-  std::map<int, long long> sixVolume;         // 6 x volume, doubled units
-  int faceCentres = 0;
-  for (int face = 0; face < 6; ++face)
+  int faceCentres;
+  const std::string problem = mmtest::CubeCaseProblem(r, cube, faceCentres);
+  if (!problem.empty())
   {
-    const auto segments = m3c::CubeFaceSegments(r, face);
-    bool centre = false;
-    for (const m3c::CubeFaceSegment& s : segments)
-    {
-      if (s.Left == s.Right || !materials.count(s.Left) || !materials.count(s.Right))
-      {
-        Fail("face segment with a bad material pair", name);
-      }
-      centre = centre || s.From == m3c::FirstFaceNode + face || s.To == m3c::FirstFaceNode + face;
-      ++directed[s.Left][{ s.From, s.To }];
-      ++directed[s.Right][{ s.To, s.From }];
-      faceSegments.insert({ std::min(s.From, s.To), std::max(s.From, s.To) });
-    }
-    faceCentres += centre;
-    if (face % 2 == 1) // x.n = 2 on side-1 faces, 0 on side-0 faces
-    {
-      const auto corners = m3c::CubeFaceCorners(face);
-      std::uint8_t faceRanks[4];
-      for (int k = 0; k < 4; ++k)
-      {
-        faceRanks[k] = r[corners[k]];
-      }
-      for (const auto& [material, twiceArea] :
-        mmtest::TwiceRegionAreas(m3c::ComputeSquareCase(faceRanks), faceRanks))
-      {
-        sixVolume[material] += 2 * twiceArea;
-      }
-    }
-  }
-  if (faceCentres == 1)
-  {
-    Fail("exactly one face centre", name);
+    Fail(problem, name);
   }
 
-  std::set<std::array<int, 3>> seen;
-  std::uint32_t usedNodes = 0;
-  for (const auto& t : cube.Triangles)
-  {
-    if (t.From == t.To || !materials.count(t.From) || !materials.count(t.To))
-    {
-      Fail("triangle with a bad material pair", name);
-    }
-    if (t.Node[0] >= m3c::NumberOfCubeNodes || t.Node[1] >= m3c::NumberOfCubeNodes ||
-      t.Node[2] >= m3c::NumberOfCubeNodes)
-    {
-      Fail("triangle with a bad node", name);
-    }
-    if (t.Node[0] == t.Node[1] || t.Node[1] == t.Node[2] || t.Node[0] == t.Node[2])
-    {
-      Fail("triangle with a repeated node", name);
-    }
-    std::array<int, 3> key = { t.Node[0], t.Node[1], t.Node[2] };
-    std::sort(key.begin(), key.end());
-    if (!seen.insert(key).second)
-    {
-      Fail("duplicate triangle", name);
-    }
-    std::array<std::array<int, 3>, 3> p;
-    for (int k = 0; k < 3; ++k)
-    {
-      p[k] = m3c::CubeNodePosition(t.Node[k]);
-      usedNodes |= 1u << t.Node[k];
-    }
-    const long long det =
-      static_cast<long long>(p[0][0]) * (p[1][1] * p[2][2] - p[1][2] * p[2][1]) -
-      static_cast<long long>(p[0][1]) * (p[1][0] * p[2][2] - p[1][2] * p[2][0]) +
-      static_cast<long long>(p[0][2]) * (p[1][0] * p[2][1] - p[1][1] * p[2][0]);
-    sixVolume[t.From] += det;
-    sixVolume[t.To] -= det;
-    for (int k = 0; k < 3; ++k)
-    {
-      const int a = t.Node[k], b = t.Node[(k + 1) % 3];
-      ++directed[t.From][{ a, b }];
-      ++directed[t.To][{ b, a }];
-      // A triangle edge lying in a cube face must be that face's M3S segment.
-      const auto pa = m3c::CubeNodePosition(a), pb = m3c::CubeNodePosition(b);
-      for (int axis = 0; axis < 3; ++axis)
-      {
-        if (pa[axis] == pb[axis] && pa[axis] != 1 &&
-          !faceSegments.count({ std::min(a, b), std::max(a, b) }))
-        {
-          Fail("triangle edge across a face", name);
-        }
-      }
-    }
-  }
-  if (usedNodes != cube.NodeMask)
-  {
-    Fail("NodeMask differs from the nodes of the triangles", name);
-  }
-  for (const auto& [material, edges] : directed)
-  {
-    for (const auto& [edge, count] : edges)
-    {
-      const auto reverse = edges.find({ edge.second, edge.first });
-      if (reverse == edges.end() || reverse->second != count)
-      {
-        Fail("material " + std::to_string(material) + " not closed at edge " +
-            std::to_string(edge.first) + "-" + std::to_string(edge.second),
-          name);
-      }
-    }
-  }
-  long long total = 0;
-  for (const int material : materials)
-  {
-    if (sixVolume[material] <= 0)
-    {
-      Fail("material " + std::to_string(material) + " has no positive volume", name);
-    }
-    total += sixVolume[material];
-  }
-  if (total != 6 * 8)
-  {
-    Fail("volumes do not sum to the cube", name);
-  }
-  for (std::size_t i = 0; i < cube.Triangles.size(); ++i)
-  {
-    for (std::size_t j = i + 1; j < cube.Triangles.size(); ++j)
-    {
-      long long a[3][3], b[3][3], aIds[3], bIds[3];
-      for (int k = 0; k < 3; ++k)
-      {
-        const auto pa = m3c::CubeNodePosition(cube.Triangles[i].Node[k]);
-        const auto pb = m3c::CubeNodePosition(cube.Triangles[j].Node[k]);
-        for (int c = 0; c < 3; ++c)
-        {
-          a[k][c] = pa[c];
-          b[k][c] = pb[c];
-        }
-        aIds[k] = cube.Triangles[i].Node[k];
-        bIds[k] = cube.Triangles[j].Node[k];
-      }
-      if (mmtest::TrianglesIntersectImproperly(a, aIds, b, bIds))
-      {
-        Fail("triangles " + std::to_string(i) + " and " + std::to_string(j) + " cross", name);
-      }
-    }
-  }
   // Only the order of the ranks matters (CubeCases.h): raw ranks give the same case.
   const m3c::CubeCase rawCube = m3c::ComputeCubeCase(raw);
   bool same =
