@@ -1,27 +1,38 @@
 # The module: thin VTK filter classes over a VTK-free algorithm core (Core/).
 set(classes
-  vtkMultiMaterialMarchingCubes)
+  vtkMultiMaterialMarchingCubes
+  vtkMultiMaterialSmooth)
 
 set(core_sources
+  Core/CellCrossings.cxx
   Core/CubeCases.cxx
   Core/LabelGrid.cxx
   Core/MaterialClosure.cxx
   Core/MeshMeasures.cxx
   Core/NodeClassification.cxx
-  Core/SurfaceExtraction.cxx)
+  Core/SurfaceExtraction.cxx
+  Core/SurfaceSmoothing.cxx)
 
 set(core_headers
+  Core/CellCrossings.h
   Core/CubeCases.h
   Core/LabelGrid.h
   Core/MaterialClosure.h
   Core/MeshMeasures.h
   Core/NodeClassification.h
-  Core/SurfaceExtraction.h)
+  Core/SurfaceExtraction.h
+  Core/SurfaceSmoothing.h)
+
+# VTK-side helpers shared by the surface filters.
+set(private_sources
+  SurfaceInput.cxx)
+set(private_headers
+  SurfaceInput.h)
 
 vtk_module_add_module(MultiMaterial::FiltersMultiMaterial
   CLASSES ${classes}
-  SOURCES ${core_sources}
-  PRIVATE_HEADERS ${core_headers})
+  SOURCES ${core_sources} ${private_sources}
+  PRIVATE_HEADERS ${core_headers} ${private_headers})
 
 # The core headers are used by the unit tests and the tool from the build tree.
 vtk_module_include(MultiMaterial::FiltersMultiMaterial

@@ -57,6 +57,46 @@ struct Job
   double MemoryLimit; // bytes the output may take
 };
 
+// The planes of the whole extent's border where nodes lie (half a voxel outside the image
+// when the closing layer is on, on its last points otherwise), as unit normal and offset
+// in world space, so that the smoothing filter can keep border nodes on them.
+vtkSmartPointer<vtkDoubleArray> BorderPlanes(const Job& job, const int wholeExtent[6], bool closed)
+{
+  // World = Origin + Direction * diag(Spacing) * index; a plane of constant index along
+  // axis a has the world normal row a of the inverse of Direction * diag(Spacing).
+  double indexToWorld[3][3], worldToIndex[3][3];
+  for (int r = 0; r < 3; ++r)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      indexToWorld[r][c] = job.Direction[r][c] * job.Spacing[c];
+    }
+  }
+  vtkMath::Invert3x3(indexToWorld, worldToIndex);
+  auto planes = vtkSmartPointer<vtkDoubleArray>::New();
+  planes->SetName("BorderPlanes");
+  planes->SetNumberOfComponents(4);
+  for (int axis = 0; axis < 3; ++axis)
+  {
+    if (axis == job.FlatAxis)
+    {
+      continue;
+    }
+    const double* row = worldToIndex[axis];
+    const double length = std::sqrt(row[0] * row[0] + row[1] * row[1] + row[2] * row[2]);
+    const double atOrigin =
+      (row[0] * job.Origin[0] + row[1] * job.Origin[1] + row[2] * job.Origin[2]);
+    const double shift = closed ? 0.5 : 0.0;
+    for (const double index : { wholeExtent[2 * axis] - shift, wholeExtent[2 * axis + 1] + shift })
+    {
+      const double plane[4] = { row[0] / length, row[1] / length, row[2] / length,
+        (index + atOrigin) / length };
+      planes->InsertNextTuple(plane);
+    }
+  }
+  return planes;
+}
+
 vtkSmartPointer<vtkIdTypeArray> RegularOffsets(vtkIdType cells, vtkIdType cellSize)
 {
   auto offsets = vtkSmartPointer<vtkIdTypeArray>::New();
@@ -630,6 +670,7 @@ int vtkMultiMaterialMarchingCubes::RequestData(
   spacing->SetNumberOfComponents(3);
   spacing->InsertNextTuple(job.Spacing);
   output->GetFieldData()->AddArray(spacing);
+  output->GetFieldData()->AddArray(BorderPlanes(job, wholeExtent, this->CloseBoundary));
   this->UpdateProgress(1.0);
   return 1;
 }

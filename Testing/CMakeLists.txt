@@ -9,8 +9,10 @@ add_executable(MultiMaterialTests
   Cxx/TestBadInput.cxx
   Cxx/TestCubeCases.cxx
   Cxx/TestExtraction.cxx
+  Cxx/TestImages.cxx
   Cxx/TestMeshChecks.cxx
-  Cxx/TestRegression.cxx)
+  Cxx/TestRegression.cxx
+  Cxx/TestSmoothing.cxx)
 target_link_libraries(MultiMaterialTests
   PRIVATE
     MultiMaterial::FiltersMultiMaterial

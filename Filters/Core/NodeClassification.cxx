@@ -9,7 +9,8 @@ namespace m3c
 {
 template <typename Material>
 void ClassifyNodes(std::size_t numberOfPoints, const long long* cellPoints, int cellSize,
-  std::size_t numberOfCells, const Material* pairs, std::uint8_t* nodeTypes)
+  std::size_t numberOfCells, const Material* pairs, std::uint8_t* nodeTypes,
+  long long* curveNeighbours)
 {
   // Most nodes see one pair only: remember the first cell met at each point and mark the
   // points that meet another pair; only those junction candidates need their full sets.
@@ -36,6 +37,10 @@ void ClassifyNodes(std::size_t numberOfPoints, const long long* cellPoints, int 
   }
   auto junctionOf = [&](long long p) { return mark[p] <= -2 ? -2 - mark[p] : -1; };
   std::fill(nodeTypes, nodeTypes + numberOfPoints, SimpleNode);
+  if (curveNeighbours)
+  {
+    std::fill(curveNeighbours, curveNeighbours + 2 * numberOfPoints, -1);
+  }
   const std::size_t count = junctions.size();
   if (count == 0)
   {
@@ -111,26 +116,35 @@ void ClassifyNodes(std::size_t numberOfPoints, const long long* cellPoints, int 
         // A neighbour meeting one pair only cannot hold three or more materials.
         const Material* set = setValues.data() + 2 * start[j];
         int holdingAll = 0;
+        long long along[2] = { -1, -1 };
         for (const long long n : neighbours)
         {
           const long long other = junctionOf(n);
           if (other >= 0)
           {
             const Material* otherSet = setValues.data() + 2 * start[other];
-            holdingAll += std::includes(otherSet, otherSet + setSize[other], set, set + setSize[j]);
+            if (std::includes(otherSet, otherSet + setSize[other], set, set + setSize[j]))
+            {
+              along[std::min(holdingAll++, 1)] = n;
+            }
           }
         }
         nodeTypes[point] = holdingAll == 2 ? EdgeNode : CornerNode;
+        if (curveNeighbours && holdingAll == 2)
+        {
+          curveNeighbours[2 * point] = along[0];
+          curveNeighbours[2 * point + 1] = along[1];
+        }
       }
     });
 }
 
 template void ClassifyNodes<std::uint8_t>(
-  std::size_t, const long long*, int, std::size_t, const std::uint8_t*, std::uint8_t*);
+  std::size_t, const long long*, int, std::size_t, const std::uint8_t*, std::uint8_t*, long long*);
 template void ClassifyNodes<std::uint16_t>(
-  std::size_t, const long long*, int, std::size_t, const std::uint16_t*, std::uint8_t*);
+  std::size_t, const long long*, int, std::size_t, const std::uint16_t*, std::uint8_t*, long long*);
 template void ClassifyNodes<std::uint32_t>(
-  std::size_t, const long long*, int, std::size_t, const std::uint32_t*, std::uint8_t*);
+  std::size_t, const long long*, int, std::size_t, const std::uint32_t*, std::uint8_t*, long long*);
 template void ClassifyNodes<long long>(
-  std::size_t, const long long*, int, std::size_t, const long long*, std::uint8_t*);
+  std::size_t, const long long*, int, std::size_t, const long long*, std::uint8_t*, long long*);
 }

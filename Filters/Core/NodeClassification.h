@@ -22,11 +22,13 @@ enum NodeType : std::uint8_t
 
 /// cellPoints: cellSize (2 or 3) point ids per cell; pairs: the 2 materials of each cell,
 /// in the same order for the same two materials. Writes one NodeType per point (points in
-/// no cell are simple).
+/// no cell are simple). When curveNeighbours is given (2 per point), each edge node gets
+/// its two neighbours along the junction curve (smaller id first) and every other point
+/// -1, -1: the smoothing filter moves edge nodes along them.
 template <typename Material>
 VTKFILTERSMULTIMATERIAL_EXPORT void ClassifyNodes(std::size_t numberOfPoints,
   const long long* cellPoints, int cellSize, std::size_t numberOfCells, const Material* pairs,
-  std::uint8_t* nodeTypes);
+  std::uint8_t* nodeTypes, long long* curveNeighbours = nullptr);
 }
 
 #endif

@@ -5,6 +5,7 @@
 // Usage: BenchmarkExtraction [--threads N] [--repeats R] [--warmup W] [--skip-large]
 //                            [--skip-per-label] [files...]
 
+#include "BenchmarkCommon.h"
 #include "vtkMultiMaterialMarchingCubes.h"
 
 #include "vtkCellArray.h"
@@ -12,16 +13,12 @@
 #include "vtkDataArray.h"
 #include "vtkDiscreteFlyingEdges3D.h"
 #include "vtkImageData.h"
-#include "vtkMetaImageReader.h"
-#include "vtkNIFTIImageReader.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkPolyDataAlgorithm.h"
 #include "vtkSMPTools.h"
 #include "vtkSmartPointer.h"
-#include "vtkVersion.h"
-#include "vtkXMLImageDataReader.h"
 
 #include <fcntl.h>
 #include <malloc.h>
@@ -30,7 +27,6 @@
 #include <algorithm>
 #include <array>
 #include <cctype>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -69,15 +65,6 @@ struct BenchmarkImage
   std::string Source;
   vtkSmartPointer<vtkImageData> Image;
   bool Large = false;
-};
-
-struct MachineInfo
-{
-  int ProcessorCount = 0;
-  std::string CpuModel;
-  std::string VTKVersion;
-  std::string SMPBackend;
-  int SMPThreads = 0;
 };
 
 struct MemoryUsage
@@ -231,89 +218,7 @@ double KiBToMiB(long long kib)
 }
 
 //------------------------------------------------------------------------------
-MachineInfo GetMachineInfo()
-{
-  MachineInfo info;
-  info.ProcessorCount = static_cast<int>(sysconf(_SC_NPROCESSORS_ONLN));
-  std::ifstream cpuinfo("/proc/cpuinfo");
-  std::string line;
-  while (std::getline(cpuinfo, line))
-  {
-    if (line.compare(0, 10, "model name") == 0)
-    {
-      const size_t colon = line.find(':');
-      if (colon != std::string::npos)
-      {
-        info.CpuModel = line.substr(line.find_first_not_of(" \t", colon + 1));
-      }
-      break;
-    }
-  }
-  if (info.CpuModel.empty())
-  {
-    info.CpuModel = "unknown";
-  }
-  // Distribution builds may leave the full (git) version empty.
-  const char* fullVersion = vtkVersion::GetVTKVersionFull();
-  info.VTKVersion = fullVersion && *fullVersion ? fullVersion : vtkVersion::GetVTKVersion();
-  info.SMPBackend = vtkSMPTools::GetBackend();
-  info.SMPThreads = vtkSMPTools::GetEstimatedNumberOfThreads();
-  return info;
-}
-
 //------------------------------------------------------------------------------
-bool EndsWith(const std::string& text, const std::string& suffix)
-{
-  return text.size() >= suffix.size() &&
-    std::equal(suffix.rbegin(), suffix.rend(), text.rbegin(),
-      [](char a, char b) { return std::tolower(a) == std::tolower(b); });
-}
-
-std::string BaseName(const std::string& path)
-{
-  const size_t slash = path.find_last_of('/');
-  return slash == std::string::npos ? path : path.substr(slash + 1);
-}
-
-vtkSmartPointer<vtkImageData> ReadLabelImage(const std::string& path)
-{
-  vtkSmartPointer<vtkAlgorithm> reader;
-  if (EndsWith(path, ".nii") || EndsWith(path, ".nii.gz") || EndsWith(path, ".hdr") ||
-    EndsWith(path, ".img") || EndsWith(path, ".img.gz"))
-  {
-    auto nifti = vtkSmartPointer<vtkNIFTIImageReader>::New();
-    nifti->SetFileName(path.c_str());
-    reader = nifti;
-  }
-  else if (EndsWith(path, ".mha") || EndsWith(path, ".mhd"))
-  {
-    auto meta = vtkSmartPointer<vtkMetaImageReader>::New();
-    meta->SetFileName(path.c_str());
-    reader = meta;
-  }
-  else if (EndsWith(path, ".vti"))
-  {
-    auto xml = vtkSmartPointer<vtkXMLImageDataReader>::New();
-    xml->SetFileName(path.c_str());
-    reader = xml;
-  }
-  else
-  {
-    std::cerr << "error: unknown image format: " << path << "\n";
-    return nullptr;
-  }
-  reader->Update();
-  vtkImageData* output = vtkImageData::SafeDownCast(reader->GetOutputDataObject(0));
-  if (!output || !output->GetPointData()->GetScalars() || output->GetNumberOfPoints() == 0)
-  {
-    std::cerr << "error: cannot read a label image from " << path << "\n";
-    return nullptr;
-  }
-  auto image = vtkSmartPointer<vtkImageData>::New();
-  image->ShallowCopy(output);
-  return image;
-}
-
 //------------------------------------------------------------------------------
 template <typename T>
 void ResampleNearest(const T* source, const int sourceDims[3], T* target, const int targetDims[3])
@@ -576,23 +481,11 @@ Measurement MeasureMethod(const std::string& method, const std::string& label,
 
   FilterList filters = makePipeline();
   measurement.FilterRuns = static_cast<int>(filters.size());
-  for (int i = 0; i < options.Warmup; ++i)
-  {
-    RunFilters(filters);
-  }
-  for (int i = 0; i < options.Repeats; ++i)
-  {
-    const auto start = std::chrono::steady_clock::now();
-    RunFilters(filters);
-    const auto stop = std::chrono::steady_clock::now();
-    measurement.Seconds.push_back(std::chrono::duration<double>(stop - start).count());
-  }
-  std::vector<double> sorted = measurement.Seconds;
-  std::sort(sorted.begin(), sorted.end());
-  const size_t middle = sorted.size() / 2;
-  measurement.MedianSeconds =
-    sorted.size() % 2 ? sorted[middle] : 0.5 * (sorted[middle - 1] + sorted[middle]);
-  measurement.MinSeconds = sorted.front();
+  measurement.Seconds =
+    TimeRepeats([&filters]() { RunFilters(filters); }, options.Repeats, options.Warmup);
+  measurement.MedianSeconds = Median(measurement.Seconds);
+  measurement.MinSeconds =
+    *std::min_element(measurement.Seconds.begin(), measurement.Seconds.end());
   // Memory last: its trimming and peak reset disturb the heap and page state that the
   // timed runs rely on. A fresh pipeline, so the peak includes building the output.
   measurement.Memory = MeasurePeakMemory(makePipeline);
@@ -830,8 +723,7 @@ int main(int argc, char* argv[])
   // Keep freed memory in the process: every method frees and reallocates large arrays on
   // each run, and on these virtual machines first-touch page faults cost more than the
   // meshing itself. Timed warm runs then measure computation, alike for all methods.
-  const bool keptFreedMemory =
-    mallopt(M_MMAP_THRESHOLD, 1 << 30) == 1 && mallopt(M_TRIM_THRESHOLD, 1 << 30) == 1;
+  const bool keptFreedMemory = KeepFreedMemory();
 
   std::cout << "BenchmarkExtraction: vtkMultiMaterialMarchingCubes vs vtkDiscreteFlyingEdges3D\n"
             << "machine: nproc " << machine.ProcessorCount << ", CPU " << machine.CpuModel << "\n"

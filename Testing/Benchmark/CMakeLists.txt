@@ -1,25 +1,28 @@
-# BenchmarkExtraction: a plain timing program (not a test, not registered with ctest) that
-# compares M3C with VTK's discrete flying edges on label images.
-add_executable(BenchmarkExtraction BenchmarkExtraction.cxx)
-target_link_libraries(BenchmarkExtraction
+# Plain timing programs (not tests, not registered with ctest), at build/bin/:
+# BenchmarkExtraction compares M3C with VTK's discrete flying edges on label images,
+# BenchmarkSmoothing the smoothing filter with VTK's windowed-sinc smoother.
+add_library(BenchmarkCommon STATIC BenchmarkCommon.cxx)
+target_link_libraries(BenchmarkCommon
+  PUBLIC
+    VTK::CommonCore
+    VTK::CommonDataModel
   PRIVATE
-    MultiMaterial::FiltersMultiMaterial
-    VTK::CommonCore
-    VTK::CommonDataModel
     VTK::CommonExecutionModel
-    VTK::FiltersGeneral # vtkDiscreteFlyingEdges3D
-    VTK::IOImage        # NIfTI and MetaImage readers
-    VTK::IOXML)         # .vti input
-vtk_module_autoinit(
-  TARGETS BenchmarkExtraction
-  MODULES
-    MultiMaterial::FiltersMultiMaterial
-    VTK::CommonCore
-    VTK::CommonDataModel
-    VTK::CommonExecutionModel
-    VTK::FiltersGeneral
-    VTK::IOImage
-    VTK::IOXML)
-# Documented location: build/bin/BenchmarkExtraction.
-set_target_properties(BenchmarkExtraction PROPERTIES
-  RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")
+    VTK::IOImage # NIfTI and MetaImage readers
+    VTK::IOXML)  # .vti input
+
+set(benchmark_modules
+  MultiMaterial::FiltersMultiMaterial
+  VTK::CommonCore
+  VTK::CommonDataModel
+  VTK::CommonExecutionModel
+  VTK::FiltersCore    # vtkWindowedSincPolyDataFilter
+  VTK::FiltersGeneral # vtkDiscreteFlyingEdges3D
+  VTK::IOImage
+  VTK::IOXML)
+foreach (benchmark IN ITEMS BenchmarkExtraction BenchmarkSmoothing)
+  add_executable(${benchmark} ${benchmark}.cxx)
+  target_link_libraries(${benchmark} PRIVATE BenchmarkCommon ${benchmark_modules})
+  vtk_module_autoinit(TARGETS ${benchmark} MODULES ${benchmark_modules})
+  set_target_properties(${benchmark} PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")
+endforeach ()

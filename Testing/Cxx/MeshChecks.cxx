@@ -268,6 +268,23 @@ bool SegmentMeetsTriangle(
   {
     return CoplanarSegmentMeetsTriangle<K>(p, q, t, tDrop);
   }
+  if constexpr (std::is_same<K, ToleranceKernel>::value)
+  {
+    // With tolerances the line-edge orientations below degrade for a segment that
+    // crosses the plane at a grazing angle (all nearly zero); judge the crossing point
+    // itself in the plane instead.
+    const double n[3] = { (t[1][1] - t[0][1]) * (t[2][2] - t[0][2]) -
+        (t[1][2] - t[0][2]) * (t[2][1] - t[0][1]),
+      (t[1][2] - t[0][2]) * (t[2][0] - t[0][0]) - (t[1][0] - t[0][0]) * (t[2][2] - t[0][2]),
+      (t[1][0] - t[0][0]) * (t[2][1] - t[0][1]) - (t[1][1] - t[0][1]) * (t[2][0] - t[0][0]) };
+    const double dp = n[0] * (p[0] - t[0][0]) + n[1] * (p[1] - t[0][1]) + n[2] * (p[2] - t[0][2]);
+    const double dq = n[0] * (q[0] - t[0][0]) + n[1] * (q[1] - t[0][1]) + n[2] * (q[2] - t[0][2]);
+    const double f = sp == 0 ? 0.0 : sq == 0 ? 1.0 : dp / (dp - dq);
+    const double x[3] = { p[0] + f * (q[0] - p[0]), p[1] + f * (q[1] - p[1]),
+      p[2] + f * (q[2] - p[2]) };
+    const double* const point[1] = { x };
+    return !SeparatedByAnEdge2D<K>(t, point, 1, tDrop);
+  }
   // The segment reaches the plane; its line passes through the closed triangle when the
   // line is on the same side of (or on) all three edges.
   const int s0 = K::Orient3D(p, q, t[0], t[1]);

@@ -1,8 +1,11 @@
-// vtkMultiMaterialMarchingCubes on real brain atlases from Debian's mricron-data: the AAL
-// atlas (116 labels) and the Harvard-Oxford cortical atlas (48 labels).
+// vtkMultiMaterialMarchingCubes and vtkMultiMaterialSmooth on real brain atlases from
+// Debian's mricron-data: the AAL atlas (116 labels) and the Harvard-Oxford cortical atlas
+// (48 labels).
 #include "BaselineCompare.h"
 #include "MeshChecks.h"
+#include "TestImages.h"
 #include "vtkMultiMaterialMarchingCubes.h"
+#include "vtkMultiMaterialSmooth.h"
 
 #include <vtkCellData.h>
 #include <vtkDataArray.h>
@@ -16,6 +19,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <fstream>
 #include <map>
@@ -23,23 +28,9 @@
 
 namespace
 {
-const std::string AtlasDirectory = MULTIMATERIAL_ATLAS_DIR;
+using mmtest::AtlasDirectory;
+using mmtest::ReadAtlas;
 const std::string CountsFile = std::string(MULTIMATERIAL_DATA_DIR) + "/Baseline/atlas-counts.txt";
-
-vtkSmartPointer<vtkImageData> ReadAtlas(const std::string& name)
-{
-  const std::string path = AtlasDirectory + "/" + name;
-  if (!std::ifstream(path))
-  {
-    return nullptr;
-  }
-  vtkNew<vtkNIFTIImageReader> reader;
-  reader->SetFileName(path.c_str());
-  reader->Update();
-  auto image = vtkSmartPointer<vtkImageData>::New();
-  image->ShallowCopy(reader->GetOutput());
-  return image;
-}
 
 // Stored expectations: "<atlas> <triangles> <points>" per line.
 std::map<std::string, std::pair<long long, long long>> ReadCounts()
@@ -119,6 +110,42 @@ TEST_P(Atlas, EveryLabelIsClosedAndKeepsItsVolume)
   ASSERT_TRUE(counts.count(name)) << "no stored counts for " << name << " in " << CountsFile;
   EXPECT_EQ(mesh->GetNumberOfCells(), counts.at(name).first);
   EXPECT_EQ(mesh->GetNumberOfPoints(), counts.at(name).second);
+}
+
+// The smoothed surface keeps the contract (closed, shared, no crossings) and every
+// material keeps its volume: median change under 1%, worst under 3%.
+TEST_P(Atlas, SmoothedSurfaceKeepsTheContractAndTheVolumes)
+{
+  auto image = ReadAtlas(GetParam());
+  ASSERT_TRUE(image);
+  vtkNew<vtkMultiMaterialMarchingCubes> m3c;
+  m3c->SetInputData(image);
+  vtkNew<vtkMultiMaterialSmooth> smooth;
+  smooth->SetInputConnection(m3c->GetOutputPort());
+  smooth->Update();
+  const auto before = mmtest::CheckInvariants(m3c->GetOutput(), 0, { false });
+  const auto after = mmtest::CheckInvariants(smooth->GetOutput(), 0);
+  EXPECT_TRUE(after.ok()) << mmtest::Describe(after);
+  ASSERT_EQ(after.materials.size(), before.materials.size());
+  std::vector<double> changes;
+  long long worstLabel = 0;
+  double worstVolume = 0;
+  for (std::size_t i = 0; i < before.materials.size(); ++i)
+  {
+    changes.push_back(std::fabs(after.materials[i].volume / before.materials[i].volume - 1.0));
+    if (changes.back() >= *std::max_element(changes.begin(), changes.end()))
+    {
+      worstLabel = before.materials[i].label;
+      worstVolume = before.materials[i].volume;
+    }
+  }
+  std::sort(changes.begin(), changes.end());
+  EXPECT_LT(changes[changes.size() / 2], 0.01);
+  EXPECT_LT(changes.back(), 0.03);
+  std::cout << GetParam() << ": volume change median " << 100 * changes[changes.size() / 2]
+            << "%, worst " << 100 * changes.back() << "% (label " << worstLabel << ", "
+            << worstVolume << " before); " << smooth->GetNumberOfFoldsPrevented()
+            << " folds refused, " << smooth->GetNumberOfPointsRestored() << " points restored\n";
 }
 
 INSTANTIATE_TEST_SUITE_P(MricronData, Atlas,

@@ -1,17 +1,21 @@
-// The bad-input matrix of vtkMultiMaterialMarchingCubes: every degenerate, extreme or
-// malformed input either gives an output that keeps the contract of CONVENTIONS.md or a
-// clear error (an ErrorEvent, RequestData failing, an empty output), never a crash or hang.
+// The bad-input matrix of vtkMultiMaterialMarchingCubes and of the surface filters
+// (vtkMultiMaterialSmooth): every degenerate, extreme or malformed input either gives an
+// output that keeps the contract of CONVENTIONS.md or a clear error (an ErrorEvent,
+// RequestData failing, an empty output), never a crash or hang.
 #include "MeshChecks.h"
 #include "vtkMultiMaterialMarchingCubes.h"
+#include "vtkMultiMaterialSmooth.h"
 
 #include <vtkAOSDataArrayTemplate.h>
 #include <vtkCallbackCommand.h>
+#include <vtkCellArray.h>
 #include <vtkCellData.h>
 #include <vtkCharArray.h>
 #include <vtkCommand.h>
 #include <vtkDataArray.h>
 #include <vtkDoubleArray.h>
 #include <vtkExecutive.h>
+#include <vtkFieldData.h>
 #include <vtkFloatArray.h>
 #include <vtkIdTypeArray.h>
 #include <vtkImageData.h>
@@ -23,6 +27,7 @@
 #include <vtkObjectFactory.h>
 #include <vtkOutputWindow.h>
 #include <vtkPointData.h>
+#include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkShortArray.h>
 #include <vtkSignedCharArray.h>
@@ -67,12 +72,10 @@ struct Outcome
   vtkSmartPointer<vtkPolyData> Mesh;
 };
 
-using Configure = std::function<void(vtkMultiMaterialMarchingCubes*)>;
-
-Outcome Extract(vtkImageData* image, const Configure& configure = {})
+// Runs `filter` on its input, watching its errors and time.
+Outcome RunFilter(vtkAlgorithm* filter)
 {
   Outcome outcome;
-  vtkNew<vtkMultiMaterialMarchingCubes> filter;
   vtkNew<vtkCallbackCommand> onError;
   onError->SetClientData(&outcome);
   onError->SetCallback(
@@ -83,16 +86,25 @@ Outcome Extract(vtkImageData* image, const Configure& configure = {})
       seen->Messages.emplace_back(callData ? static_cast<const char*>(callData) : "");
     });
   filter->AddObserver(vtkCommand::ErrorEvent, onError);
+  const auto start = std::chrono::steady_clock::now();
+  outcome.Succeeded = filter->GetExecutive()->Update() != 0;
+  outcome.Seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  outcome.Mesh = vtkPolyData::SafeDownCast(filter->GetOutputDataObject(0));
+  return outcome;
+}
+
+using Configure = std::function<void(vtkMultiMaterialMarchingCubes*)>;
+
+Outcome Extract(vtkImageData* image, const Configure& configure = {})
+{
+  vtkNew<vtkMultiMaterialMarchingCubes> filter;
   filter->SetInputData(image);
   if (configure)
   {
     configure(filter);
   }
-  const auto start = std::chrono::steady_clock::now();
-  outcome.Succeeded = filter->GetExecutive()->Update() != 0;
-  outcome.Seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  Outcome outcome = RunFilter(filter);
   outcome.NumberOfMaterials = filter->GetNumberOfMaterials();
-  outcome.Mesh = filter->GetOutput();
   return outcome;
 }
 
@@ -752,5 +764,185 @@ TEST_F(BadInput, ShiftedExtent)
   auto image = ThreeBoxes<vtkTypeUInt8Array>(1, 2, 3);
   image->SetExtent(-4, 4, 10, 17, -100, -94);
   ExpectContract(Extract(image), 0, { 0, 1, 2, 3 });
+}
+
+// ---- Surface filters -----------------------------------------------------------------
+
+// A surface filter with the given settings; the decimation filter joins this list.
+struct SurfaceFilter
+{
+  std::string Name;
+  std::function<vtkSmartPointer<vtkPolyDataAlgorithm>()> Make;
+};
+
+const std::vector<SurfaceFilter> SurfaceFilters{
+  { "Smooth", [] { return vtkSmartPointer<vtkMultiMaterialSmooth>::New(); } },
+};
+
+class SurfaceBadInput
+  : public BadInput
+  , public ::testing::WithParamInterface<SurfaceFilter>
+{
+protected:
+  Outcome Apply(
+    vtkPolyData* input, const std::function<void(vtkPolyDataAlgorithm*)>& configure = {})
+  {
+    vtkSmartPointer<vtkPolyDataAlgorithm> filter = GetParam().Make();
+    filter->SetInputData(input);
+    if (configure)
+    {
+      configure(filter);
+    }
+    return RunFilter(filter);
+  }
+};
+
+// A valid extractor output to break in various ways.
+vtkSmartPointer<vtkPolyData> GoodSurface()
+{
+  auto image = ThreeBoxes<vtkTypeUInt8Array>(1, 2, 3);
+  vtkNew<vtkMultiMaterialMarchingCubes> m3c;
+  m3c->SetInputData(image);
+  m3c->Update();
+  auto surface = vtkSmartPointer<vtkPolyData>::New();
+  surface->DeepCopy(m3c->GetOutput());
+  return surface;
+}
+
+TEST_P(SurfaceBadInput, GoodSurfaceKeepsTheContract)
+{
+  ExpectContract(Apply(GoodSurface()), 0, { 0, 1, 2, 3 });
+}
+
+TEST_P(SurfaceBadInput, EmptyInputGivesEmptyOutput)
+{
+  vtkNew<vtkPolyData> empty;
+  const Outcome outcome = Apply(empty);
+  EXPECT_TRUE(outcome.Succeeded);
+  EXPECT_EQ(outcome.FilterErrors, 0) << MessagesOf(outcome);
+  EXPECT_EQ(outcome.Mesh->GetNumberOfPoints(), 0);
+}
+
+TEST_P(SurfaceBadInput, MissingOrMalformedBoundaryLabels)
+{
+  auto missing = GoodSurface();
+  missing->GetCellData()->RemoveArray("BoundaryLabels");
+  ExpectError(Apply(missing));
+
+  auto oneComponent = GoodSurface();
+  vtkNew<vtkIntArray> single;
+  single->SetName("BoundaryLabels");
+  single->SetNumberOfValues(oneComponent->GetNumberOfCells());
+  single->FillValue(1);
+  oneComponent->GetCellData()->RemoveArray("BoundaryLabels");
+  oneComponent->GetCellData()->AddArray(single);
+  ExpectError(Apply(oneComponent));
+
+  auto shortArray = GoodSurface();
+  vtkNew<vtkIntArray> pairs;
+  pairs->SetName("BoundaryLabels");
+  pairs->SetNumberOfComponents(2);
+  pairs->SetNumberOfTuples(3);
+  pairs->FillValue(1);
+  shortArray->GetCellData()->RemoveArray("BoundaryLabels");
+  shortArray->GetCellData()->AddArray(pairs);
+  ExpectError(Apply(shortArray));
+
+  auto fractional = GoodSurface();
+  vtkNew<vtkDoubleArray> halves;
+  halves->SetName("BoundaryLabels");
+  halves->SetNumberOfComponents(2);
+  halves->SetNumberOfTuples(fractional->GetNumberOfCells());
+  halves->FillValue(1.5);
+  fractional->GetCellData()->RemoveArray("BoundaryLabels");
+  fractional->GetCellData()->AddArray(halves);
+  ExpectError(Apply(fractional));
+}
+
+TEST_P(SurfaceBadInput, CellsOtherThanTrianglesOrSegments)
+{
+  auto withQuad = GoodSurface();
+  const vtkIdType quad[4] = { 0, 1, 2, 3 };
+  withQuad->GetPolys()->InsertNextCell(4, quad);
+  withQuad->GetCellData()->GetArray("BoundaryLabels")->InsertNextTuple2(1, 0);
+  ExpectError(Apply(withQuad));
+
+  auto withVertex = GoodSurface();
+  vtkNew<vtkCellArray> vertices;
+  const vtkIdType one[1] = { 0 };
+  vertices->InsertNextCell(1, one);
+  withVertex->SetVerts(vertices);
+  ExpectError(Apply(withVertex));
+
+  auto withPolyline = GoodSurface();
+  vtkNew<vtkCellArray> lines;
+  const vtkIdType three[3] = { 0, 1, 2 };
+  lines->InsertNextCell(3, three);
+  withPolyline->SetLines(lines);
+  ExpectError(Apply(withPolyline));
+
+  auto withStrip = GoodSurface();
+  vtkNew<vtkCellArray> strips;
+  const vtkIdType four[4] = { 0, 1, 2, 3 };
+  strips->InsertNextCell(4, four);
+  withStrip->SetStrips(strips);
+  ExpectError(Apply(withStrip));
+}
+
+TEST_P(SurfaceBadInput, NotFinitePoints)
+{
+  auto surface = GoodSurface();
+  surface->GetPoints()->SetPoint(0, std::numeric_limits<double>::quiet_NaN(), 0, 0);
+  ExpectError(Apply(surface));
+  auto infinite = GoodSurface();
+  infinite->GetPoints()->SetPoint(1, 0, std::numeric_limits<double>::infinity(), 0);
+  ExpectError(Apply(infinite));
+}
+
+INSTANTIATE_TEST_SUITE_P(Filters, SurfaceBadInput, ::testing::ValuesIn(SurfaceFilters),
+  [](const ::testing::TestParamInfo<SurfaceFilter>& info) { return info.param.Name; });
+
+TEST_F(BadInput, SmoothingPropertiesOutOfRange)
+{
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const std::vector<std::function<void(vtkMultiMaterialSmooth*)>> breakers{
+    [](vtkMultiMaterialSmooth* s) { s->SetNumberOfIterations(-1); },
+    [](vtkMultiMaterialSmooth* s)
+    {
+      s->SetSmoothingMethodToLaplacian();
+      s->SetRelaxationFactor(0);
+    },
+    [](vtkMultiMaterialSmooth* s)
+    {
+      s->SetSmoothingMethodToLaplacian();
+      s->SetRelaxationFactor(1.5);
+    },
+    [nan](vtkMultiMaterialSmooth* s)
+    {
+      s->SetSmoothingMethodToLaplacian();
+      s->SetRelaxationFactor(nan);
+    },
+    [](vtkMultiMaterialSmooth* s) { s->SetPassBand(0); },
+    [](vtkMultiMaterialSmooth* s) { s->SetPassBand(2); },
+    [nan](vtkMultiMaterialSmooth* s) { s->SetPassBand(nan); },
+    [](vtkMultiMaterialSmooth* s) { s->SetConstraintDistance(-1); },
+    [nan](vtkMultiMaterialSmooth* s) { s->SetConstraintDistance(nan); },
+  };
+  for (std::size_t i = 0; i < breakers.size(); ++i)
+  {
+    vtkNew<vtkMultiMaterialSmooth> smooth;
+    smooth->SetInputData(GoodSurface());
+    breakers[i](smooth);
+    SCOPED_TRACE("breaker " + std::to_string(i));
+    ExpectError(RunFilter(smooth));
+  }
+  // The automatic constraint needs the voxel spacing of the extractor's field data.
+  auto withoutSpacing = GoodSurface();
+  withoutSpacing->GetFieldData()->RemoveArray("VoxelSpacing");
+  vtkNew<vtkMultiMaterialSmooth> smooth;
+  smooth->SetInputData(withoutSpacing);
+  ExpectError(RunFilter(smooth));
+  smooth->ConstrainMotionOff();
+  ExpectContract(RunFilter(smooth), 0, { 0, 1, 2, 3 });
 }
 }

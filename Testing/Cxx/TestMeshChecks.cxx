@@ -278,6 +278,17 @@ TEST(TrianglePair, DoubleToleranceIsRelative)
   // Folded at an angle below the tolerance: overlapping.
   const double flat[3][3] = { { 0, 0, 0 }, { 1e-3, 0, 0 }, { 2e-4, 5e-4, 1e-17 } };
   EXPECT_TRUE(mmtest::TrianglesIntersectImproperly(base, ids, flat, edgeIds));
+
+  // Fan neighbours that share only a vertex, tilted against each other by about 2e-10:
+  // their opposite edges cross the other's plane at a grazing angle far from the other
+  // triangle (found on a smoothed interface plane; once a false positive).
+  const double fanA[3][3] = { { -8.4750433, 5.97481775, 0 },
+    { -8.32167339, 5.5833497, -2.22620908e-10 }, { -8.02284527, 6.52262115, 0 } };
+  const double fanB[3][3] = { { -8.02284527, 6.52262115, 0 },
+    { -7.35497713, 6.58342409, -1.41324591e-10 }, { -7.52586126, 7.02583599, 0 } };
+  const long long fanIdsA[3] = { 1517, 1516, 1542 };
+  const long long fanIdsB[3] = { 1542, 1544, 1545 };
+  EXPECT_FALSE(mmtest::TrianglesIntersectImproperly(fanA, fanIdsA, fanB, fanIdsB));
 }
 
 // ---- Mesh building ----------------------------------------------------------------------------

@@ -1,5 +1,6 @@
-// Regression tests: vtkMultiMaterialMarchingCubes on the phantoms in Data/ must reproduce
-// the stored meshes in Data/Baseline/ point for point and cell for cell.
+// Regression tests: vtkMultiMaterialMarchingCubes on the phantoms in Data/, alone and
+// followed by vtkMultiMaterialSmooth, must reproduce the stored meshes in Data/Baseline/
+// point for point and cell for cell.
 //
 // MULTIMATERIAL_UPDATE_BASELINES=1 writes the baselines from the current filter instead of
 // comparing (those tests then report SKIPPED with the file they wrote). Regenerate only
@@ -9,6 +10,7 @@
 #include "MeshChecks.h"
 
 #include "vtkMultiMaterialMarchingCubes.h"
+#include "vtkMultiMaterialSmooth.h"
 
 #include "vtkCellData.h"
 #include "vtkDataArray.h"
@@ -239,6 +241,18 @@ TEST_P(RegressionTest, MatchesBaseline)
   vtkSmartPointer<vtkPolyData> mesh = Extract(image, {});
   ExpectPlausibleMesh(image, mesh);
   CheckAgainstBaseline(mesh, name);
+}
+
+TEST_P(RegressionTest, SmoothedMatchesBaseline)
+{
+  const std::string name = GetParam();
+  vtkSmartPointer<vtkImageData> image = ReadPhantom(name);
+  ASSERT_NE(image, nullptr);
+  vtkNew<vtkMultiMaterialSmooth> smooth;
+  smooth->SetInputData(Extract(image, {}));
+  smooth->Update();
+  ExpectPlausibleMesh(image, smooth->GetOutput());
+  CheckAgainstBaseline(smooth->GetOutput(), name + "_smoothed");
 }
 
 INSTANTIATE_TEST_SUITE_P(Phantoms, RegressionTest,

@@ -1,0 +1,28 @@
+// Which cells of a surface meet other than along the points and edges they share: the
+// guard the smoothing filter uses so that moving points never makes triangles cross.
+//
+// Plain C++ (threads through vtkSMPTools). Triangles (3D) or segments (2D, lying in one
+// plane). Two cells sharing point ids may touch only there; cells sharing no id may not
+// touch at all. Near-contacts count: an orientation whose signed distance is below
+// tolerance * (the pair's longest edge) counts as zero, so the answer errs towards
+// "crossing" and survives later rounding of the coordinates.
+#ifndef m3c_CellCrossings_h
+#define m3c_CellCrossings_h
+
+#include "vtkFiltersMultiMaterialModule.h" // For export macro
+
+#include <cstddef>
+#include <vector>
+
+namespace m3c
+{
+/// points: 3 coordinates per point; cellPoints: cellSize (2 or 3) ids per cell. Returns the
+/// ids of every cell that takes part in an improper contact, sorted, each once. Cells in
+/// the same cell of a uniform grid are compared, so the cost grows linearly with the
+/// number of cells for meshes of even cell size. Degenerate cells (repeated ids) are
+/// ignored.
+VTKFILTERSMULTIMATERIAL_EXPORT std::vector<std::size_t> FindCrossingCells(const double* points,
+  const long long* cellPoints, int cellSize, std::size_t numberOfCells, double tolerance = 1e-8);
+}
+
+#endif

@@ -1,0 +1,564 @@
+#include "SurfaceSmoothing.h"
+
+#include "CellCrossings.h"
+#include "NodeClassification.h"
+
+#include <vtkSMPThreadLocal.h>
+#include <vtkSMPTools.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+
+namespace m3c
+{
+namespace
+{
+// Compressed lists: the items of entry i are Items[Start[i] .. Start[i + 1]).
+struct Lists
+{
+  std::vector<std::size_t> Start;
+  std::vector<long long> Items;
+};
+
+Lists CellsAroundPoints(
+  std::size_t numberOfPoints, const long long* cellPoints, int cellSize, std::size_t numberOfCells)
+{
+  Lists around;
+  around.Start.assign(numberOfPoints + 1, 0);
+  for (std::size_t i = 0; i < numberOfCells * cellSize; ++i)
+  {
+    ++around.Start[cellPoints[i] + 1];
+  }
+  for (std::size_t p = 0; p < numberOfPoints; ++p)
+  {
+    around.Start[p + 1] += around.Start[p];
+  }
+  around.Items.resize(around.Start.back());
+  std::vector<std::size_t> fill(around.Start.begin(), around.Start.end() - 1);
+  for (std::size_t i = 0; i < numberOfCells * cellSize; ++i)
+  {
+    around.Items[fill[cellPoints[i]]++] = static_cast<long long>(i / cellSize);
+  }
+  return around;
+}
+
+// The points each point averages over: simple nodes their neighbours, edge nodes their
+// two curve neighbours, everything else none (it stays).
+Lists Stencils(std::size_t numberOfPoints, const long long* cellPoints, int cellSize,
+  const Lists& around, const std::vector<std::uint8_t>& types,
+  const std::vector<long long>& curveNeighbours, const std::vector<bool>& pinned)
+{
+  Lists stencil;
+  stencil.Start.assign(numberOfPoints + 1, 0);
+  auto upperBound = [&](std::size_t p) -> std::size_t
+  {
+    if (pinned[p] || types[p] == CornerNode)
+    {
+      return 0;
+    }
+    return types[p] == EdgeNode ? 2 : (cellSize - 1) * (around.Start[p + 1] - around.Start[p]);
+  };
+  for (std::size_t p = 0; p < numberOfPoints; ++p)
+  {
+    stencil.Start[p + 1] = stencil.Start[p] + upperBound(p);
+  }
+  stencil.Items.resize(stencil.Start.back());
+  std::vector<std::size_t> size(numberOfPoints, 0);
+  vtkSMPTools::For(0, numberOfPoints,
+    [&](std::size_t first, std::size_t past)
+    {
+      for (std::size_t p = first; p < past; ++p)
+      {
+        long long* out = stencil.Items.data() + stencil.Start[p];
+        long long* end = out;
+        if (upperBound(p) == 0)
+        {
+          continue;
+        }
+        if (types[p] == EdgeNode)
+        {
+          *end++ = curveNeighbours[2 * p];
+          *end++ = curveNeighbours[2 * p + 1];
+        }
+        else
+        {
+          for (std::size_t i = around.Start[p]; i < around.Start[p + 1]; ++i)
+          {
+            const long long* cell = cellPoints + around.Items[i] * cellSize;
+            for (int k = 0; k < cellSize; ++k)
+            {
+              if (cell[k] != static_cast<long long>(p))
+              {
+                *end++ = cell[k];
+              }
+            }
+          }
+          std::sort(out, end);
+          end = std::unique(out, end);
+        }
+        size[p] = static_cast<std::size_t>(end - out);
+      }
+    });
+  // Compact the lists.
+  std::size_t next = 0;
+  for (std::size_t p = 0; p < numberOfPoints; ++p)
+  {
+    const std::size_t from = stencil.Start[p];
+    stencil.Start[p] = next;
+    std::copy(stencil.Items.begin() + from, stencil.Items.begin() + from + size[p],
+      stencil.Items.begin() + next);
+    next += size[p];
+  }
+  stencil.Start[numberOfPoints] = next;
+  stencil.Items.resize(next);
+  return stencil;
+}
+
+class Smoother
+{
+public:
+  Smoother(double* points, std::size_t numberOfPoints, const long long* cellPoints, int cellSize,
+    std::size_t numberOfCells, const long long* pairs, const SmoothingSettings& settings)
+    : Points(points)
+    , NumberOfPoints(numberOfPoints)
+    , CellPoints(cellPoints)
+    , CellSize(cellSize)
+    , NumberOfCells(numberOfCells)
+    , Settings(settings)
+  {
+    this->Start.assign(points, points + 3 * numberOfPoints);
+    this->Around = CellsAroundPoints(numberOfPoints, cellPoints, cellSize, numberOfCells);
+    std::vector<std::uint8_t> types(numberOfPoints);
+    std::vector<long long> curveNeighbours(2 * numberOfPoints);
+    ClassifyNodes<long long>(numberOfPoints, cellPoints, cellSize, numberOfCells, pairs,
+      types.data(), curveNeighbours.data());
+    this->FindPlanes();
+    this->Stencil = Stencils(
+      numberOfPoints, cellPoints, cellSize, this->Around, types, curveNeighbours, this->Pinned);
+    this->StartOrientation.resize(3 * numberOfCells);
+    vtkSMPTools::For(0, numberOfCells,
+      [&](std::size_t first, std::size_t past)
+      {
+        for (std::size_t c = first; c < past; ++c)
+        {
+          this->Orientation(this->Start.data(), c, this->StartOrientation.data() + 3 * c);
+        }
+      });
+  }
+
+  SmoothingReport Run()
+  {
+    SmoothingReport report;
+    const int iterations = std::max(0, this->Settings.Iterations);
+    if (iterations == 0)
+    {
+      return report;
+    }
+    const bool finished = this->Settings.Method == SmoothingMethod::WindowedSinc
+      ? this->WindowedSinc(iterations, report)
+      : this->Laplacian(iterations, report);
+    if (!finished)
+    {
+      report.Aborted = true;
+      std::copy(this->Start.begin(), this->Start.end(), this->Points);
+      return report;
+    }
+    if (this->Settings.PreventCrossings)
+    {
+      report.PointsRestored = this->UndoCrossings();
+    }
+    return report;
+  }
+
+private:
+  void Orientation(const double* x, std::size_t c, double out[3]) const
+  {
+    const long long* cell = this->CellPoints + c * this->CellSize;
+    const double* a = x + 3 * cell[0];
+    const double* b = x + 3 * cell[1];
+    if (this->CellSize == 2)
+    {
+      for (int k = 0; k < 3; ++k)
+      {
+        out[k] = b[k] - a[k];
+      }
+      return;
+    }
+    const double* d = x + 3 * cell[2];
+    const double u[3] = { b[0] - a[0], b[1] - a[1], b[2] - a[2] };
+    const double v[3] = { d[0] - a[0], d[1] - a[1], d[2] - a[2] };
+    out[0] = u[1] * v[2] - u[2] * v[1];
+    out[1] = u[2] * v[0] - u[0] * v[2];
+    out[2] = u[0] * v[1] - u[1] * v[0];
+  }
+
+  // A cell keeps its orientation while its normal (2D: direction) keeps a positive
+  // share of the original one: a flip or a collapse fails.
+  bool Flipped(const double* x, std::size_t c) const
+  {
+    double now[3];
+    this->Orientation(x, c, now);
+    const double* then = this->StartOrientation.data() + 3 * c;
+    const double dot = now[0] * then[0] + now[1] * then[1] + now[2] * then[2];
+    const double original = then[0] * then[0] + then[1] * then[1] + then[2] * then[2];
+    return dot <= 1e-3 * original;
+  }
+
+  void FindPlanes()
+  {
+    this->Pinned.assign(this->NumberOfPoints, false);
+    this->PlaneCount.assign(this->NumberOfPoints, 0);
+    this->PlaneNormals.assign(6 * this->NumberOfPoints, 0.0);
+    const auto& planes = this->Settings.FixedPlanes;
+    if (planes.empty())
+    {
+      return;
+    }
+    vtkSMPTools::For(0, this->NumberOfPoints,
+      [&](std::size_t first, std::size_t past)
+      {
+        for (std::size_t p = first; p < past; ++p)
+        {
+          const double* x = this->Start.data() + 3 * p;
+          int on = 0;
+          for (const auto& plane : planes)
+          {
+            const double distance = plane[0] * x[0] + plane[1] * x[1] + plane[2] * x[2] - plane[3];
+            if (std::fabs(distance) <= this->Settings.PlaneTolerance)
+            {
+              if (on < 2)
+              {
+                std::copy(plane.begin(), plane.begin() + 3, &this->PlaneNormals[6 * p + 3 * on]);
+              }
+              ++on;
+            }
+          }
+          this->PlaneCount[p] = static_cast<std::uint8_t>(std::min(on, 2));
+          this->Pinned[p] = on >= 3;
+        }
+      });
+  }
+
+  // Keeps vector v at point p along p's planes: in one plane, or along two planes' line.
+  void AlongPlanes(std::size_t p, double v[3]) const
+  {
+    const double* n = &this->PlaneNormals[6 * p];
+    if (this->PlaneCount[p] == 1)
+    {
+      const double across = v[0] * n[0] + v[1] * n[1] + v[2] * n[2];
+      for (int k = 0; k < 3; ++k)
+      {
+        v[k] -= across * n[k];
+      }
+    }
+    else if (this->PlaneCount[p] == 2)
+    {
+      const double* m = n + 3;
+      const double line[3] = { n[1] * m[2] - n[2] * m[1], n[2] * m[0] - n[0] * m[2],
+        n[0] * m[1] - n[1] * m[0] };
+      const double length2 = line[0] * line[0] + line[1] * line[1] + line[2] * line[2];
+      const double along =
+        length2 > 0 ? (v[0] * line[0] + v[1] * line[1] + v[2] * line[2]) / length2 : 0.0;
+      for (int k = 0; k < 3; ++k)
+      {
+        v[k] = along * line[k];
+      }
+    }
+  }
+
+  // out = W y, the constrained averaging operator: every point with a stencil moves to
+  // its stencil's mean, as far as its planes allow; the others keep their value. W is
+  // linear, so polynomials in it (the windowed sinc filter) keep every constraint:
+  // fixed points stay and plane points keep their offset across their planes.
+  void Average(const double* y, double* out) const
+  {
+    vtkSMPTools::For(0, this->NumberOfPoints,
+      [&](std::size_t first, std::size_t past)
+      {
+        for (std::size_t p = first; p < past; ++p)
+        {
+          const std::size_t begin = this->Stencil.Start[p], end = this->Stencil.Start[p + 1];
+          const double* own = y + 3 * p;
+          if (begin == end)
+          {
+            std::copy(own, own + 3, out + 3 * p);
+            continue;
+          }
+          double mean[3] = { 0, 0, 0 };
+          for (std::size_t i = begin; i < end; ++i)
+          {
+            const double* q = y + 3 * this->Stencil.Items[i];
+            mean[0] += q[0];
+            mean[1] += q[1];
+            mean[2] += q[2];
+          }
+          const double weight = 1.0 / static_cast<double>(end - begin);
+          double move[3];
+          for (int k = 0; k < 3; ++k)
+          {
+            move[k] = mean[k] * weight - own[k];
+          }
+          this->AlongPlanes(p, move);
+          for (int k = 0; k < 3; ++k)
+          {
+            out[3 * p + k] = own[k] + move[k];
+          }
+        }
+      });
+  }
+
+  // Bounds the distance of every point of x from its start and rounds x as it will be
+  // stored.
+  void Settle(double* x) const
+  {
+    const double limit = this->Settings.MaximumDisplacement;
+    const bool round = this->Settings.RoundToFloat;
+    vtkSMPTools::For(0, this->NumberOfPoints,
+      [&](std::size_t first, std::size_t past)
+      {
+        for (std::size_t p = first; p < past; ++p)
+        {
+          const double* start = &this->Start[3 * p];
+          double move[3] = { x[3 * p] - start[0], x[3 * p + 1] - start[1],
+            x[3 * p + 2] - start[2] };
+          const double length =
+            std::sqrt(move[0] * move[0] + move[1] * move[1] + move[2] * move[2]);
+          const double scale = length > limit ? limit / length : 1.0;
+          for (int k = 0; k < 3; ++k)
+          {
+            const double value = start[k] + scale * move[k];
+            x[3 * p + k] = round ? static_cast<double>(static_cast<float>(value)) : value;
+          }
+        }
+      });
+  }
+
+  bool Progress(int done, int total) const
+  {
+    if (this->Settings.Progress)
+    {
+      this->Settings.Progress(0.9 * done / total);
+    }
+    return !(this->Settings.AbortRequested && this->Settings.AbortRequested());
+  }
+
+  // The paper's passes x <- x + lambda (W x - x); a point whose move would flip a cell
+  // keeps its previous position.
+  bool Laplacian(int passes, SmoothingReport& report)
+  {
+    const double lambda = this->Settings.Relaxation;
+    std::vector<double> averaged(3 * this->NumberOfPoints);
+    for (int pass = 0; pass < passes; ++pass)
+    {
+      this->Average(this->Points, averaged.data());
+      vtkSMPTools::For(0, averaged.size(),
+        [&](std::size_t first, std::size_t past)
+        {
+          for (std::size_t i = first; i < past; ++i)
+          {
+            averaged[i] = this->Points[i] + lambda * (averaged[i] - this->Points[i]);
+          }
+        });
+      this->Settle(averaged.data());
+      report.FoldsPrevented += this->Refuse(averaged.data(), this->Points);
+      std::copy(averaged.begin(), averaged.end(), this->Points);
+      if (!this->Progress(pass + 1, passes))
+      {
+        return false;
+      }
+    }
+    return true;
+  }
+
+  // Taubin's windowed sinc low-pass filter (as in VTK's vtkWindowedSincPolyDataFilter,
+  // here over the constrained operator W): x = sum_j w_j c_j T_j(W) x0 / sum_j w_j c_j,
+  // with T_j the Chebyshev polynomials (T_j+1 = 2 W T_j - T_j-1), c_j the Chebyshev
+  // coefficients of the ideal low pass with cut-off k_PB on the spectrum of I - W, and w_j
+  // a Nuttall window that damps the ripple of the truncated series. Points whose final
+  // position flips a cell go back to their start.
+  bool WindowedSinc(int degree, SmoothingReport& report)
+  {
+    const double theta = std::acos(1.0 - this->Settings.PassBand);
+    const double pi = 3.14159265358979323846;
+    std::vector<double> coefficient(degree + 1);
+    double sum = 0;
+    for (int j = 0; j <= degree; ++j)
+    {
+      const double c = j == 0 ? theta / pi : 2.0 * std::sin(j * theta) / (j * pi);
+      const double a = j * pi / (degree + 1);
+      const double window = 0.3635819 + 0.4891775 * std::cos(a) + 0.1365995 * std::cos(2 * a) +
+        0.0106411 * std::cos(3 * a);
+      coefficient[j] = c * window;
+      sum += coefficient[j];
+    }
+    const std::size_t size = 3 * this->NumberOfPoints;
+    std::vector<double> previous(this->Start), current(size), next(size), result(size);
+    this->Average(previous.data(), current.data());
+    for (std::size_t i = 0; i < size; ++i)
+    {
+      result[i] = coefficient[0] * previous[i] + coefficient[1] * current[i];
+    }
+    if (!this->Progress(1, degree))
+    {
+      return false;
+    }
+    for (int j = 2; j <= degree; ++j)
+    {
+      this->Average(current.data(), next.data());
+      const double cj = coefficient[j];
+      vtkSMPTools::For(0, size,
+        [&](std::size_t first, std::size_t past)
+        {
+          for (std::size_t i = first; i < past; ++i)
+          {
+            next[i] = 2.0 * next[i] - previous[i];
+            result[i] += cj * next[i];
+          }
+        });
+      std::swap(previous, current);
+      std::swap(current, next);
+      if (!this->Progress(j, degree))
+      {
+        return false;
+      }
+    }
+    vtkSMPTools::For(0, this->NumberOfPoints,
+      [&](std::size_t first, std::size_t past)
+      {
+        for (std::size_t p = first; p < past; ++p)
+        {
+          // Points without a stencil are fixed: exactly, not up to the rounding of the sum.
+          const bool fixed = this->Stencil.Start[p] == this->Stencil.Start[p + 1];
+          for (int k = 0; k < 3; ++k)
+          {
+            result[3 * p + k] = fixed ? this->Start[3 * p + k] : result[3 * p + k] / sum;
+          }
+        }
+      });
+    this->Settle(result.data());
+    report.FoldsPrevented += this->Refuse(result.data(), this->Start.data());
+    std::copy(result.begin(), result.end(), this->Points);
+    return true;
+  }
+
+  // Cells among `cells` that are flipped in x, sorted.
+  std::vector<long long> FlippedAmong(const double* x, const std::vector<long long>* cells) const
+  {
+    vtkSMPThreadLocal<std::vector<long long>> found;
+    const std::size_t count = cells ? cells->size() : this->NumberOfCells;
+    vtkSMPTools::For(0, count,
+      [&](std::size_t first, std::size_t past)
+      {
+        std::vector<long long>& local = found.Local();
+        for (std::size_t i = first; i < past; ++i)
+        {
+          const long long c = cells ? (*cells)[i] : static_cast<long long>(i);
+          if (this->Flipped(x, c))
+          {
+            local.push_back(c);
+          }
+        }
+      });
+    std::vector<long long> flipped;
+    for (const auto& local : found)
+    {
+      flipped.insert(flipped.end(), local.begin(), local.end());
+    }
+    std::sort(flipped.begin(), flipped.end());
+    return flipped;
+  }
+
+  // Sets the points of `cells` in `x` back to `to`; returns the cells around the points
+  // that changed (sorted, unique) and counts them in `changed`.
+  std::vector<long long> Reset(
+    double* x, const double* to, const std::vector<long long>& cells, std::size_t& changed) const
+  {
+    std::vector<long long> touched;
+    for (const long long c : cells)
+    {
+      for (int k = 0; k < this->CellSize; ++k)
+      {
+        const long long p = this->CellPoints[c * this->CellSize + k];
+        if (std::equal(x + 3 * p, x + 3 * p + 3, to + 3 * p))
+        {
+          continue;
+        }
+        std::copy(to + 3 * p, to + 3 * p + 3, x + 3 * p);
+        ++changed;
+        touched.insert(touched.end(), this->Around.Items.begin() + this->Around.Start[p],
+          this->Around.Items.begin() + this->Around.Start[p + 1]);
+      }
+    }
+    std::sort(touched.begin(), touched.end());
+    touched.erase(std::unique(touched.begin(), touched.end()), touched.end());
+    return touched;
+  }
+
+  // Points of cells flipped in x take their `fallback` positions, until no cell is
+  // flipped (the fallback state has none, so this ends). Returns the points reset.
+  std::size_t Refuse(double* x, const double* fallback) const
+  {
+    std::size_t refused = 0;
+    std::vector<long long> flipped = this->FlippedAmong(x, nullptr);
+    while (!flipped.empty())
+    {
+      const std::vector<long long> touched = this->Reset(x, fallback, flipped, refused);
+      flipped = this->FlippedAmong(x, &touched);
+    }
+    return refused;
+  }
+
+  // Points of crossing (or flipped) cells go back to their start until none is left.
+  std::size_t UndoCrossings()
+  {
+    std::size_t restored = 0;
+    for (;;)
+    {
+      std::vector<long long> crossing;
+      for (const std::size_t c :
+        FindCrossingCells(this->Points, this->CellPoints, this->CellSize, this->NumberOfCells))
+      {
+        crossing.push_back(static_cast<long long>(c));
+      }
+      if (crossing.empty())
+      {
+        return restored;
+      }
+      while (!crossing.empty())
+      {
+        const std::vector<long long> touched =
+          this->Reset(this->Points, this->Start.data(), crossing, restored);
+        crossing = this->FlippedAmong(this->Points, &touched);
+      }
+    }
+  }
+
+  double* Points;
+  std::size_t NumberOfPoints;
+  const long long* CellPoints;
+  int CellSize;
+  std::size_t NumberOfCells;
+  const SmoothingSettings& Settings;
+  std::vector<double> Start;
+  std::vector<double> StartOrientation; // per cell: normal (triangles) or direction
+  Lists Around;                         // cells around each point
+  Lists Stencil;                        // points each point averages over
+  std::vector<bool> Pinned;             // on three fixed planes
+  std::vector<std::uint8_t> PlaneCount; // fixed planes through each point (at most 2 kept)
+  std::vector<double> PlaneNormals;     // 2 normals per point
+};
+}
+
+SmoothingReport SmoothSurface(double* points, std::size_t numberOfPoints,
+  const long long* cellPoints, int cellSize, std::size_t numberOfCells, const long long* pairs,
+  const SmoothingSettings& settings)
+{
+  if (numberOfCells == 0 || (cellSize != 2 && cellSize != 3))
+  {
+    return {};
+  }
+  return Smoother(points, numberOfPoints, cellPoints, cellSize, numberOfCells, pairs, settings)
+    .Run();
+}
+}

@@ -1,0 +1,32 @@
+// The VTK side of reading a multi-material surface (an extractor, smoother or decimator
+// output) into the plain arrays the core works on, with the checks every surface filter
+// makes on its input. Private to the module.
+#ifndef m3c_SurfaceInput_h
+#define m3c_SurfaceInput_h
+
+#include <string>
+#include <vector>
+
+class vtkDataArray;
+class vtkPolyData;
+
+namespace m3c
+{
+struct SurfaceArrays
+{
+  int CellSize = 3;                  // 3 for triangles, 2 for segments
+  std::vector<long long> CellPoints; // CellSize ids per cell
+  std::vector<long long> Pairs;      // BoundaryLabels, 2 per cell
+  std::vector<double> Points;        // 3 per point
+};
+
+/// Fills `surface` from `input`: triangles only (Polys) or segments only (Lines of two
+/// points), a 2-component "BoundaryLabels" cell array of integral values, finite points.
+/// Returns an empty string on success, else what is wrong (for an error message).
+std::string ReadSurface(vtkPolyData* input, SurfaceArrays& surface);
+
+/// The field-data array `name` of `input` with `components` components, or null.
+vtkDataArray* FieldArray(vtkPolyData* input, const char* name, int components);
+}
+
+#endif
