@@ -7,6 +7,7 @@
 
 #include "NrrdHeaderCheck.h"
 #include "vtkMultiMaterialMarchingCubes.h"
+#include "vtkMultiMaterialSmooth.h"
 
 #include "MaterialClosure.h"
 #include "MeshMeasures.h"
@@ -96,6 +97,13 @@ const char* const UsageText =
   "  --labels a,b,...       mesh only these labels; the others count as background\n"
   "  --threads N            number of threads (0 or absent: all cores; at most the\n"
   "                         number of cores)\n"
+  "  --smooth-iterations N  smooth the surface with N iterations (default 0: off;\n"
+  "                         40 is the filter's default)\n"
+  "  --smooth-method M      windowed-sinc (default, keeps volumes) or laplacian\n"
+  "  --relaxation L         laplacian: step factor lambda in (0, 1] (default 0.5)\n"
+  "  --pass-band K          windowed-sinc: pass band in (0, 2) (default 0.15)\n"
+  "  --smooth-constraint D  how far a node may move: a distance, 'auto' (default:\n"
+  "                         half the smallest voxel spacing) or 'none'\n"
   "  --stats FILE.json      write per-material figures (triangles, area, enclosed\n"
   "                         volume, voxel count and volume, closed) as JSON\n"
   "  -q, --quiet            print nothing but errors\n"
@@ -455,6 +463,11 @@ struct Options
   std::vector<long long> Priority;
   std::vector<long long> Labels;
   int Threads = 0;
+  int SmoothIterations = 0;
+  int SmoothMethod = vtkMultiMaterialSmooth::WINDOWED_SINC;
+  double Relaxation = 0.5;
+  double PassBand = 0.15;
+  double SmoothConstraint = 0.0; // 0: automatic, < 0: none
   bool Quiet = false;
   InputFormat Reader = InputFormat::NIfTI;
   OutputFormat Writer = OutputFormat::XMLPolyData;
@@ -544,6 +557,21 @@ long long ParseInteger(const std::string& text, const std::string& option)
 }
 
 // "a,b,c" -> labels; duplicates are dropped, keeping the first (it decides priority).
+// A finite number in (low, high), or (low, high] when the top is allowed; `range` says
+// which in the error message.
+double ParseReal(const std::string& text, const std::string& option, double low, double high,
+  bool highAllowed, const std::string& range)
+{
+  char* end = nullptr;
+  const double value = std::strtod(text.c_str(), &end);
+  const bool inside = value > low && (value < high || (highAllowed && value == high));
+  if (text.empty() || *end != '\0' || !std::isfinite(value) || !inside)
+  {
+    UsageFail(option + " must be " + range + ", not " + Quoted(text));
+  }
+  return value;
+}
+
 std::vector<long long> ParseLabelList(const std::string& text, const std::string& option)
 {
   std::vector<long long> labels;
@@ -686,6 +714,42 @@ bool ParseCommandLine(int argc, char* argv[], Options& options)
       }
       options.Threads = static_cast<int>(threads);
     }
+    else if (name == "--smooth-iterations")
+    {
+      const long long iterations = ParseInteger(takeValue(), name);
+      if (iterations < 0 || iterations > 100000)
+      {
+        UsageFail(
+          "--smooth-iterations must be between 0 and 100000, not " + std::to_string(iterations));
+      }
+      options.SmoothIterations = static_cast<int>(iterations);
+    }
+    else if (name == "--smooth-method")
+    {
+      const std::string method = takeValue();
+      if (method != "windowed-sinc" && method != "laplacian")
+      {
+        UsageFail("--smooth-method must be windowed-sinc or laplacian, not " + Quoted(method));
+      }
+      options.SmoothMethod = method == "laplacian" ? vtkMultiMaterialSmooth::LAPLACIAN
+                                                   : vtkMultiMaterialSmooth::WINDOWED_SINC;
+    }
+    else if (name == "--relaxation")
+    {
+      options.Relaxation = ParseReal(takeValue(), name, 0.0, 1.0, true, "a number in (0, 1]");
+    }
+    else if (name == "--pass-band")
+    {
+      options.PassBand = ParseReal(takeValue(), name, 0.0, 2.0, false, "a number in (0, 2)");
+    }
+    else if (name == "--smooth-constraint")
+    {
+      const std::string value = takeValue();
+      options.SmoothConstraint = value == "auto" ? 0.0
+        : value == "none"
+        ? -1.0
+        : ParseReal(value, name, 0.0, HUGE_VAL, false, "a positive distance, auto or none");
+    }
     else if (name == "--stats")
     {
       options.StatsPath = takeValue();
@@ -773,11 +837,20 @@ private:
 ProgressBar TheProgressBar;
 ProgressBar* ActiveProgressBar = nullptr;
 
+// One pipeline step's part of the progress bar: [From, From + Share).
+struct ProgressSpan
+{
+  ProgressBar* Bar;
+  double From;
+  double Share;
+};
+
 void OnProgress(vtkObject*, unsigned long, void* clientData, void* callData)
 {
-  if (callData)
+  const auto* span = static_cast<const ProgressSpan*>(clientData);
+  if (callData && span->Bar)
   {
-    static_cast<ProgressBar*>(clientData)->Update(*static_cast<double*>(callData));
+    span->Bar->Update(span->From + span->Share * *static_cast<double*>(callData));
   }
 }
 
@@ -1081,21 +1154,50 @@ MeshResult Mesh(vtkImageData* image, const Options& options)
     filter->SetSelectedLabel(static_cast<int>(i), options.Labels[i]);
   }
 
-  vtkNew<MessageCollector> messages;
-  messages->Watch(filter);
-  const std::size_t globalErrorsBefore = GlobalOutputWindow->Errors.size();
-  vtkNew<vtkCallbackCommand> progress;
-  if (ActiveProgressBar)
+  vtkNew<vtkMultiMaterialSmooth> smooth;
+  smooth->SetInputConnection(filter->GetOutputPort());
+  smooth->SetNumberOfIterations(options.SmoothIterations);
+  smooth->SetSmoothingMethod(options.SmoothMethod);
+  smooth->SetRelaxationFactor(options.Relaxation);
+  smooth->SetPassBand(options.PassBand);
+  smooth->SetConstrainMotion(options.SmoothConstraint >= 0.0);
+  smooth->SetConstraintDistance(std::max(options.SmoothConstraint, 0.0));
+  // The steps of the pipeline, each with its share of the progress bar.
+  std::vector<std::pair<vtkPolyDataAlgorithm*, double>> steps{ { filter, 1.0 } };
+  if (options.SmoothIterations > 0)
   {
-    progress->SetCallback(OnProgress);
-    progress->SetClientData(ActiveProgressBar);
-    filter->AddObserver(vtkCommand::ProgressEvent, progress);
+    steps = { { filter, 0.4 }, { smooth, 0.6 } };
   }
 
-  filter->Update();
+  vtkNew<MessageCollector> messages;
+  const std::size_t globalErrorsBefore = GlobalOutputWindow->Errors.size();
+  std::vector<ProgressSpan> spans;
+  spans.reserve(steps.size());
+  std::vector<vtkSmartPointer<vtkCallbackCommand>> progress;
+  double done = 0.0;
+  for (const auto& [step, share] : steps)
+  {
+    messages->Watch(step);
+    spans.push_back({ ActiveProgressBar, done, share });
+    done += share;
+    if (ActiveProgressBar)
+    {
+      progress.push_back(vtkSmartPointer<vtkCallbackCommand>::New());
+      progress.back()->SetCallback(OnProgress);
+      progress.back()->SetClientData(&spans.back());
+      step->AddObserver(vtkCommand::ProgressEvent, progress.back());
+    }
+  }
+
+  vtkPolyDataAlgorithm* last = steps.back().first;
+  last->Update();
 
   std::string problem = FirstError(*messages, globalErrorsBefore);
-  const bool failed = !problem.empty() || filter->GetErrorCode() != 0;
+  bool failed = !problem.empty();
+  for (const auto& step : steps)
+  {
+    failed = failed || step.first->GetErrorCode() != 0;
+  }
   if (IsExecutiveFailure(problem))
   {
     problem.clear();
@@ -1118,7 +1220,7 @@ MeshResult Mesh(vtkImageData* image, const Options& options)
   }
 
   MeshResult result;
-  result.Surface = filter->GetOutput();
+  result.Surface = last->GetOutput();
   vtkPolyData* surface = result.Surface;
   if (surface->GetNumberOfPolys() > 0)
   {

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # The main job on a fresh Debian bookworm machine: install, build, and mesh the AAL brain
-# atlas (116 labels, from Debian's mricron-data) into one shared multi-material surface.
+# atlas (116 labels, from Debian's mricron-data) into one shared multi-material surface,
+# smoothed with the junction-aware windowed-sinc filter.
 set -euo pipefail
 
 source_dir=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
@@ -9,7 +10,8 @@ source_dir=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 output_dir="$source_dir/build/aal"
 mkdir -p "$output_dir"
 "$source_dir/build/bin/m3c" /usr/share/mricron/templates/aal.nii.gz \
-  -o "$output_dir/aal-surface.vtp" --stats "$output_dir/aal-stats.json"
+  -o "$output_dir/aal-surface.vtp" --stats "$output_dir/aal-stats.json" \
+  --smooth-iterations 40
 echo
 echo "Surface: $output_dir/aal-surface.vtp (open it in ParaView; colour by BoundaryLabels)"
 echo "Figures per material: $output_dir/aal-stats.json"

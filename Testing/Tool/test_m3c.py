@@ -470,6 +470,15 @@ class Errors(ToolTestCase):
             [self.vti, "-o", "OUT", "--threads"],
             [self.vti, "-o", "OUT", "--quiet=yes"],
             [self.vti, "-o", "OUT", "--labels", "0"],
+            [self.vti, "-o", "OUT", "--smooth-iterations", "-1"],
+            [self.vti, "-o", "OUT", "--smooth-iterations", "ten"],
+            [self.vti, "-o", "OUT", "--smooth-method", "gaussian"],
+            [self.vti, "-o", "OUT", "--relaxation", "0"],
+            [self.vti, "-o", "OUT", "--relaxation", "1.5"],
+            [self.vti, "-o", "OUT", "--pass-band", "2"],
+            [self.vti, "-o", "OUT", "--pass-band", "nan"],
+            [self.vti, "-o", "OUT", "--smooth-constraint", "-1"],
+            [self.vti, "-o", "OUT", "--smooth-constraint", "far"],
             [self.vti, "OUT"],
             [self.vti],
             ["-o", "OUT"],
@@ -539,6 +548,39 @@ class Errors(ToolTestCase):
             with open(name) as stream:
                 self.assertEqual(stream.read(), "previous")
         self.assertEqual(sorted(os.listdir(self.out)), ["keep.json", "keep.vtp"])
+
+
+class Smoothing(ToolTestCase):
+    def test_smoothing_moves_points_and_keeps_every_material_closed(self):
+        raw, raw_figures, _ = self.mesh(self.vti, "raw.vtp")
+        for method in ("windowed-sinc", "laplacian"):
+            with self.subTest(method=method):
+                smoothed, figures, _ = self.mesh(self.vti, method + ".vtp", "--smooth-iterations",
+                                                 "20", "--smooth-method", method)
+                self.assertEqual(figures["closed_materials"], 3)
+                self.assertEqual(figures["triangles"], raw_figures["triangles"])
+                before = read_surface(raw)
+                after = read_surface(smoothed)
+                self.assertEqual(boundary_labels(after).tolist(), boundary_labels(before).tolist())
+                moved = 0
+                limit = 0.5 * min(0.5, 0.75, 1.25)
+                for p in range(before.GetNumberOfPoints()):
+                    a = np.array(before.GetPoint(p))
+                    b = np.array(after.GetPoint(p))
+                    self.assertLessEqual(np.linalg.norm(a - b), limit + 1e-5)  # float output
+                    moved += np.linalg.norm(a - b) > 1e-6
+                self.assertGreater(moved, before.GetNumberOfPoints() // 4)
+        # An explicit bound; none at all.
+        tight, _, _ = self.mesh(self.vti, "tight.vtp", "--smooth-iterations", "20",
+                                "--smooth-constraint", "0.05")
+        surface = read_surface(tight)
+        before = read_surface(raw)
+        worst = max(np.linalg.norm(np.array(surface.GetPoint(p)) - np.array(before.GetPoint(p)))
+                    for p in range(before.GetNumberOfPoints()))
+        self.assertLessEqual(worst, 0.05 + 1e-5)
+        _, free, _ = self.mesh(self.vti, "free.vtp", "--smooth-iterations", "20",
+                               "--smooth-constraint", "none", "--pass-band", "0.3")
+        self.assertEqual(free["closed_materials"], 3)
 
 
 @unittest.skipUnless(os.path.exists(JHU_ATLAS), "mricron atlases not installed")
