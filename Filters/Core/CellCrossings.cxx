@@ -177,12 +177,13 @@ class CrossingSearch
 {
 public:
   CrossingSearch(const double* points, const long long* cellPoints, int cellSize,
-    std::size_t numberOfCells, double tolerance)
+    std::size_t numberOfCells, double tolerance, const std::vector<char>* candidates)
     : Points(points)
     , CellPoints(cellPoints)
     , CellSize(cellSize)
     , NumberOfCells(numberOfCells)
     , Tolerance(tolerance)
+    , Candidates(candidates)
   {
   }
 
@@ -223,6 +224,12 @@ public:
 
 private:
   const double* Point(long long id) const { return this->Points + 3 * id; }
+
+  // Whether the pair of cells a and b is to be judged at all.
+  bool Wanted(std::size_t a, std::size_t b) const
+  {
+    return !this->Candidates || (*this->Candidates)[a] || (*this->Candidates)[b];
+  }
   const long long* Cell(std::size_t c) const { return this->CellPoints + c * this->CellSize; }
 
   bool Degenerate(std::size_t c) const
@@ -454,6 +461,10 @@ private:
       for (std::size_t j = i + 1; j < this->AroundStart[point + 1]; ++j)
       {
         const std::size_t a = this->AroundCells[i], b = this->AroundCells[j];
+        if (!this->Wanted(a, b))
+        {
+          continue;
+        }
         long long smallest;
         const int shared = this->Shared(a, b, smallest);
         if (smallest == point && this->Touch(a, b, shared, this->PairTolerance(a, b)))
@@ -479,6 +490,10 @@ private:
       for (std::size_t j = i + 1; j < this->BinStart[bin + 1]; ++j)
       {
         const std::size_t b = this->BinCells[j];
+        if (!this->Wanted(a, b))
+        {
+          continue;
+        }
         const double* boxB = this->Boxes.data() + 6 * b;
         const double slack = this->PairTolerance(a, b);
         bool overlap = true;
@@ -600,8 +615,9 @@ private:
   int CellSize;
   std::size_t NumberOfCells;
   double Tolerance;
-  std::vector<double> Boxes;   // per cell: min xyz, max xyz
-  std::vector<Vector> Normals; // per triangle, unit
+  const std::vector<char>* Candidates; // null: every cell
+  std::vector<double> Boxes;           // per cell: min xyz, max xyz
+  std::vector<Vector> Normals;         // per triangle, unit
   std::vector<std::size_t> AroundStart, AroundCells;
   double Low[3], High[3], BinSize = 1;
   long long Dims[3] = { 1, 1, 1 };
@@ -611,12 +627,12 @@ private:
 }
 
 std::vector<std::size_t> FindCrossingCells(const double* points, const long long* cellPoints,
-  int cellSize, std::size_t numberOfCells, double tolerance)
+  int cellSize, std::size_t numberOfCells, double tolerance, const std::vector<char>* candidates)
 {
   if (numberOfCells == 0 || (cellSize != 2 && cellSize != 3))
   {
     return {};
   }
-  return CrossingSearch(points, cellPoints, cellSize, numberOfCells, tolerance).Run();
+  return CrossingSearch(points, cellPoints, cellSize, numberOfCells, tolerance, candidates).Run();
 }
 }

@@ -20,9 +20,11 @@ namespace m3c
 /// ids of every cell that takes part in an improper contact, sorted, each once. Cells in
 /// the same cell of a uniform grid are compared, so the cost grows linearly with the
 /// number of cells for meshes of even cell size. Degenerate cells (repeated ids) are
-/// ignored.
+/// ignored. With `candidates` (one flag per cell) only pairs with a flagged cell are
+/// judged: after a local change, only the cells around it need a second look.
 VTKFILTERSMULTIMATERIAL_EXPORT std::vector<std::size_t> FindCrossingCells(const double* points,
-  const long long* cellPoints, int cellSize, std::size_t numberOfCells, double tolerance = 1e-8);
+  const long long* cellPoints, int cellSize, std::size_t numberOfCells, double tolerance = 1e-8,
+  const std::vector<char>* candidates = nullptr);
 }
 
 #endif

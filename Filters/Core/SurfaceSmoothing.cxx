@@ -513,11 +513,14 @@ private:
   std::size_t UndoCrossings()
   {
     std::size_t restored = 0;
+    // The first search covers the whole surface; later ones only the cells around the
+    // points just restored, as nothing else changed.
+    std::vector<char> changed;
     for (;;)
     {
       std::vector<long long> crossing;
-      for (const std::size_t c :
-        FindCrossingCells(this->Points, this->CellPoints, this->CellSize, this->NumberOfCells))
+      for (const std::size_t c : FindCrossingCells(this->Points, this->CellPoints, this->CellSize,
+             this->NumberOfCells, 1e-8, changed.empty() ? nullptr : &changed))
       {
         crossing.push_back(static_cast<long long>(c));
       }
@@ -525,10 +528,15 @@ private:
       {
         return restored;
       }
+      changed.assign(this->NumberOfCells, 0);
       while (!crossing.empty())
       {
         const std::vector<long long> touched =
           this->Reset(this->Points, this->Start.data(), crossing, restored);
+        for (const long long c : touched)
+        {
+          changed[c] = 1;
+        }
         crossing = this->FlippedAmong(this->Points, &touched);
       }
     }
