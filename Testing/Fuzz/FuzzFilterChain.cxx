@@ -1,11 +1,13 @@
-// libFuzzer harness of vtkMultiMaterialMarchingCubes: bytes -> a small label image (dims
-// 1..8 per axis, uint8/int16/int32/int64/float labels, sometimes spacing, origin and a
-// rotated or mirrored direction matrix) and random filter properties. Either the filter
-// fails with an error and an empty output, or its output keeps every invariant of
+// libFuzzer harness of the filter chain: bytes -> a small label image (dims 1..8 per
+// axis, uint8/int16/int32/int64/float labels, sometimes spacing, origin and a rotated or
+// mirrored direction matrix) and random properties of vtkMultiMaterialMarchingCubes,
+// then sometimes vtkMultiMaterialSmooth with random settings. Either the extractor fails
+// with an error and an empty output, or every output keeps every invariant of
 // CONVENTIONS.md (mmtest::CheckInvariants) and is the same with sequential execution.
 #include "ByteStream.h"
 #include "MeshChecks.h"
 #include "vtkMultiMaterialMarchingCubes.h"
+#include "vtkMultiMaterialSmooth.h"
 
 #include <vtkAOSDataArrayTemplate.h>
 #include <vtkCellArray.h>
@@ -380,6 +382,68 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       threaded.Labels != sequential.Labels)
     {
       Fail("output differs with the sequential backend", c.Text);
+    }
+  }
+
+  // The smoothing filter on the surface, with random valid settings: the contract still
+  // holds, cells and labels stay, no point moves beyond the bound, threads do not matter.
+  const std::uint8_t smoothing = in.Next();
+  if (!(smoothing & 1) || output->GetNumberOfCells() == 0)
+  {
+    return 0;
+  }
+  vtkNew<vtkMultiMaterialSmooth> smooth;
+  smooth->SetInputData(output);
+  smooth->SetNumberOfIterations((smoothing >> 1) % 24);
+  smooth->SetSmoothingMethod(
+    smoothing & 64 ? vtkMultiMaterialSmooth::LAPLACIAN : vtkMultiMaterialSmooth::WINDOWED_SINC);
+  smooth->SetRelaxationFactor(0.05 + 0.95 * in.Next() / 255.0);
+  smooth->SetPassBand(0.02 + 1.9 * in.Next() / 255.0);
+  c.Text += " smoothing " + std::to_string(smooth->GetNumberOfIterations()) +
+    (smoothing & 64 ? " laplacian" : " sinc") + " relaxation " +
+    std::to_string(smooth->GetRelaxationFactor()) + " pass band " +
+    std::to_string(smooth->GetPassBand());
+  smooth->Update();
+  if (smooth->GetErrorCode() != 0 || quiet->Errors > 0)
+  {
+    Fail("smoothing refused a valid surface", c.Text);
+  }
+  vtkPolyData* smoothed = smooth->GetOutput();
+  const mmtest::InvariantReport after = mmtest::CheckInvariants(smoothed, background, options);
+  if (!after.ok())
+  {
+    Fail("invariants after smoothing: " + mmtest::Describe(after), c.Text);
+  }
+  const Output before = Snapshot(output), now = Snapshot(smoothed);
+  if (now.Cells != before.Cells || now.Labels != before.Labels)
+  {
+    Fail("smoothing changed cells or labels", c.Text);
+  }
+  const double bound =
+    0.5 * std::min({ std::fabs(spacing[0]), std::fabs(spacing[1]), std::fabs(spacing[2]) });
+  for (std::size_t i = 0; i < before.Points.size(); i += 3)
+  {
+    const double dx = now.Points[i] - before.Points[i],
+                 dy = now.Points[i + 1] - before.Points[i + 1],
+                 dz = now.Points[i + 2] - before.Points[i + 2];
+    if (std::sqrt(dx * dx + dy * dy + dz * dz) > bound * (1 + 1e-6) + 1e-6 * (1 + bound))
+    {
+      Fail("a point moved farther than the constraint distance", c.Text);
+    }
+  }
+  if (compareSequential)
+  {
+    vtkNew<vtkMultiMaterialSmooth> again;
+    again->SetInputData(output);
+    again->SetNumberOfIterations(smooth->GetNumberOfIterations());
+    again->SetSmoothingMethod(smooth->GetSmoothingMethod());
+    again->SetRelaxationFactor(smooth->GetRelaxationFactor());
+    again->SetPassBand(smooth->GetPassBand());
+    vtkSMPTools::LocalScope(
+      vtkSMPTools::Config(std::string("Sequential")), [&] { again->Update(); });
+    if (Snapshot(again->GetOutput()).Points != now.Points)
+    {
+      Fail("smoothing differs with the sequential backend", c.Text);
     }
   }
   return 0;
