@@ -1,7 +1,10 @@
 # Multi-material surface meshing for segmented images (M3C, Wu & Sullivan 2003).
 #
-# Standalone build: scans Filters/vtk.module and builds it as an external VTK module
-# against an installed VTK (Debian's VTK 9.1, or ParaView 5.11's VTK 9.2 for the plugin).
+# Standalone build, one of two trees from the same Filters/ sources:
+# - the VTK tree (default): Filters/vtk.module as an external VTK module against an
+#   installed VTK (Debian's VTK 9.1), its Python package, the m3c tool and the tests;
+# - the plugin tree (MULTIMATERIAL_BUILD_PARAVIEW_PLUGIN=ON): the ParaView 5.11 plugin of
+#   Plugin/, which builds the module against ParaView's own VTK 9.2, and its tests.
 # Inside a VTK source tree the top-level vtk.module makes this a remote module instead.
 cmake_minimum_required(VERSION 3.16)
 
@@ -30,10 +33,41 @@ option(MULTIMATERIAL_BUILD_TESTING "Build the GoogleTest suite" ON)
 option(MULTIMATERIAL_BUILD_BENCHMARK "Build the benchmark program" ON)
 option(MULTIMATERIAL_BUILD_TOOL "Build the m3c command-line tool" ON)
 option(MULTIMATERIAL_BUILD_FUZZERS "Build the libFuzzer harnesses (needs clang; see Testing/Fuzz)" OFF)
+option(MULTIMATERIAL_WRAP_PYTHON "Build the Python package `multimaterial`" ON)
+option(MULTIMATERIAL_BUILD_PARAVIEW_PLUGIN
+  "Make this tree the ParaView plugin tree (set ParaView_DIR) instead of the VTK tree" OFF)
 
-find_package(VTK REQUIRED COMPONENTS
+if (MULTIMATERIAL_BUILD_PARAVIEW_PLUGIN)
+  # The plugin builds the module itself (paraview_add_plugin scans Filters/vtk.module).
+  find_package(ParaView 5.11 REQUIRED COMPONENTS RemotingCore RemotingServerManager VTKExtensionsCore)
+  paraview_plugin_scan(
+    PLUGIN_FILES "${CMAKE_CURRENT_SOURCE_DIR}/Plugin/paraview.plugin"
+    PROVIDES_PLUGINS multimaterial_plugins
+    ENABLE_BY_DEFAULT ON)
+  paraview_plugin_build(
+    PLUGINS ${multimaterial_plugins}
+    TARGET MultiMaterialPlugins
+    INSTALL_EXPORT MultiMaterialPlugins
+    CMAKE_DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/multimaterial-paraview"
+    LIBRARY_SUBDIRECTORY "paraview-${ParaView_VERSION_MAJOR}.${ParaView_VERSION_MINOR}/plugins")
+  if (MULTIMATERIAL_BUILD_TESTING)
+    enable_testing()
+    add_subdirectory(Testing/ParaView)
+  endif ()
+  return()
+endif ()
+
+set(multimaterial_vtk_components
   CommonCore CommonDataModel CommonExecutionModel CommonMath
   FiltersCore FiltersGeneral IOImage IOXML IOLegacy IOGeometry)
+if (MULTIMATERIAL_WRAP_PYTHON)
+  list(APPEND multimaterial_vtk_components Python WrappingPythonCore)
+endif ()
+if (MULTIMATERIAL_BUILD_TOOL)
+  list(APPEND multimaterial_vtk_components # m3c --screenshot
+    FiltersSources InteractionStyle IOImage RenderingCore RenderingFreeType RenderingOpenGL2)
+endif ()
+find_package(VTK REQUIRED COMPONENTS ${multimaterial_vtk_components})
 
 vtk_module_scan(
   MODULE_FILES "${CMAKE_CURRENT_SOURCE_DIR}/Filters/vtk.module"
@@ -50,6 +84,10 @@ vtk_module_build(
   LIBRARY_NAME_SUFFIX ""
   VERSION "${PROJECT_VERSION}"
   SOVERSION "1")
+
+if (MULTIMATERIAL_WRAP_PYTHON)
+  add_subdirectory(Wrapping/Python)
+endif ()
 
 if (MULTIMATERIAL_BUILD_TOOL)
   add_subdirectory(Tools)

@@ -333,7 +333,8 @@ private:
     {
       this->Output->SetLines(cells);
     }
-    this->Output->GetCellData()->AddArray(boundaryLabels);
+    // The active cell scalars, so that ParaView colours by material pair on Show.
+    this->Output->GetCellData()->SetScalars(boundaryLabels);
     this->Output->GetPointData()->AddArray(nodeTypes);
     return true;
   }

@@ -13,7 +13,7 @@
  * - shared points; triangles only (3D) or line segments only (2D);
  * - cell data "BoundaryLabels" (2 components, the input label type): the two labels a
  *   cell separates, component 0 < component 1 except that the background label is
- *   always component 1;
+ *   always component 1; they are the active cell scalars;
  * - a triangle's right-hand normal points from the component-0 material into the
  *   component-1 material; for a segment a->b of a 2D image with plane normal n (the
  *   positive direction of the image's flat axis), (b - a) x n does;

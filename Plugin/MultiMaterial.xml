@@ -1,0 +1,153 @@
+<ServerManagerConfiguration>
+  <!-- One proxy per filter class of Filters/; labels give the names in the Filters menu
+       and in paraview.simple (label without spaces), property labels those of the
+       properties. -->
+  <ProxyGroup name="filters">
+    <SourceProxy name="MultiMaterialMarchingCubes"
+                 class="vtkMultiMaterialMarchingCubes"
+                 label="Multi-Material Marching Cubes">
+      <Documentation
+        short_help="One shared, closed surface for all labels of a label image (M3C)."
+        long_help="Multi-material marching cubes (Wu and Sullivan 2003) of a label image.">
+        Extracts, in one sweep over a label image, every boundary between two materials
+        exactly once: each non-background material gets a closed, consistently oriented
+        surface and neighbouring materials share their interface. Images with one
+        dimension of size 1 give line segments. The cell array BoundaryLabels (the two
+        labels a triangle separates; the background always in component 1) is the
+        active cell scalars, so the result is coloured by material pair; a Threshold on
+        one BoundaryLabels component extracts the surface of one material.
+      </Documentation>
+
+      <InputProperty name="Input" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkImageData"/>
+        </DataTypeDomain>
+        <InputArrayDomain name="input_array" attribute_type="point" number_of_components="1"/>
+        <Documentation>
+          A vtkImageData with one integer label per point (floating-point arrays are
+          accepted when every value is integral).
+        </Documentation>
+      </InputProperty>
+
+      <StringVectorProperty name="SelectInputScalars"
+                            label="Label Array"
+                            command="SetInputArrayToProcess"
+                            number_of_elements="5"
+                            element_types="0 0 0 0 2"
+                            animateable="0">
+        <ArrayListDomain name="array_list" attribute_type="Scalars" input_domain_name="input_array">
+          <RequiredProperties>
+            <Property name="Input" function="Input"/>
+          </RequiredProperties>
+        </ArrayListDomain>
+        <Documentation>
+          The point array holding the material labels.
+        </Documentation>
+      </StringVectorProperty>
+
+      <IntVectorProperty name="BackgroundLabel"
+                         label="Background Label"
+                         command="SetBackgroundLabel"
+                         number_of_elements="1"
+                         default_values="0">
+        <Documentation>
+          The label of the material that surrounds everything. Triangles between the
+          background and another material carry the background in BoundaryLabels
+          component 1.
+        </Documentation>
+      </IntVectorProperty>
+
+      <IntVectorProperty name="CloseBoundary"
+                         label="Close Boundary"
+                         command="SetCloseBoundary"
+                         number_of_elements="1"
+                         default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>
+          Treat the image as surrounded by the background label, so that materials
+          touching the image border are closed there. Off, surfaces stay open at the
+          border.
+        </Documentation>
+      </IntVectorProperty>
+
+      <IntVectorProperty name="SelectedLabels"
+                         label="Selected Labels"
+                         command="SetSelectedLabel"
+                         set_number_command="SetNumberOfSelectedLabels"
+                         repeat_command="1"
+                         use_index="1"
+                         number_of_elements_per_command="1"
+                         number_of_elements="0">
+        <Documentation>
+          Labels to extract. Empty (default): every label. Otherwise the labels not
+          listed are treated as background.
+        </Documentation>
+      </IntVectorProperty>
+
+      <IntVectorProperty name="PriorityLabels"
+                         label="Priority Labels"
+                         command="SetPriorityLabel"
+                         set_number_command="SetNumberOfPriorityLabels"
+                         repeat_command="1"
+                         use_index="1"
+                         number_of_elements_per_command="1"
+                         number_of_elements="0"
+                         panel_visibility="advanced">
+        <Documentation>
+          Connectivity priority: where a face is ambiguous, the listed labels stay
+          connected first, the first listed first; labels not listed follow in
+          increasing label order (by default the smaller label wins).
+        </Documentation>
+      </IntVectorProperty>
+
+      <IntVectorProperty name="OutputPointsPrecision"
+                         label="Output Points Precision"
+                         command="SetOutputPointsPrecision"
+                         number_of_elements="1"
+                         default_values="2"
+                         panel_visibility="advanced">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Single"/>
+          <Entry value="1" text="Double"/>
+          <Entry value="2" text="Default"/>
+        </EnumerationDomain>
+        <Documentation>
+          Default: single precision for axis-aligned images, double precision for
+          rotated ones (where float rounding could make nearly coplanar triangles
+          cross). Single or Double force one.
+        </Documentation>
+      </IntVectorProperty>
+
+      <DoubleVectorProperty name="MaximumOutputMemory"
+                            label="Maximum Output Memory"
+                            command="SetMaximumOutputMemory"
+                            number_of_elements="1"
+                            default_values="0"
+                            panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>
+          MiB the output may take; a larger surface (estimated after the first pass)
+          is refused with an error instead of exhausting memory. 0: the memory
+          available when the filter runs.
+        </Documentation>
+      </DoubleVectorProperty>
+
+      <IntVectorProperty name="NumberOfMaterials"
+                         command="GetNumberOfMaterials"
+                         information_only="1">
+        <SimpleIntInformationHelper/>
+        <Documentation>
+          Distinct materials (background included) seen in the last run.
+        </Documentation>
+      </IntVectorProperty>
+
+      <Hints>
+        <ShowInMenu category="Multi-Material"/>
+      </Hints>
+    </SourceProxy>
+  </ProxyGroup>
+</ServerManagerConfiguration>

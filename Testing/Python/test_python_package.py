@@ -1,0 +1,183 @@
+#!/usr/bin/python3
+"""The Python package `multimaterial` with Debian's VTK 9.1.
+
+Usage: test_python_package.py /path/to/m3c [unittest options]
+
+Builds label images with numpy, runs vtkMultiMaterialMarchingCubes from Python and checks
+the output contract: exact counts on an analytic phantom, closedness and orientation of
+every material by oriented-edge matching, the BoundaryLabels conventions, and the same
+surface as the m3c tool (C++) on the same input.
+"""
+
+import collections
+import os
+import subprocess
+import sys
+import tempfile
+import unittest
+
+import numpy as np
+from vtkmodules.util import numpy_support
+from vtkmodules.vtkCommonDataModel import vtkDataObject, vtkImageData
+from vtkmodules.vtkIOXML import vtkXMLImageDataWriter, vtkXMLPolyDataReader
+
+from multimaterial import vtkMultiMaterialMarchingCubes
+
+M3C = None  # set from the command line in __main__
+
+
+def to_image(labels, spacing=(1.0, 1.0, 1.0), name="labels"):
+    """numpy labels with axes (z, y, x) to a vtkImageData (VTK's x runs fastest)."""
+    image = vtkImageData()
+    nz, ny, nx = labels.shape
+    image.SetDimensions(nx, ny, nz)
+    image.SetSpacing(*spacing)
+    array = numpy_support.numpy_to_vtk(np.ascontiguousarray(labels).ravel(), deep=True)
+    array.SetName(name)
+    image.GetPointData().SetScalars(array)
+    return image
+
+
+def junction_phantom():
+    """Background 5 around two overlapping balls (labels 2 and 7, a three-material
+    junction curve), a slab of label 9 through both (four materials meet: corner
+    nodes) and a box (label 1) touching the image border: every convention of
+    BoundaryLabels is exercised, including the background (5) as component 1 next to
+    smaller and larger labels."""
+    z, y, x = np.indices((22, 24, 30))
+    labels = np.full(z.shape, 5, dtype=np.int16)
+    labels[(x - 10) ** 2 + (y - 12) ** 2 + (z - 11) ** 2 <= 36] = 2
+    labels[(x - 18) ** 2 + (y - 12) ** 2 + (z - 11) ** 2 <= 36] = 7
+    labels[(abs(z - 8) <= 1) & (labels != 5)] = 9
+    labels[0:4, 0:5, 24:30] = 1
+    return labels
+
+
+def mesh(image, **settings):
+    m3c = vtkMultiMaterialMarchingCubes()
+    m3c.SetInputData(image)
+    for name, value in settings.items():
+        getattr(m3c, "Set" + name)(value)
+    m3c.Update()
+    return m3c, m3c.GetOutput()
+
+
+def triangles_of(surface):
+    cells = surface.GetPolys()
+    offsets = numpy_support.vtk_to_numpy(cells.GetOffsetsArray())
+    connectivity = numpy_support.vtk_to_numpy(cells.GetConnectivityArray())
+    assert np.all(np.diff(offsets) == 3), "only triangles expected"
+    return connectivity.reshape(-1, 3)
+
+
+def boundary_labels(surface):
+    return numpy_support.vtk_to_numpy(surface.GetCellData().GetArray("BoundaryLabels"))
+
+
+def open_edges_by_material(surface):
+    """For every material, the oriented edges of its triangles (turned so that each
+    normal points out of the material) not matched by the reverse edge."""
+    triangles = triangles_of(surface)
+    pairs = boundary_labels(surface)
+    edges = collections.defaultdict(collections.Counter)
+    for (a, b, c), (inside, outside) in zip(triangles.tolist(), pairs.tolist()):
+        # A normal points from component 0 into component 1: out of `inside`.
+        for material, loop in ((inside, (a, b, c)), (outside, (a, c, b))):
+            for start, end in zip(loop, loop[1:] + loop[:1]):
+                edges[material][(start, end)] += 1
+    return {
+        material: sum(abs(count - counter[(end, start)]) for (start, end), count in counter.items())
+        for material, counter in edges.items()
+    }
+
+
+class PythonPackageTest(unittest.TestCase):
+    def test_single_voxel_gives_an_outward_octahedron(self):
+        # One point of label 3 inside background 0: each of its 8 cubes cuts off that
+        # corner with one triangle through the 3 mid-edge nodes, 6 nodes in all.
+        labels = np.zeros((3, 3, 3), dtype=np.uint8)
+        labels[1, 1, 1] = 3
+        m3c, surface = mesh(to_image(labels, spacing=(2.0, 1.0, 0.5)))
+        self.assertEqual(surface.GetNumberOfCells(), 8)
+        self.assertEqual(surface.GetNumberOfPoints(), 6)
+        self.assertEqual(m3c.GetNumberOfMaterials(), 2)
+        self.assertTrue(np.all(boundary_labels(surface) == (3, 0)))
+        points = numpy_support.vtk_to_numpy(surface.GetPoints().GetData())
+        centre = np.array([2.0, 1.0, 0.5])
+        half_steps = sorted(map(tuple, np.abs(points - centre).round(6)))
+        self.assertEqual(half_steps, sorted([(1.0, 0, 0)] * 2 + [(0, 0.5, 0)] * 2 + [(0, 0, 0.25)] * 2))
+        for a, b, c in triangles_of(surface):
+            normal = np.cross(points[b] - points[a], points[c] - points[a])
+            self.assertGreater(np.dot(normal, (points[a] + points[b] + points[c]) / 3 - centre), 0)
+
+    def test_every_material_is_closed_and_labels_keep_the_conventions(self):
+        labels = junction_phantom()
+        m3c, surface = mesh(to_image(labels), BackgroundLabel=5)
+        pairs = boundary_labels(surface)
+        self.assertEqual(m3c.GetNumberOfMaterials(), 5)
+        self.assertEqual(set(np.unique(pairs)), {1, 2, 5, 7, 9})
+        self.assertTrue(np.all(pairs[:, 0] != pairs[:, 1]))
+        self.assertFalse(np.any(pairs[:, 0] == 5), "the background is never component 0")
+        self.assertTrue(np.all((pairs[:, 0] < pairs[:, 1]) | (pairs[:, 1] == 5)))
+        self.assertTrue(np.any(pairs[:, 0] > pairs[:, 1]), "phantom has labels above the background")
+        self.assertIn((2, 7), set(map(tuple, pairs.tolist())), "the balls share an interface")
+        open_edges = open_edges_by_material(surface)
+        self.assertEqual(set(open_edges), {1, 2, 5, 7, 9})
+        self.assertEqual(open_edges, dict.fromkeys(open_edges, 0))
+        self.assertEqual(surface.GetCellData().GetScalars().GetName(), "BoundaryLabels")
+        node_types = numpy_support.vtk_to_numpy(surface.GetPointData().GetArray("NodeType"))
+        self.assertEqual(node_types.dtype, np.uint8)
+        self.assertEqual(set(np.unique(node_types)), {0, 1, 2})
+
+    def test_open_boundary_leaves_border_materials_open(self):
+        _, surface = mesh(to_image(junction_phantom()), BackgroundLabel=5, CloseBoundary=False)
+        open_edges = open_edges_by_material(surface)
+        self.assertGreater(open_edges[1], 0, "the box touches the border")
+        self.assertEqual(open_edges[2], 0)
+
+    def test_same_surface_as_the_command_line_tool(self):
+        labels = junction_phantom()
+        _, surface = mesh(to_image(labels), BackgroundLabel=5)
+        with tempfile.TemporaryDirectory() as folder:
+            image_path = os.path.join(folder, "phantom.vti")
+            writer = vtkXMLImageDataWriter()
+            writer.SetFileName(image_path)
+            writer.SetInputData(to_image(labels))
+            self.assertEqual(writer.Write(), 1)
+            surface_path = os.path.join(folder, "phantom.vtp")
+            subprocess.run([M3C, image_path, "-o", surface_path, "--background", "5", "--quiet"],
+                           check=True)
+            reader = vtkXMLPolyDataReader()
+            reader.SetFileName(surface_path)
+            reader.Update()
+            tool_surface = reader.GetOutput()
+        self.assertEqual(surface.GetNumberOfPoints(), tool_surface.GetNumberOfPoints())
+        np.testing.assert_array_equal(triangles_of(surface), triangles_of(tool_surface))
+        np.testing.assert_array_equal(boundary_labels(surface), boundary_labels(tool_surface))
+        np.testing.assert_allclose(numpy_support.vtk_to_numpy(surface.GetPoints().GetData()),
+                                   numpy_support.vtk_to_numpy(tool_surface.GetPoints().GetData()))
+
+    def test_label_array_selection_and_subset(self):
+        image = to_image(junction_phantom(), name="tissue")
+        other = numpy_support.numpy_to_vtk(np.full(image.GetNumberOfPoints(), 5, dtype=np.int16))
+        other.SetName("empty")
+        image.GetPointData().AddArray(other)
+        image.GetPointData().SetActiveScalars("empty")
+        m3c = vtkMultiMaterialMarchingCubes()
+        m3c.SetInputData(image)
+        m3c.SetBackgroundLabel(5)
+        m3c.Update()
+        self.assertEqual(m3c.GetOutput().GetNumberOfCells(), 0, "all background")
+        m3c.SetInputArrayToProcess(0, 0, 0, vtkDataObject.FIELD_ASSOCIATION_POINTS, "tissue")
+        m3c.SetNumberOfSelectedLabels(2)
+        m3c.SetSelectedLabel(0, 7)
+        m3c.SetSelectedLabel(1, 9)
+        m3c.Update()
+        pairs = boundary_labels(m3c.GetOutput())
+        self.assertEqual(set(np.unique(pairs)), {5, 7, 9})
+        self.assertEqual(open_edges_by_material(m3c.GetOutput()), {5: 0, 7: 0, 9: 0})
+
+
+if __name__ == "__main__":
+    M3C = sys.argv.pop(1)
+    unittest.main()
