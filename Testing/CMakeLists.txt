@@ -38,6 +38,9 @@ vtk_module_autoinit(
 gtest_discover_tests(MultiMaterialTests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
 
 add_subdirectory(Tool)
+if (MULTIMATERIAL_WRAP_PYTHON AND TARGET m3c)
+  add_subdirectory(Python) # compares with the tool's output
+endif ()
 add_subdirectory(Fuzz) # only with MULTIMATERIAL_BUILD_FUZZERS and clang
 if (MULTIMATERIAL_BUILD_BENCHMARK)
   add_subdirectory(Benchmark)

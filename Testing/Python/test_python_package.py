@@ -9,7 +9,6 @@ every material by oriented-edge matching, the BoundaryLabels conventions, and th
 surface as the m3c tool (C++) on the same input.
 """
 
-import collections
 import os
 import subprocess
 import sys
@@ -75,20 +74,20 @@ def boundary_labels(surface):
 
 
 def open_edges_by_material(surface):
-    """For every material, the oriented edges of its triangles (turned so that each
-    normal points out of the material) not matched by the reverse edge."""
-    triangles = triangles_of(surface)
+    """For every material, how far its oriented edges are from being matched by their
+    reverses (0 for a closed, consistently oriented surface). Triangles are turned so
+    that each normal points out of the material: it points from component 0 into 1."""
+    triangles = triangles_of(surface).astype(np.int64)
     pairs = boundary_labels(surface)
-    edges = collections.defaultdict(collections.Counter)
-    for (a, b, c), (inside, outside) in zip(triangles.tolist(), pairs.tolist()):
-        # A normal points from component 0 into component 1: out of `inside`.
-        for material, loop in ((inside, (a, b, c)), (outside, (a, c, b))):
-            for start, end in zip(loop, loop[1:] + loop[:1]):
-                edges[material][(start, end)] += 1
-    return {
-        material: sum(abs(count - counter[(end, start)]) for (start, end), count in counter.items())
-        for material, counter in edges.items()
-    }
+    points = surface.GetNumberOfPoints()
+    open_edges = {}
+    for material in np.unique(pairs).tolist():
+        loops = np.concatenate([triangles[pairs[:, 0] == material],
+                                triangles[pairs[:, 1] == material][:, ::-1]])
+        starts, ends = loops.ravel(), np.roll(loops, -1, axis=1).ravel()
+        forward, backward = np.sort(starts * points + ends), np.sort(ends * points + starts)
+        open_edges[material] = int(np.count_nonzero(forward != backward))
+    return open_edges
 
 
 class PythonPackageTest(unittest.TestCase):

@@ -1,0 +1,19 @@
+#!/usr/bin/python3
+"""Mesh a NIfTI label atlas into one multi-material surface.
+
+Usage: mesh_atlas.py ATLAS.nii[.gz] SURFACE.vtp   (build/lib/python3/dist-packages on PYTHONPATH)
+"""
+import sys
+
+from vtkmodules.vtkIOImage import vtkNIFTIImageReader
+from vtkmodules.vtkIOXML import vtkXMLPolyDataWriter
+from multimaterial import vtkMultiMaterialMarchingCubes
+
+reader = vtkNIFTIImageReader()
+reader.SetFileName(sys.argv[1])
+m3c = vtkMultiMaterialMarchingCubes()  # background label 0, every label meshed
+m3c.SetInputConnection(reader.GetOutputPort())
+writer = vtkXMLPolyDataWriter()
+writer.SetInputConnection(m3c.GetOutputPort())
+writer.SetFileName(sys.argv[2])
+sys.exit(0 if writer.Write() else 1)
