@@ -20,6 +20,8 @@ from vtkmodules.util import numpy_support
 from vtkmodules.vtkCommonDataModel import vtkDataObject, vtkImageData
 from vtkmodules.vtkIOXML import vtkXMLImageDataWriter, vtkXMLPolyDataReader
 
+from mesh_checks import (boundary_labels, label_convention_violations, open_edges_by_material,
+                         points_of, triangles_of)
 from multimaterial import vtkMultiMaterialMarchingCubes
 
 M3C = None  # set from the command line in __main__
@@ -61,35 +63,6 @@ def mesh(image, **settings):
     return m3c, m3c.GetOutput()
 
 
-def triangles_of(surface):
-    cells = surface.GetPolys()
-    offsets = numpy_support.vtk_to_numpy(cells.GetOffsetsArray())
-    connectivity = numpy_support.vtk_to_numpy(cells.GetConnectivityArray())
-    assert np.all(np.diff(offsets) == 3), "only triangles expected"
-    return connectivity.reshape(-1, 3)
-
-
-def boundary_labels(surface):
-    return numpy_support.vtk_to_numpy(surface.GetCellData().GetArray("BoundaryLabels"))
-
-
-def open_edges_by_material(surface):
-    """For every material, how far its oriented edges are from being matched by their
-    reverses (0 for a closed, consistently oriented surface). Triangles are turned so
-    that each normal points out of the material: it points from component 0 into 1."""
-    triangles = triangles_of(surface).astype(np.int64)
-    pairs = boundary_labels(surface)
-    points = surface.GetNumberOfPoints()
-    open_edges = {}
-    for material in np.unique(pairs).tolist():
-        loops = np.concatenate([triangles[pairs[:, 0] == material],
-                                triangles[pairs[:, 1] == material][:, ::-1]])
-        starts, ends = loops.ravel(), np.roll(loops, -1, axis=1).ravel()
-        forward, backward = np.sort(starts * points + ends), np.sort(ends * points + starts)
-        open_edges[material] = int(np.count_nonzero(forward != backward))
-    return open_edges
-
-
 class PythonPackageTest(unittest.TestCase):
     def test_single_voxel_gives_an_outward_octahedron(self):
         # One point of label 3 inside background 0: each of its 8 cubes cuts off that
@@ -101,7 +74,7 @@ class PythonPackageTest(unittest.TestCase):
         self.assertEqual(surface.GetNumberOfPoints(), 6)
         self.assertEqual(m3c.GetNumberOfMaterials(), 2)
         self.assertTrue(np.all(boundary_labels(surface) == (3, 0)))
-        points = numpy_support.vtk_to_numpy(surface.GetPoints().GetData())
+        points = points_of(surface)
         centre = np.array([2.0, 1.0, 0.5])
         half_steps = sorted(map(tuple, np.abs(points - centre).round(6)))
         self.assertEqual(half_steps, sorted([(1.0, 0, 0)] * 2 + [(0, 0.5, 0)] * 2 + [(0, 0, 0.25)] * 2))
@@ -115,9 +88,7 @@ class PythonPackageTest(unittest.TestCase):
         pairs = boundary_labels(surface)
         self.assertEqual(m3c.GetNumberOfMaterials(), 5)
         self.assertEqual(set(np.unique(pairs)), {1, 2, 5, 7, 9})
-        self.assertTrue(np.all(pairs[:, 0] != pairs[:, 1]))
-        self.assertFalse(np.any(pairs[:, 0] == 5), "the background is never component 0")
-        self.assertTrue(np.all((pairs[:, 0] < pairs[:, 1]) | (pairs[:, 1] == 5)))
+        self.assertEqual(label_convention_violations(pairs, 5), 0)
         self.assertTrue(np.any(pairs[:, 0] > pairs[:, 1]), "phantom has labels above the background")
         self.assertIn((2, 7), set(map(tuple, pairs.tolist())), "the balls share an interface")
         open_edges = open_edges_by_material(surface)
@@ -153,8 +124,8 @@ class PythonPackageTest(unittest.TestCase):
         self.assertEqual(surface.GetNumberOfPoints(), tool_surface.GetNumberOfPoints())
         np.testing.assert_array_equal(triangles_of(surface), triangles_of(tool_surface))
         np.testing.assert_array_equal(boundary_labels(surface), boundary_labels(tool_surface))
-        np.testing.assert_allclose(numpy_support.vtk_to_numpy(surface.GetPoints().GetData()),
-                                   numpy_support.vtk_to_numpy(tool_surface.GetPoints().GetData()))
+        np.testing.assert_allclose(points_of(surface),
+                                   points_of(tool_surface))
 
     def test_label_array_selection_and_subset(self):
         image = to_image(junction_phantom(), name="tissue")

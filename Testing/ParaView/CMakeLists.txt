@@ -1,0 +1,32 @@
+# pvbatch tests of the plugin. ParaView's Python modules come from the unpacked
+# python3-paraview (ParaView_PREFIX_PATH, see Tools/paraview-prefix.sh); pvbatch needs an
+# X display to render, hence xvfb-run; the MPI test runs two ranks.
+find_program(MULTIMATERIAL_PVBATCH pvbatch REQUIRED)
+find_program(MULTIMATERIAL_XVFB_RUN xvfb-run REQUIRED)
+find_program(MULTIMATERIAL_MPIEXEC mpiexec REQUIRED)
+# ParaView_DIR is <libdir>/cmake/paraview-5.11; ParaView's own plugins are in <libdir>.
+get_filename_component(paraview_libdir "${ParaView_DIR}/../.." ABSOLUTE)
+set(paraview_plugins_dir "${paraview_libdir}/${PARAVIEW_PLUGIN_SUBDIR}")
+set(work_dir "${CMAKE_CURRENT_BINARY_DIR}/work")
+file(MAKE_DIRECTORY "${work_dir}")
+
+add_test(NAME paraview_plugin_serial
+  COMMAND "${MULTIMATERIAL_XVFB_RUN}" -a -s "-screen 0 1024x768x24"
+    "${MULTIMATERIAL_PVBATCH}" "${CMAKE_CURRENT_SOURCE_DIR}/test_plugin_serial.py"
+    $<TARGET_FILE:MultiMaterial> "${paraview_plugins_dir}"
+    /usr/share/mricron/templates/aal.nii.gz "${PROJECT_SOURCE_DIR}/Data/Baseline/atlas-counts.txt"
+    "${work_dir}")
+set_tests_properties(paraview_plugin_serial PROPERTIES FIXTURES_SETUP paraview_serial_surface)
+
+# --allow-run-as-root: CI runs as root, where Open MPI refuses to start without it.
+add_test(NAME paraview_plugin_mpi
+  COMMAND "${MULTIMATERIAL_MPIEXEC}" --allow-run-as-root -np 2
+    "${MULTIMATERIAL_PVBATCH}" "${CMAKE_CURRENT_SOURCE_DIR}/test_plugin_mpi.py"
+    $<TARGET_FILE:MultiMaterial> "${work_dir}")
+set_tests_properties(paraview_plugin_mpi PROPERTIES FIXTURES_REQUIRED paraview_serial_surface)
+
+set_tests_properties(paraview_plugin_serial paraview_plugin_mpi PROPERTIES
+  ENVIRONMENT
+    "PYTHONPATH=${ParaView_PREFIX_PATH}/${PARAVIEW_PYTHONPATH}:${CMAKE_CURRENT_SOURCE_DIR}:${PROJECT_SOURCE_DIR}/Testing/Python"
+  TIMEOUT 600
+  LABELS paraview)

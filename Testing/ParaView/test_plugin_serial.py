@@ -1,0 +1,85 @@
+"""pvbatch: the plugin's Multi-Material Marching Cubes on a NIfTI atlas read by ParaView.
+
+Usage: pvbatch test_plugin_serial.py PLUGIN PARAVIEW_PLUGINS_DIR ATLAS COUNTS WORK_DIR
+
+Checks the proxy's defaults, the stored counts of the C++ suite (the same triangles as
+Debian's VTK 9.1 build), closedness and the BoundaryLabels rules, per-material extraction
+with a Threshold on BoundaryLabels, the automatic colouring by BoundaryLabels and a
+screenshot with many colours. Writes the image and the surface to WORK_DIR/atlas.vti and serial.vtp for the MPI test.
+"""
+
+import os
+import sys
+
+import numpy as np
+from paraview import servermanager, simple
+from vtkmodules.util import numpy_support
+from vtkmodules.vtkIOImage import vtkPNGReader
+
+from mesh_checks import boundary_labels, label_convention_violations, open_edges_by_material
+from pv_atlas import load_plugins, open_atlas, stored_counts
+
+plugin, paraview_plugins_dir, atlas, counts_file, work_dir = sys.argv[1:]
+load_plugins(plugin, paraview_plugins_dir)
+reader = open_atlas(atlas, work_dir)
+
+m3c = simple.MultiMaterialMarchingCubes(Input=reader)
+assert list(m3c.LabelArray) == ["POINTS", "NIfTIImage"], m3c.LabelArray
+assert m3c.BackgroundLabel == 0 and m3c.CloseBoundary == 1
+assert len(m3c.SelectedLabels) == 0 and len(m3c.PriorityLabels) == 0
+assert m3c.OutputPointsPrecision == "Default"
+m3c.UpdatePipeline()
+surface = servermanager.Fetch(m3c)
+
+triangles, points = stored_counts(counts_file, atlas)
+assert surface.GetNumberOfPolys() == surface.GetNumberOfCells() == triangles, (
+    surface.GetNumberOfCells(), triangles)
+assert surface.GetNumberOfPoints() == points, (surface.GetNumberOfPoints(), points)
+pairs = boundary_labels(surface)
+assert label_convention_violations(pairs, 0) == 0
+open_edges = open_edges_by_material(surface)
+assert len(open_edges) == 117 and not any(open_edges.values()), open_edges
+m3c.UpdatePropertyInformation()
+assert m3c.GetProperty("NumberOfMaterials").GetElement(0) == 117
+
+# Per-material extraction, the recipes of Plugin/README.md. ParaView 5.11's Threshold
+# reads component 0 of BoundaryLabels: the part of a material's surface where it is
+# component 0. The whole closed surface takes a Calculator marking the cells where either
+# component is the material (the product of the differences is 0) and a Threshold on it.
+material = 37
+part = simple.Threshold(Input=m3c, Scalars=["CELLS", "BoundaryLabels"],
+                        LowerThreshold=material, UpperThreshold=material)
+part.UpdatePipeline()
+assert part.GetDataInformation().GetNumberOfCells() == np.count_nonzero(pairs[:, 0] == material)
+marked = simple.Calculator(Input=m3c, AttributeType="Cell Data", ResultArrayName="Other",
+                           Function=f"abs(BoundaryLabels_X - {material}) * abs(BoundaryLabels_Y - {material})")
+whole = simple.Threshold(Input=marked, Scalars=["CELLS", "Other"], LowerThreshold=0,
+                         UpperThreshold=0)
+extracted = servermanager.Fetch(simple.ExtractSurface(Input=whole))
+expected = int(np.count_nonzero((pairs == material).any(axis=1)))
+assert extracted.GetNumberOfCells() == expected > 0, (extracted.GetNumberOfCells(), expected)
+assert open_edges_by_material(extracted)[material] == 0
+
+# The MPI test meshes the same image in pieces and compares with this surface. It reads
+# the image as .vti: ParaView 5.11's NIfTI reader corrupts the heap in parallel runs.
+for source, name in ((m3c, "serial.vtp"), (reader, "atlas.vti")):
+    simple.SaveData(os.path.join(work_dir, name), proxy=source)
+
+view = simple.CreateRenderView(ViewSize=[640, 480], OrientationAxesVisibility=0)
+display = simple.Show(m3c, view)
+assert list(display.ColorArrayName) == ["CELLS", "BoundaryLabels"], display.ColorArrayName
+simple.ResetCamera(view)
+screenshot = os.path.join(work_dir, "plugin-aal.png")
+simple.SaveScreenshot(screenshot, view, ImageResolution=[640, 480])
+
+png = vtkPNGReader()
+png.SetFileName(screenshot)
+png.Update()
+image = png.GetOutput()
+assert image.GetDimensions()[:2] == (640, 480), image.GetDimensions()
+rgb = numpy_support.vtk_to_numpy(image.GetPointData().GetScalars())[:, :3]
+covered = np.count_nonzero(np.any(rgb != rgb[0], axis=1)) / len(rgb)  # corner: background
+colours = len(np.unique(rgb, axis=0))
+assert covered > 0.1 and colours > 100, (covered, colours)
+print(f"{triangles} triangles, {len(open_edges) - 1} closed regions; screenshot {screenshot}: "
+      f"{colours} colours, {covered:.0%} covered")
