@@ -65,7 +65,7 @@ if (MULTIMATERIAL_WRAP_PYTHON)
 endif ()
 if (MULTIMATERIAL_BUILD_TOOL)
   list(APPEND multimaterial_vtk_components # m3c --screenshot
-    FiltersSources InteractionStyle IOImage RenderingCore RenderingFreeType RenderingOpenGL2)
+    InteractionStyle RenderingCore RenderingFreeType RenderingOpenGL2)
 endif ()
 find_package(VTK REQUIRED COMPONENTS ${multimaterial_vtk_components})
 

@@ -6,6 +6,7 @@
 // the target and renamed over it only when complete.
 
 #include "NrrdHeaderCheck.h"
+#include "Screenshot.h"
 #include "vtkMultiMaterialMarchingCubes.h"
 
 #include "MaterialClosure.h"
@@ -98,6 +99,10 @@ const char* const UsageText =
   "                         number of cores)\n"
   "  --stats FILE.json      write per-material figures (triangles, area, enclosed\n"
   "                         volume, voxel count and volume, closed) as JSON\n"
+  "  --screenshot FILE.png  render the surface offscreen (1200 x 900, one colour per\n"
+  "                         material; needs an X display, e.g. xvfb-run)\n"
+  "  --cut-away             with --screenshot: leave out the half beyond the middle\n"
+  "                         along x, showing the interfaces inside\n"
   "  -q, --quiet            print nothing but errors\n"
   "  -h, --help             show this help and exit\n"
   "  --version              show the version and exit\n"
@@ -451,6 +456,8 @@ struct Options
   std::string Input;
   std::string Output;
   std::string StatsPath;
+  std::string ScreenshotPath;
+  m3c::ScreenshotOptions Screenshot;
   long long Background = 0;
   std::vector<long long> Priority;
   std::vector<long long> Labels;
@@ -694,6 +701,19 @@ bool ParseCommandLine(int argc, char* argv[], Options& options)
         UsageFail("empty --stats file name");
       }
     }
+    else if (name == "--screenshot")
+    {
+      options.ScreenshotPath = takeValue();
+      if (!EndsWith(LowerCase(BaseNameOf(options.ScreenshotPath)), ".png"))
+      {
+        UsageFail("--screenshot writes .png files, not " + Quoted(options.ScreenshotPath));
+      }
+    }
+    else if (name == "--cut-away")
+    {
+      refuseValue();
+      options.Screenshot.CutAway = true;
+    }
     else
     {
       UsageFail("unknown option " + Quoted(name));
@@ -716,6 +736,15 @@ bool ParseCommandLine(int argc, char* argv[], Options& options)
   if (!options.StatsPath.empty() && options.StatsPath == options.Output)
   {
     UsageFail("--stats and -o name the same file " + Quoted(options.Output));
+  }
+  if (options.Screenshot.CutAway && options.ScreenshotPath.empty())
+  {
+    UsageFail("--cut-away needs --screenshot");
+  }
+  if (!options.ScreenshotPath.empty() &&
+    (options.ScreenshotPath == options.Output || options.ScreenshotPath == options.StatsPath))
+  {
+    UsageFail("--screenshot names the same file as -o or --stats");
   }
   options.Reader = InputFormatOf(options.Input);
   options.Writer = OutputFormatOf(options.Output);
@@ -1594,6 +1623,18 @@ void PrintSummary(vtkImageData* image, const MeshResult& mesh, const Analysis& a
   std::fflush(stdout);
 }
 
+void SaveScreenshotOf(const MeshResult& mesh, const Options& options, const std::string& path)
+{
+  try
+  {
+    m3c::SaveScreenshot(mesh.Surface, options.Screenshot, path);
+  }
+  catch (const std::runtime_error& error)
+  {
+    Fail("cannot render the screenshot " + Quoted(options.ScreenshotPath) + ": " + error.what());
+  }
+}
+
 int Run(int argc, char* argv[])
 {
   Options options;
@@ -1630,6 +1671,11 @@ int Run(int argc, char* argv[])
   {
     stats = std::make_unique<AtomicOutput>(options.StatsPath, "stats");
   }
+  std::unique_ptr<AtomicOutput> screenshot;
+  if (!options.ScreenshotPath.empty())
+  {
+    screenshot = std::make_unique<AtomicOutput>(options.ScreenshotPath, "screenshot");
+  }
 
   start = Clock::now();
   const MeshResult mesh = Mesh(image, options);
@@ -1650,10 +1696,17 @@ int Run(int argc, char* argv[])
   {
     WriteStats(stats->TemporaryPath(), image, mesh, analysis, options, timings);
   }
-  output.Commit();
-  if (stats)
+  if (screenshot)
   {
-    stats->Commit();
+    SaveScreenshotOf(mesh, options, screenshot->TemporaryPath());
+  }
+  output.Commit();
+  for (auto* extra : { stats.get(), screenshot.get() })
+  {
+    if (extra)
+    {
+      extra->Commit();
+    }
   }
 
   if (!options.Quiet)

@@ -7,4 +7,10 @@ if (TARGET m3c)
   add_test(NAME m3c_bad_input
     COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_m3c_bad_input.py $<TARGET_FILE:m3c>)
   set_tests_properties(m3c_bad_input PROPERTIES TIMEOUT 300)
+  # Rendering needs an X display: a virtual one, with 24-bit colour.
+  find_program(MULTIMATERIAL_XVFB_RUN xvfb-run REQUIRED)
+  add_test(NAME m3c_screenshot
+    COMMAND "${MULTIMATERIAL_XVFB_RUN}" -a -s "-screen 0 1280x1024x24"
+      /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_m3c_screenshot.py $<TARGET_FILE:m3c>)
+  set_tests_properties(m3c_screenshot PROPERTIES TIMEOUT 300)
 endif ()
