@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Installs what is missing, builds everything the tests need and runs every test: the
-# whole suite in build/, the C++ suite again under AddressSanitizer and
+# whole suite in build/ (C++, tool, Python package), the ParaView plugin's pvbatch and MPI
+# tests in build-paraview/, the C++ suite again under AddressSanitizer and
 # UndefinedBehaviorSanitizer in build-asan/, then bounded libFuzzer runs and the stored
 # fuzz regressions in build-fuzz/ (clang).
 set -euo pipefail
@@ -8,6 +9,10 @@ set -euo pipefail
 source_dir=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 "$source_dir/Tools/setup.sh"
 (cd "$source_dir/build" && ctest --output-on-failure -j"$(nproc)" --timeout 1200)
+
+MULTIMATERIAL_PARAVIEW=1 MULTIMATERIAL_BUILD_DIR="$source_dir/build-paraview" \
+  "$source_dir/Tools/setup.sh"
+(cd "$source_dir/build-paraview" && ctest --output-on-failure --timeout 1200)
 
 MULTIMATERIAL_SANITIZE=1 MULTIMATERIAL_BUILD_DIR="$source_dir/build-asan" \
   "$source_dir/Tools/setup.sh" MultiMaterialTests
