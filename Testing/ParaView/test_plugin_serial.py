@@ -60,6 +60,17 @@ expected = int(np.count_nonzero((pairs == material).any(axis=1)))
 assert extracted.GetNumberOfCells() == expected > 0, (extracted.GetNumberOfCells(), expected)
 assert open_edges_by_material(extracted)[material] == 0
 
+# The repeatable label properties reach the filter (SetNumberOfSelectedLabels + indexed
+# SetSelectedLabel): two labels, the others treated as background.
+m3c.SelectedLabels = [material, 38]
+m3c.PriorityLabels = [38]
+selected = servermanager.Fetch(m3c)
+assert set(np.unique(boundary_labels(selected)).tolist()) == {0, material, 38}
+assert not any(open_edges_by_material(selected).values())
+m3c.SelectedLabels = []
+m3c.PriorityLabels = []
+m3c.UpdatePipeline()
+
 # The MPI test meshes the same image in pieces and compares with this surface. It reads
 # the image as .vti: ParaView 5.11's NIfTI reader corrupts the heap in parallel runs.
 for source, name in ((m3c, "serial.vtp"), (reader, "atlas.vti")):

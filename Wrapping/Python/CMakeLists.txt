@@ -21,6 +21,10 @@ vtk_module_wrap_python(
   INSTALL_EXPORT MultiMaterialPython)
 
 set(package_dir "${multimaterial_python_destination}/multimaterial")
+# The installed extension finds the module library relative to itself, wherever the
+# prefix is.
+file(RELATIVE_PATH package_to_libdir "/${package_dir}" "/${CMAKE_INSTALL_LIBDIR}")
+set_property(TARGET vtkFiltersMultiMaterialPython PROPERTY INSTALL_RPATH "$ORIGIN/${package_to_libdir}")
 file(GENERATE
   OUTPUT "${CMAKE_BINARY_DIR}/${package_dir}/__init__.py"
   CONTENT [[
