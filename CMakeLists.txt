@@ -50,6 +50,10 @@ if (MULTIMATERIAL_BUILD_PARAVIEW_PLUGIN)
     INSTALL_EXPORT MultiMaterialPlugins
     CMAKE_DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/multimaterial-paraview"
     LIBRARY_SUBDIRECTORY "paraview-${ParaView_VERSION_MAJOR}.${ParaView_VERSION_MINOR}/plugins")
+  if (MULTIMATERIAL_WRAP_PYTHON) # the same package for pvpython and pvbatch
+    set(multimaterial_modules MultiMaterial::FiltersMultiMaterial)
+    add_subdirectory(Wrapping/Python)
+  endif ()
   if (MULTIMATERIAL_BUILD_TESTING)
     enable_testing()
     add_subdirectory(Testing/ParaView)

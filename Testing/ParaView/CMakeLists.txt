@@ -1,6 +1,7 @@
-# pvbatch tests of the plugin. ParaView's Python modules come from the unpacked
-# python3-paraview (ParaView_PREFIX_PATH, see Tools/paraview-prefix.sh); pvbatch needs an
-# X display to render, hence xvfb-run; the MPI test runs two ranks.
+# pvbatch tests of the plugin and of the Python package built against ParaView's VTK.
+# ParaView's Python modules come from the unpacked python3-paraview (ParaView_PREFIX_PATH,
+# see Tools/paraview-prefix.sh); pvbatch needs an X display to render, hence xvfb-run;
+# the MPI test runs two ranks.
 find_program(MULTIMATERIAL_PVBATCH pvbatch REQUIRED)
 find_program(MULTIMATERIAL_XVFB_RUN xvfb-run REQUIRED)
 find_program(MULTIMATERIAL_MPIEXEC mpiexec REQUIRED)
@@ -25,8 +26,17 @@ add_test(NAME paraview_plugin_mpi
     $<TARGET_FILE:MultiMaterial> "${work_dir}")
 set_tests_properties(paraview_plugin_mpi PROPERTIES FIXTURES_REQUIRED paraview_serial_surface)
 
-set_tests_properties(paraview_plugin_serial paraview_plugin_mpi PROPERTIES
+set(paraview_tests paraview_plugin_serial paraview_plugin_mpi)
+set(python_path "${ParaView_PREFIX_PATH}/${PARAVIEW_PYTHONPATH}")
+if (MULTIMATERIAL_WRAP_PYTHON)
+  # The package's own test, with ParaView's VTK this time.
+  add_test(NAME paraview_python_package
+    COMMAND "${MULTIMATERIAL_PVBATCH}" "${PROJECT_SOURCE_DIR}/Testing/Python/test_python_package.py")
+  list(APPEND paraview_tests paraview_python_package)
+  string(APPEND python_path ":${CMAKE_BINARY_DIR}/${MULTIMATERIAL_PYTHONPATH}")
+endif ()
+set_tests_properties(${paraview_tests} PROPERTIES
   ENVIRONMENT
-    "PYTHONPATH=${ParaView_PREFIX_PATH}/${PARAVIEW_PYTHONPATH}:${CMAKE_CURRENT_SOURCE_DIR}:${PROJECT_SOURCE_DIR}/Testing/Python"
+    "PYTHONPATH=${python_path}:${CMAKE_CURRENT_SOURCE_DIR}:${PROJECT_SOURCE_DIR}/Testing/Python"
   TIMEOUT 600
   LABELS paraview)

@@ -1,12 +1,13 @@
 #!/usr/bin/python3
-"""The Python package `multimaterial` with Debian's VTK 9.1.
+"""The Python package `multimaterial`, with Debian's VTK 9.1 (/usr/bin/python3) or inside
+pvbatch with ParaView's VTK (the plugin tree's build of the package).
 
-Usage: test_python_package.py /path/to/m3c [unittest options]
+Usage: test_python_package.py [/path/to/m3c] [unittest options]
 
 Builds label images with numpy, runs vtkMultiMaterialMarchingCubes from Python and checks
 the output contract: exact counts on an analytic phantom, closedness and orientation of
-every material by oriented-edge matching, the BoundaryLabels conventions, and the same
-surface as the m3c tool (C++) on the same input.
+every material by oriented-edge matching, the BoundaryLabels conventions, and (given
+m3c) the same surface as the command-line tool on the same input.
 """
 
 import os
@@ -24,7 +25,8 @@ from mesh_checks import (boundary_labels, label_convention_violations, open_edge
                          points_of, triangles_of)
 from multimaterial import vtkMultiMaterialMarchingCubes
 
-M3C = None  # set from the command line in __main__
+# An m3c path as first argument (unittest's own options start with "-").
+M3C = sys.argv.pop(1) if len(sys.argv) > 1 and not sys.argv[1].startswith("-") else None
 
 
 def to_image(labels, spacing=(1.0, 1.0, 1.0), name="labels"):
@@ -105,6 +107,7 @@ class PythonPackageTest(unittest.TestCase):
         self.assertGreater(open_edges[1], 0, "the box touches the border")
         self.assertEqual(open_edges[2], 0)
 
+    @unittest.skipUnless(M3C, "no m3c given (the plugin tree builds none)")
     def test_same_surface_as_the_command_line_tool(self):
         labels = junction_phantom()
         _, surface = mesh(to_image(labels), BackgroundLabel=5)
@@ -149,5 +152,4 @@ class PythonPackageTest(unittest.TestCase):
 
 
 if __name__ == "__main__":
-    M3C = sys.argv.pop(1)
     unittest.main()
