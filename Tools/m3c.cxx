@@ -1701,12 +1701,13 @@ int Run(int argc, char* argv[])
     SaveScreenshotOf(mesh, options, screenshot->TemporaryPath());
   }
   output.Commit();
-  for (auto* extra : { stats.get(), screenshot.get() })
+  if (stats)
   {
-    if (extra)
-    {
-      extra->Commit();
-    }
+    stats->Commit();
+  }
+  if (screenshot)
+  {
+    screenshot->Commit();
   }
 
   if (!options.Quiet)
