@@ -149,5 +149,137 @@
         <ShowInMenu category="Multi-Material"/>
       </Hints>
     </SourceProxy>
+    <SourceProxy name="MultiMaterialSmooth"
+                 class="vtkMultiMaterialSmooth"
+                 label="Multi-Material Smooth">
+      <Documentation
+        short_help="Smooth a multi-material surface so that it stays one shared surface."
+        long_help="Junction-aware smoothing of a Multi-Material Marching Cubes surface.">
+        Moves the points of a multi-material surface and never its cells, so every
+        material stays closed and every interface shared. Corner nodes stay, edge nodes
+        move only along their junction curve, nodes on the image border stay on its
+        planes; no point moves farther than the constraint distance, and moves that
+        would flip a triangle or make triangles cross are undone.
+      </Documentation>
+
+      <InputProperty name="Input" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData"/>
+        </DataTypeDomain>
+        <InputArrayDomain name="input_array" attribute_type="cell" number_of_components="2"/>
+        <Documentation>
+          A surface with the cell array BoundaryLabels, as made by Multi-Material
+          Marching Cubes (triangles, or segments of a 2D image).
+        </Documentation>
+      </InputProperty>
+
+      <IntVectorProperty name="SmoothingMethod"
+                         label="Smoothing Method"
+                         command="SetSmoothingMethod"
+                         number_of_elements="1"
+                         default_values="1">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Laplacian"/>
+          <Entry value="1" text="Windowed Sinc"/>
+        </EnumerationDomain>
+        <Documentation>
+          Windowed Sinc (default): Taubin's non-shrinking low-pass filter over the
+          junction-aware averaging. Laplacian: the paper's x += lambda (mean - x), which
+          shrinks.
+        </Documentation>
+      </IntVectorProperty>
+
+      <IntVectorProperty name="NumberOfIterations"
+                         label="Number Of Iterations"
+                         command="SetNumberOfIterations"
+                         number_of_elements="1"
+                         default_values="40">
+        <IntRangeDomain name="range" min="0" max="500"/>
+        <Documentation>
+          Laplacian passes, or the degree of the windowed sinc filter. 0 passes the
+          input through.
+        </Documentation>
+      </IntVectorProperty>
+
+      <DoubleVectorProperty name="RelaxationFactor"
+                            label="Relaxation Factor"
+                            command="SetRelaxationFactor"
+                            number_of_elements="1"
+                            default_values="0.5">
+        <DoubleRangeDomain name="range" min="0.01" max="1"/>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+                                   property="SmoothingMethod" value="0"/>
+        </Hints>
+        <Documentation>
+          Laplacian: the fraction lambda of the way to the neighbours' mean a point
+          moves in a pass, in (0, 1].
+        </Documentation>
+      </DoubleVectorProperty>
+
+      <DoubleVectorProperty name="PassBand"
+                            label="Pass Band"
+                            command="SetPassBand"
+                            number_of_elements="1"
+                            default_values="0.15">
+        <DoubleRangeDomain name="range" min="0.001" max="1.999"/>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+                                   property="SmoothingMethod" value="1"/>
+        </Hints>
+        <Documentation>
+          Windowed sinc: the cut-off on the spectrum [0, 2] of the Laplacian; lower
+          values smooth more and need more iterations.
+        </Documentation>
+      </DoubleVectorProperty>
+
+      <IntVectorProperty name="ConstrainMotion"
+                         label="Constrain Motion"
+                         command="SetConstrainMotion"
+                         number_of_elements="1"
+                         default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>
+          Bound how far a point may move from where the extractor put it.
+        </Documentation>
+      </IntVectorProperty>
+
+      <DoubleVectorProperty name="ConstraintDistance"
+                            label="Constraint Distance"
+                            command="SetConstraintDistance"
+                            number_of_elements="1"
+                            default_values="0">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+                                   property="ConstrainMotion" value="1"/>
+        </Hints>
+        <Documentation>
+          The bound in world units. 0: half the smallest voxel spacing, from the
+          input's field data VoxelSpacing.
+        </Documentation>
+      </DoubleVectorProperty>
+
+      <IntVectorProperty name="PreventIntersections"
+                         label="Prevent Intersections"
+                         command="SetPreventIntersections"
+                         number_of_elements="1"
+                         default_values="1"
+                         panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+        <Documentation>
+          Undo the moves that make triangles cross (a search over the whole surface).
+        </Documentation>
+      </IntVectorProperty>
+
+      <Hints>
+        <ShowInMenu category="Multi-Material"/>
+      </Hints>
+    </SourceProxy>
+
   </ProxyGroup>
 </ServerManagerConfiguration>

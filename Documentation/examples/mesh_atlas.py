@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Mesh a NIfTI label atlas into one multi-material surface.
+"""Mesh a NIfTI label atlas into one smoothed multi-material surface.
 
 Usage: mesh_atlas.py ATLAS.nii[.gz] SURFACE.vtp   (build/lib/python3/dist-packages on PYTHONPATH)
 """
@@ -7,13 +7,15 @@ import sys
 
 from vtkmodules.vtkIOImage import vtkNIFTIImageReader
 from vtkmodules.vtkIOXML import vtkXMLPolyDataWriter
-from multimaterial import vtkMultiMaterialMarchingCubes
+from multimaterial import vtkMultiMaterialMarchingCubes, vtkMultiMaterialSmooth
 
 reader = vtkNIFTIImageReader()
 reader.SetFileName(sys.argv[1])
 m3c = vtkMultiMaterialMarchingCubes()  # background label 0, every label meshed
 m3c.SetInputConnection(reader.GetOutputPort())
+smooth = vtkMultiMaterialSmooth()  # windowed sinc, junctions kept, half-voxel bound
+smooth.SetInputConnection(m3c.GetOutputPort())
 writer = vtkXMLPolyDataWriter()
-writer.SetInputConnection(m3c.GetOutputPort())
+writer.SetInputConnection(smooth.GetOutputPort())
 writer.SetFileName(sys.argv[2])
 sys.exit(0 if writer.Write() else 1)

@@ -324,7 +324,13 @@ private:
             x[3 * p + 2] - start[2] };
           const double length =
             std::sqrt(move[0] * move[0] + move[1] * move[1] + move[2] * move[2]);
-          const double scale = length > limit ? limit / length : 1.0;
+          // Rounding to float moves a point by less than one unit in the last place of
+          // its largest coordinate: keep that margin so the bound holds after rounding.
+          const double margin = round
+            ? 2.4e-7 * std::max({ std::fabs(start[0]), std::fabs(start[1]), std::fabs(start[2]) })
+            : 0.0;
+          const double bound = std::max(limit - margin, 0.0);
+          const double scale = length > bound ? bound / length : 1.0;
           for (int k = 0; k < 3; ++k)
           {
             const double value = start[k] + scale * move[k];

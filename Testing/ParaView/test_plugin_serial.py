@@ -1,4 +1,4 @@
-"""pvbatch: the plugin's Multi-Material Marching Cubes on a NIfTI atlas read by ParaView.
+"""pvbatch: the plugin's filters on a NIfTI atlas read by ParaView.
 
 Usage: pvbatch test_plugin_serial.py PLUGIN PARAVIEW_PLUGINS_DIR ATLAS COUNTS WORK_DIR
 
@@ -75,6 +75,19 @@ m3c.UpdatePipeline()
 # the image as .vti: ParaView 5.11's NIfTI reader corrupts the heap in parallel runs.
 for source, name in ((m3c, "serial.vtp"), (reader, "atlas.vti")):
     simple.SaveData(os.path.join(work_dir, name), proxy=source)
+
+# Multi-Material Smooth in the pipeline: defaults, the same cells and labels, every
+# material still closed, points moved but never beyond half a voxel.
+smooth = simple.MultiMaterialSmooth(Input=m3c)
+assert smooth.SmoothingMethod == "Windowed Sinc" and smooth.NumberOfIterations == 40
+assert smooth.ConstrainMotion == 1 and smooth.ConstraintDistance == 0
+smoothed = servermanager.Fetch(smooth)
+assert smoothed.GetNumberOfCells() == surface.GetNumberOfCells()
+assert np.array_equal(boundary_labels(smoothed), pairs)
+assert not any(open_edges_by_material(smoothed).values())
+moved = np.linalg.norm(numpy_support.vtk_to_numpy(smoothed.GetPoints().GetData()).astype(float)
+                       - numpy_support.vtk_to_numpy(surface.GetPoints().GetData()), axis=1)
+assert moved.max() <= 0.5 and np.count_nonzero(moved > 1e-6) > len(moved) // 2, moved.max()
 
 view = simple.CreateRenderView(ViewSize=[640, 480], OrientationAxesVisibility=0)
 display = simple.Show(m3c, view)

@@ -4,7 +4,8 @@ pvbatch with ParaView's VTK (the plugin tree's build of the package).
 
 Usage: test_python_package.py [/path/to/m3c] [unittest options]
 
-Builds label images with numpy, runs vtkMultiMaterialMarchingCubes from Python and checks
+Builds label images with numpy, runs vtkMultiMaterialMarchingCubes (and the smoothing
+filter after it) from Python and checks
 the output contract: exact counts on an analytic phantom, closedness and orientation of
 every material by oriented-edge matching, the BoundaryLabels conventions, and (given
 m3c) the same surface as the command-line tool on the same input.
@@ -23,7 +24,7 @@ from vtkmodules.vtkIOXML import vtkXMLImageDataWriter, vtkXMLPolyDataReader
 
 from mesh_checks import (boundary_labels, label_convention_violations, open_edges_by_material,
                          points_of, triangles_of)
-from multimaterial import vtkMultiMaterialMarchingCubes
+from multimaterial import vtkMultiMaterialMarchingCubes, vtkMultiMaterialSmooth
 
 # An m3c path as first argument (unittest's own options start with "-").
 M3C = sys.argv.pop(1) if len(sys.argv) > 1 and not sys.argv[1].startswith("-") else None
@@ -66,6 +67,26 @@ def mesh(image, **settings):
 
 
 class PythonPackageTest(unittest.TestCase):
+    def test_smoothing_pipeline_keeps_the_surface_integral(self):
+        labels = junction_phantom()
+        m3c = vtkMultiMaterialMarchingCubes()
+        m3c.SetInputData(to_image(labels, spacing=(0.8, 1.0, 1.2)))
+        m3c.SetBackgroundLabel(5)
+        smooth = vtkMultiMaterialSmooth()
+        smooth.SetInputConnection(m3c.GetOutputPort())
+        smooth.Update()
+        raw, smoothed = m3c.GetOutput(), smooth.GetOutput()
+        self.assertEqual(smooth.GetSmoothingMethod(), vtkMultiMaterialSmooth.WINDOWED_SINC)
+        self.assertTrue(np.array_equal(triangles_of(smoothed), triangles_of(raw)))
+        self.assertTrue(np.array_equal(boundary_labels(smoothed), boundary_labels(raw)))
+        self.assertEqual(label_convention_violations(boundary_labels(smoothed), 5), 0)
+        self.assertFalse(any(open_edges_by_material(smoothed).values()))
+        moved = np.linalg.norm(points_of(smoothed) - points_of(raw), axis=1)
+        self.assertLessEqual(moved.max(), 0.4)  # half the smallest spacing
+        self.assertGreater(np.count_nonzero(moved > 1e-6), len(moved) // 2)
+        node_types = numpy_support.vtk_to_numpy(smoothed.GetPointData().GetArray("NodeType"))
+        self.assertTrue(np.all(moved[node_types == 2] == 0), "corner nodes stay")
+
     def test_single_voxel_gives_an_outward_octahedron(self):
         # One point of label 3 inside background 0: each of its 8 cubes cuts off that
         # corner with one triangle through the 3 mid-edge nodes, 6 nodes in all.
