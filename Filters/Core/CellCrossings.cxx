@@ -139,9 +139,10 @@ bool SegmentTouchesTriangle(const Vector& a, const Vector& b, const Triangle& t,
 // half a turn), lies inside the closed wedge, up to an angle of about tol.
 bool InWedge(const Vector& d, const Vector& u1, const Vector& u2, const Vector& n, double tol)
 {
-  const double scale1 = tol * std::sqrt(Dot(d, d) * Dot(u1, u1));
-  const double scale2 = tol * std::sqrt(Dot(d, d) * Dot(u2, u2));
-  return Dot(Cross(u1, d), n) >= -scale1 && Dot(Cross(d, u2), n) >= -scale2;
+  // Inside a side's half-plane, or within tol of it (the square roots only when needed).
+  auto within = [&](double side, const Vector& u)
+  { return side >= 0 || side * side <= tol * tol * Dot(d, d) * Dot(u, u); };
+  return within(Dot(Cross(u1, d), n), u1) && within(Dot(Cross(d, u2), n), u2);
 }
 
 // Triangles (p, a1, a2) and (p, b1, b2), each in its own orientation with unit normals
@@ -250,6 +251,7 @@ private:
   void BuildCellGeometry()
   {
     this->Boxes.resize(6 * this->NumberOfCells);
+    this->Sides.resize(this->NumberOfCells);
     this->Normals.resize(this->CellSize == 3 ? this->NumberOfCells : 0);
     vtkSMPTools::For(0, this->NumberOfCells,
       [&](std::size_t first, std::size_t past)
@@ -272,6 +274,7 @@ private:
               box[k + 3] = std::max(box[k + 3], p[k]);
             }
           }
+          this->Sides[c] = LongestSide(box);
           if (this->CellSize == 3)
           {
             const Vector a = Load(this->Point(ids[0]));
@@ -449,8 +452,7 @@ private:
 
   double PairTolerance(std::size_t a, std::size_t b) const
   {
-    return this->Tolerance *
-      std::max(LongestSide(this->Boxes.data() + 6 * a), LongestSide(this->Boxes.data() + 6 * b));
+    return this->Tolerance * std::max(this->Sides[a], this->Sides[b]);
   }
 
   // Pairs around `point` that share points, each judged at its smallest shared point.
@@ -617,6 +619,7 @@ private:
   double Tolerance;
   const std::vector<char>* Candidates; // null: every cell
   std::vector<double> Boxes;           // per cell: min xyz, max xyz
+  std::vector<double> Sides;           // per cell: its box's longest side
   std::vector<Vector> Normals;         // per triangle, unit
   std::vector<std::size_t> AroundStart, AroundCells;
   double Low[3], High[3], BinSize = 1;
