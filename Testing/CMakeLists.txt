@@ -7,6 +7,7 @@ add_executable(MultiMaterialTests
   Cxx/MeshChecks.cxx
   Cxx/TestAtlases.cxx
   Cxx/TestBadInput.cxx
+  Cxx/TestCellCrossings.cxx
   Cxx/TestCubeCases.cxx
   Cxx/TestExtraction.cxx
   Cxx/TestImages.cxx

@@ -1,0 +1,134 @@
+// m3c::FindCrossingCells, the smoothing filter's crossing guard, against hand-made pairs
+// and against the independent pair test of MeshChecks on random triangle sets.
+#include "CellCrossings.h"
+#include "MeshChecks.h"
+
+#include <gtest/gtest.h>
+
+#include <random>
+#include <set>
+#include <vector>
+
+namespace
+{
+std::vector<std::size_t> Crossing(
+  const std::vector<double>& points, const std::vector<long long>& cells, int cellSize = 3)
+{
+  return m3c::FindCrossingCells(points.data(), cells.data(), cellSize, cells.size() / cellSize);
+}
+
+// A base triangle (0 1 2) in z = 0 and a second triangle (3 4 5 or sharing ids).
+const std::vector<double> BasePoints{ 0, 0, 0, 4, 0, 0, 0, 4, 0 };
+
+std::vector<double> With(std::vector<double> points, std::initializer_list<double> more)
+{
+  points.insert(points.end(), more);
+  return points;
+}
+
+TEST(CellCrossings, HandMadePairs)
+{
+  using Cells = std::vector<long long>;
+  const std::vector<std::size_t> both{ 0, 1 }, none{};
+  // Separate, piercing, touching at a vertex without sharing it.
+  EXPECT_EQ(
+    Crossing(With(BasePoints, { 0, 0, 1, 4, 0, 1, 0, 4, 1 }), Cells{ 0, 1, 2, 3, 4, 5 }), none);
+  EXPECT_EQ(
+    Crossing(With(BasePoints, { 1, 1, -1, 1, 1, 1, 3, 3, 1 }), Cells{ 0, 1, 2, 3, 4, 5 }), both);
+  EXPECT_EQ(
+    Crossing(With(BasePoints, { 1, 1, 0, 1, 1, 3, 3, 3, 3 }), Cells{ 0, 1, 2, 3, 4, 5 }), both);
+  // Sharing vertex 0: a fan neighbour is fine, a wedge inside the base is not.
+  EXPECT_EQ(Crossing(With(BasePoints, { -4, 1, 0, -1, 4, 0 }), Cells{ 0, 1, 2, 0, 4, 3 }), none);
+  EXPECT_EQ(Crossing(With(BasePoints, { 3, 1, 0, 1, 3, 0 }), Cells{ 0, 1, 2, 0, 3, 4 }), both);
+  // Sharing vertex 0, not coplanar: the other triangle dips through the base.
+  EXPECT_EQ(Crossing(With(BasePoints, { 2, 1, -1, 1, 2, 1 }), Cells{ 0, 1, 2, 0, 3, 4 }), both);
+  EXPECT_EQ(Crossing(With(BasePoints, { 2, 1, 1, 1, 2, 2 }), Cells{ 0, 1, 2, 0, 3, 4 }), none);
+  // Sharing edge 0-1: a flat neighbour or a fold upwards is fine, folded flat back is not.
+  EXPECT_EQ(Crossing(With(BasePoints, { 2, -3, 0 }), Cells{ 0, 1, 2, 1, 0, 3 }), none);
+  EXPECT_EQ(Crossing(With(BasePoints, { 2, 1, 2 }), Cells{ 0, 1, 2, 1, 0, 3 }), none);
+  EXPECT_EQ(Crossing(With(BasePoints, { 2, 1, 0 }), Cells{ 0, 1, 2, 1, 0, 3 }), both);
+  // The same triangle twice; a degenerate one is ignored.
+  EXPECT_EQ(Crossing(BasePoints, Cells{ 0, 1, 2, 2, 0, 1 }), both);
+  EXPECT_EQ(Crossing(BasePoints, Cells{ 0, 1, 2, 0, 0, 1 }), none);
+}
+
+TEST(CellCrossings, Segments)
+{
+  using Cells = std::vector<long long>;
+  const std::vector<double> points{ 0, 0, 0, 2, 2, 0, 0, 2, 0, 2, 0, 0, 1, 1, 0, 4, 4, 0 };
+  EXPECT_EQ(Crossing(points, Cells{ 0, 1, 2, 3 }, 2), (std::vector<std::size_t>{ 0, 1 }));
+  EXPECT_EQ(Crossing(points, Cells{ 0, 2, 2, 1 }, 2), (std::vector<std::size_t>{}));
+  // Collinear, sharing point 1, one folding back over the other.
+  EXPECT_EQ(Crossing(points, Cells{ 0, 1, 1, 4 }, 2), (std::vector<std::size_t>{ 0, 1 }));
+  EXPECT_EQ(Crossing(points, Cells{ 0, 1, 1, 5 }, 2), (std::vector<std::size_t>{}));
+}
+
+TEST(CellCrossings, CandidatesLimitThePairsJudged)
+{
+  const std::vector<double> points =
+    With(With(BasePoints, { 1, 1, -1, 1, 1, 1, 3, 3, 1 }), { 10, 0, 0, 14, 0, 0, 10, 4, 0 });
+  const std::vector<long long> cells{ 0, 1, 2, 3, 4, 5, 6, 7, 8 };
+  const std::vector<char> third{ 0, 0, 1 }, first{ 1, 0, 0 };
+  EXPECT_TRUE(m3c::FindCrossingCells(points.data(), cells.data(), 3, 3, 1e-8, &third).empty());
+  EXPECT_EQ(m3c::FindCrossingCells(points.data(), cells.data(), 3, 3, 1e-8, &first),
+    (std::vector<std::size_t>{ 0, 1 }));
+}
+
+// Random triangles over a few shared points: the grid search finds exactly the cells of
+// the pairs that the brute-force pair test of MeshChecks calls improper.
+TEST(CellCrossings, AgreesWithBruteForceOnRandomTriangles)
+{
+  std::mt19937 random(7);
+  std::uniform_real_distribution<double> coordinate(0.0, 6.0);
+  int crossingSets = 0;
+  for (int trial = 0; trial < 200; ++trial)
+  {
+    const int pointCount = 12 + trial % 20;
+    std::vector<double> points;
+    for (int i = 0; i < 3 * pointCount; ++i)
+    {
+      points.push_back(coordinate(random));
+    }
+    std::uniform_int_distribution<long long> anyPoint(0, pointCount - 1);
+    std::vector<long long> cells;
+    for (int c = 0; c < 10; ++c)
+    {
+      long long a = anyPoint(random), b = anyPoint(random), d = anyPoint(random);
+      while (b == a)
+      {
+        b = anyPoint(random);
+      }
+      while (d == a || d == b)
+      {
+        d = anyPoint(random);
+      }
+      cells.insert(cells.end(), { a, b, d });
+    }
+    std::set<std::size_t> expected;
+    for (std::size_t i = 0; i < 10; ++i)
+    {
+      for (std::size_t j = i + 1; j < 10; ++j)
+      {
+        double a[3][3], b[3][3];
+        for (int v = 0; v < 3; ++v)
+        {
+          for (int k = 0; k < 3; ++k)
+          {
+            a[v][k] = points[3 * cells[3 * i + v] + k];
+            b[v][k] = points[3 * cells[3 * j + v] + k];
+          }
+        }
+        if (mmtest::TrianglesIntersectImproperly(a, &cells[3 * i], b, &cells[3 * j]))
+        {
+          expected.insert(i);
+          expected.insert(j);
+        }
+      }
+    }
+    const std::vector<std::size_t> found = Crossing(points, cells);
+    EXPECT_EQ(std::set<std::size_t>(found.begin(), found.end()), expected) << "trial " << trial;
+    crossingSets += !expected.empty();
+  }
+  EXPECT_GT(crossingSets, 50);
+}
+}
