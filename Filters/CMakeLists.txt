@@ -1,9 +1,11 @@
 # The module: thin VTK filter classes over a VTK-free algorithm core (Core/).
 set(classes
+  vtkMultiMaterialDecimate
   vtkMultiMaterialMarchingCubes)
 
 set(core_sources
   Core/CubeCases.cxx
+  Core/Decimation.cxx
   Core/LabelGrid.cxx
   Core/MaterialClosure.cxx
   Core/MeshMeasures.cxx
@@ -12,6 +14,7 @@ set(core_sources
 
 set(core_headers
   Core/CubeCases.h
+  Core/Decimation.h
   Core/LabelGrid.h
   Core/MaterialClosure.h
   Core/MeshMeasures.h

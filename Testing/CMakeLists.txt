@@ -4,10 +4,12 @@ include(GoogleTest)
 # One GoogleTest program for the C++ suite: the core (no pipeline) and the filters.
 add_executable(MultiMaterialTests
   Cxx/BaselineCompare.cxx
+  Cxx/DecimationChecks.cxx
   Cxx/MeshChecks.cxx
   Cxx/TestAtlases.cxx
   Cxx/TestBadInput.cxx
   Cxx/TestCubeCases.cxx
+  Cxx/TestDecimate.cxx
   Cxx/TestExtraction.cxx
   Cxx/TestMeshChecks.cxx
   Cxx/TestRegression.cxx)

@@ -1,0 +1,1563 @@
+#include "Decimation.h"
+
+#include "NodeClassification.h"
+
+#include <vtkSMPThreadLocal.h>
+#include <vtkSMPTools.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <stdexcept>
+#include <utility>
+
+namespace m3c
+{
+namespace
+{
+using Id = std::int32_t;
+constexpr double Infinity = std::numeric_limits<double>::infinity();
+
+struct V3
+{
+  double x, y, z;
+};
+V3 operator+(V3 a, V3 b)
+{
+  return { a.x + b.x, a.y + b.y, a.z + b.z };
+}
+V3 operator-(V3 a, V3 b)
+{
+  return { a.x - b.x, a.y - b.y, a.z - b.z };
+}
+V3 operator*(double s, V3 a)
+{
+  return { s * a.x, s * a.y, s * a.z };
+}
+double Dot(V3 a, V3 b)
+{
+  return a.x * b.x + a.y * b.y + a.z * b.z;
+}
+V3 Cross(V3 a, V3 b)
+{
+  return { a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x };
+}
+double Norm(V3 a)
+{
+  return std::sqrt(Dot(a, a));
+}
+
+double Quality(V3 a, V3 b, V3 c)
+{
+  // 1 for an equilateral triangle, 0 for a degenerate one.
+  const double squares = Dot(b - a, b - a) + Dot(c - b, c - b) + Dot(a - c, a - c);
+  return squares > 0 ? 2.0 * std::sqrt(3.0) * Norm(Cross(b - a, c - a)) / squares : 0.0;
+}
+
+double SegmentDistance(V3 p, V3 a, V3 b)
+{
+  const V3 d = b - a;
+  const double length2 = Dot(d, d);
+  const double t = length2 > 0 ? std::clamp(Dot(p - a, d) / length2, 0.0, 1.0) : 0.0;
+  return Norm(p - (a + t * d));
+}
+
+// Closest point on a triangle (Ericson, Real-Time Collision Detection, 5.1.5).
+double TriangleDistance(V3 p, V3 a, V3 b, V3 c)
+{
+  const V3 ab = b - a, ac = c - a, ap = p - a;
+  const double d1 = Dot(ab, ap), d2 = Dot(ac, ap);
+  if (d1 <= 0 && d2 <= 0)
+  {
+    return Norm(ap);
+  }
+  const V3 bp = p - b;
+  const double d3 = Dot(ab, bp), d4 = Dot(ac, bp);
+  if (d3 >= 0 && d4 <= d3)
+  {
+    return Norm(bp);
+  }
+  const double vc = d1 * d4 - d3 * d2;
+  if (vc <= 0 && d1 >= 0 && d3 <= 0)
+  {
+    return Norm(p - (a + (d1 / (d1 - d3)) * ab));
+  }
+  const V3 cp = p - c;
+  const double d5 = Dot(ab, cp), d6 = Dot(ac, cp);
+  if (d6 >= 0 && d5 <= d6)
+  {
+    return Norm(cp);
+  }
+  const double vb = d5 * d2 - d1 * d6;
+  if (vb <= 0 && d2 >= 0 && d6 <= 0)
+  {
+    return Norm(p - (a + (d2 / (d2 - d6)) * ac));
+  }
+  const double va = d3 * d6 - d5 * d4;
+  if (va <= 0 && (d4 - d3) >= 0 && (d5 - d6) >= 0)
+  {
+    return Norm(p - (b + ((d4 - d3) / ((d4 - d3) + (d5 - d6))) * (c - b)));
+  }
+  const double denominator = 1.0 / (va + vb + vc);
+  return Norm(p - (a + (vb * denominator) * ab + (vc * denominator) * ac));
+}
+
+// Distance between segments pq and rs (Ericson 5.1.9).
+double SegmentsDistance(V3 p, V3 q, V3 r, V3 s)
+{
+  const V3 d1 = q - p, d2 = s - r, w = p - r;
+  const double a = Dot(d1, d1), e = Dot(d2, d2), f = Dot(d2, w);
+  double t1 = 0, t2 = 0;
+  if (a <= 0 && e <= 0)
+  {
+    return Norm(w);
+  }
+  if (a <= 0)
+  {
+    t2 = std::clamp(f / e, 0.0, 1.0);
+  }
+  else
+  {
+    const double c = Dot(d1, w);
+    if (e <= 0)
+    {
+      t1 = std::clamp(-c / a, 0.0, 1.0);
+    }
+    else
+    {
+      const double b = Dot(d1, d2), denominator = a * e - b * b;
+      t1 = denominator > 0 ? std::clamp((b * f - c * e) / denominator, 0.0, 1.0) : 0.0;
+      t2 = (b * t1 + f) / e;
+      if (t2 < 0)
+      {
+        t2 = 0;
+        t1 = std::clamp(-c / a, 0.0, 1.0);
+      }
+      else if (t2 > 1)
+      {
+        t2 = 1;
+        t1 = std::clamp((b - c) / a, 0.0, 1.0);
+      }
+    }
+  }
+  return Norm((p + t1 * d1) - (r + t2 * d2));
+}
+
+bool HasId(const int ids[3], int id)
+{
+  return ids[0] == id || ids[1] == id || ids[2] == id;
+}
+
+// x (in or near the plane of t, unit normal n) within tolerance of triangle t.
+bool NearTriangle(V3 x, const V3 t[3], V3 n, double tolerance)
+{
+  for (int i = 0; i < 3; ++i)
+  {
+    const V3 edge = t[(i + 1) % 3] - t[i];
+    const double length = Norm(edge);
+    if (Dot(Cross(n, edge), x - t[i]) < -tolerance * length)
+    {
+      return false;
+    }
+  }
+  return true;
+}
+
+// A segment leaving corner `corner` of t along `direction`, in t's plane: does it enter t?
+// Directions along the corner's edges count as entering (conservative).
+bool EntersCorner(const V3 t[3], int corner, V3 n, V3 direction)
+{
+  constexpr double angleTolerance = 1e-7;
+  const V3 e1 = t[(corner + 1) % 3] - t[corner], e2 = t[(corner + 2) % 3] - t[corner];
+  const double length = Norm(direction);
+  return Dot(n, Cross(e1, direction)) >= -angleTolerance * Norm(e1) * length &&
+    Dot(n, Cross(direction, e2)) >= -angleTolerance * Norm(e2) * length;
+}
+
+bool SegmentTouchesTriangle(V3 p, V3 q, int pId, int qId, const V3 t[3], const int tIds[3], V3 n,
+  double tolerance)
+{
+  const bool pShared = HasId(tIds, pId), qShared = HasId(tIds, qId);
+  if (pShared && qShared)
+  {
+    return false; // a shared edge: the other edges decide
+  }
+  const double dp = Dot(n, p - t[0]), dq = Dot(n, q - t[0]);
+  if ((dp > tolerance && dq > tolerance) || (dp < -tolerance && dq < -tolerance))
+  {
+    return false;
+  }
+  if (std::fabs(dp) <= tolerance && std::fabs(dq) <= tolerance)
+  {
+    if (pShared || qShared)
+    {
+      const int shared = pShared ? pId : qId;
+      const int corner = tIds[0] == shared ? 0 : (tIds[1] == shared ? 1 : 2);
+      return EntersCorner(t, corner, n, pShared ? q - p : p - q);
+    }
+    if (NearTriangle(p, t, n, tolerance) || NearTriangle(q, t, n, tolerance))
+    {
+      return true;
+    }
+    for (int i = 0; i < 3; ++i)
+    {
+      if (SegmentsDistance(p, q, t[i], t[(i + 1) % 3]) <= tolerance)
+      {
+        return true;
+      }
+    }
+    return false;
+  }
+  if (pShared || qShared)
+  {
+    return false; // crosses the plane at the shared point only
+  }
+  const double s = std::clamp(dp / (dp - dq), 0.0, 1.0);
+  return NearTriangle(p + s * (q - p), t, n, tolerance);
+}
+
+// The vertices of t not shared with `other` all lie beyond tolerance on one side of the
+// plane (unit normal n through `origin`): then t meets that plane at shared points only.
+bool OffPlane(const V3 t[3], const int tIds[3], const int otherIds[3], V3 n, V3 origin,
+  double tolerance)
+{
+  int above = 0, below = 0, free = 0;
+  for (int i = 0; i < 3; ++i)
+  {
+    if (!HasId(otherIds, tIds[i]))
+    {
+      ++free;
+      const double d = Dot(n, t[i] - origin);
+      above += d > tolerance;
+      below += d < -tolerance;
+    }
+  }
+  return free > 0 && (above == free || below == free);
+}
+
+bool Touch(const V3 a[3], const int aIds[3], const V3 b[3], const int bIds[3], double tolerance)
+{
+  if (HasId(bIds, aIds[0]) && HasId(bIds, aIds[1]) && HasId(bIds, aIds[2]))
+  {
+    return true;
+  }
+  V3 na = Cross(a[1] - a[0], a[2] - a[0]), nb = Cross(b[1] - b[0], b[2] - b[0]);
+  const double la = Norm(na), lb = Norm(nb);
+  if (!(la > 0) || !(lb > 0))
+  {
+    return true;
+  }
+  na = (1.0 / la) * na;
+  nb = (1.0 / lb) * nb;
+  if (OffPlane(b, bIds, aIds, na, a[0], tolerance) || OffPlane(a, aIds, bIds, nb, b[0], tolerance))
+  {
+    return false;
+  }
+  for (int i = 0; i < 3; ++i)
+  {
+    const int j = (i + 1) % 3;
+    if (SegmentTouchesTriangle(a[i], a[j], aIds[i], aIds[j], b, bIds, nb, tolerance) ||
+      SegmentTouchesTriangle(b[i], b[j], bIds[i], bIds[j], a, aIds, na, tolerance))
+    {
+      return true;
+    }
+  }
+  return false;
+}
+
+// Error quadric of squared distances to planes (Garland-Heckbert): p^T A p + 2 b.p + c.
+struct Quadric
+{
+  double A[6] = {}; // xx xy xz yy yz zz
+  double B[3] = {};
+  double C = 0;
+
+  void AddPlane(V3 n, double d, double weight)
+  {
+    A[0] += weight * n.x * n.x;
+    A[1] += weight * n.x * n.y;
+    A[2] += weight * n.x * n.z;
+    A[3] += weight * n.y * n.y;
+    A[4] += weight * n.y * n.z;
+    A[5] += weight * n.z * n.z;
+    B[0] += weight * d * n.x;
+    B[1] += weight * d * n.y;
+    B[2] += weight * d * n.z;
+    C += weight * d * d;
+  }
+  Quadric& operator+=(const Quadric& o)
+  {
+    for (int i = 0; i < 6; ++i)
+    {
+      A[i] += o.A[i];
+    }
+    for (int i = 0; i < 3; ++i)
+    {
+      B[i] += o.B[i];
+    }
+    C += o.C;
+    return *this;
+  }
+  V3 Times(V3 p) const
+  {
+    return { A[0] * p.x + A[1] * p.y + A[2] * p.z, A[1] * p.x + A[3] * p.y + A[4] * p.z,
+      A[2] * p.x + A[4] * p.y + A[5] * p.z };
+  }
+  double Value(V3 p) const
+  {
+    return std::max(0.0, Dot(p, Times(p)) + 2.0 * (B[0] * p.x + B[1] * p.y + B[2] * p.z) + C);
+  }
+  // The best point of segment [a, b].
+  V3 SegmentMinimum(V3 a, V3 b) const
+  {
+    const V3 d = b - a;
+    const double curvature = Dot(d, Times(d));
+    const double slope = Dot(d, Times(a)) + B[0] * d.x + B[1] * d.y + B[2] * d.z;
+    const double t = curvature > 0 ? std::clamp(-slope / curvature, 0.0, 1.0) : 0.5;
+    return a + t * d;
+  }
+  // The unconstrained minimum; false when A is nearly singular.
+  bool Minimum(V3& p) const
+  {
+    const double c0 = A[3] * A[5] - A[4] * A[4], c1 = A[2] * A[4] - A[1] * A[5],
+                 c2 = A[1] * A[4] - A[2] * A[3];
+    const double determinant = A[0] * c0 + A[1] * c1 + A[2] * c2;
+    const double scale = A[0] + A[3] + A[5];
+    if (!(std::fabs(determinant) > 1e-6 * scale * scale * scale))
+    {
+      return false;
+    }
+    const double inverse[6] = { c0, c1, c2, A[0] * A[5] - A[2] * A[2], A[1] * A[2] - A[0] * A[4],
+      A[0] * A[3] - A[1] * A[1] };
+    const V3 b{ -B[0], -B[1], -B[2] };
+    p = (1.0 / determinant) *
+      V3{ inverse[0] * b.x + inverse[1] * b.y + inverse[2] * b.z,
+        inverse[1] * b.x + inverse[3] * b.y + inverse[4] * b.z,
+        inverse[2] * b.x + inverse[4] * b.y + inverse[5] * b.z };
+    return true;
+  }
+};
+
+// Triangles bucketed by the grid cells their bounding boxes overlap. Entries are never
+// removed: a changed triangle is added again and readers skip dead or stale entries by
+// testing the current geometry.
+class TriangleGrid
+{
+public:
+  void Reset(const double bounds[6], double cellSize, std::size_t maxCells)
+  {
+    double size = cellSize;
+    for (;;)
+    {
+      std::size_t cells = 1;
+      for (int k = 0; k < 3; ++k)
+      {
+        this->Dims[k] = static_cast<long long>((bounds[2 * k + 1] - bounds[2 * k]) / size) + 1;
+        cells *= static_cast<std::size_t>(this->Dims[k]);
+      }
+      if (cells <= maxCells)
+      {
+        this->Cells.assign(cells, {});
+        break;
+      }
+      size *= 1.26;
+    }
+    this->Size = size;
+    for (int k = 0; k < 3; ++k)
+    {
+      this->Origin[k] = bounds[2 * k];
+    }
+  }
+  void Range(const double box[6], long long low[3], long long high[3]) const
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      low[k] = std::clamp(static_cast<long long>(std::floor((box[2 * k] - this->Origin[k]) / this->Size)),
+        0LL, this->Dims[k] - 1);
+      high[k] = std::clamp(
+        static_cast<long long>(std::floor((box[2 * k + 1] - this->Origin[k]) / this->Size)), 0LL,
+        this->Dims[k] - 1);
+    }
+  }
+  void Insert(Id triangle, const double box[6])
+  {
+    long long low[3], high[3];
+    this->Range(box, low, high);
+    for (long long z = low[2]; z <= high[2]; ++z)
+      for (long long y = low[1]; y <= high[1]; ++y)
+        for (long long x = low[0]; x <= high[0]; ++x)
+        {
+          this->Cells[(z * this->Dims[1] + y) * this->Dims[0] + x].push_back(triangle);
+        }
+  }
+  template <typename Visitor>
+  void Visit(const double box[6], Visitor&& visit) const
+  {
+    long long low[3], high[3];
+    this->Range(box, low, high);
+    for (long long z = low[2]; z <= high[2]; ++z)
+      for (long long y = low[1]; y <= high[1]; ++y)
+        for (long long x = low[0]; x <= high[0]; ++x)
+        {
+          for (const Id t : this->Cells[(z * this->Dims[1] + y) * this->Dims[0] + x])
+          {
+            visit(t);
+          }
+        }
+  }
+
+private:
+  std::vector<std::vector<Id>> Cells;
+  double Origin[3] = {};
+  double Size = 1;
+  long long Dims[3] = { 1, 1, 1 };
+};
+
+// One way to remove node Remove: move it onto Keep (a half-edge collapse) or, with Merge,
+// move both to Position.
+struct Option
+{
+  Id Keep;
+  bool Merge;
+  V3 Position;
+  double Cost;
+};
+
+// A triangle after a step: its ids and corners.
+struct NewTriangle
+{
+  Id Triangle;
+  int Ids[3];
+  V3 Corners[3];
+};
+
+struct Scratch
+{
+  std::vector<Id> Neighbours, Pairs, EdgePairs, Nearby;
+  std::vector<Id> RingU, RingW, OwnMaterials, OtherMaterials;
+  std::vector<std::pair<Id, Id>> LinkU, LinkV, Apexes;
+  std::vector<Option> Options;
+  std::vector<NewTriangle> Fresh;
+};
+
+struct Outcome
+{
+  bool Valid = false;
+  Option Chosen{};
+  float Error = 0;
+};
+
+class Decimator
+{
+public:
+  Decimator(const double* points, std::size_t numberOfPoints, const long long* triangles,
+    std::size_t numberOfTriangles, const long long* materials, const DecimationSettings& settings)
+    : Settings(settings)
+  {
+    if (numberOfPoints > static_cast<std::size_t>(std::numeric_limits<Id>::max()) ||
+      numberOfTriangles > static_cast<std::size_t>(std::numeric_limits<Id>::max()))
+    {
+      throw std::invalid_argument("more than 2^31 - 1 points or triangles");
+    }
+    this->X.resize(numberOfPoints);
+    for (std::size_t p = 0; p < numberOfPoints; ++p)
+    {
+      this->X[p] = { points[3 * p], points[3 * p + 1], points[3 * p + 2] };
+      if (!std::isfinite(this->X[p].x) || !std::isfinite(this->X[p].y) ||
+        !std::isfinite(this->X[p].z))
+      {
+        throw std::invalid_argument("point " + std::to_string(p) + " is not finite");
+      }
+    }
+    this->Tri.resize(numberOfTriangles);
+    for (std::size_t t = 0; t < numberOfTriangles; ++t)
+    {
+      for (int k = 0; k < 3; ++k)
+      {
+        const long long p = triangles[3 * t + k];
+        if (p < 0 || static_cast<std::size_t>(p) >= numberOfPoints)
+        {
+          throw std::invalid_argument("triangle " + std::to_string(t) + " has a point id out of range");
+        }
+        this->Tri[t][k] = static_cast<Id>(p);
+      }
+    }
+    this->NumberKeys(materials);
+    this->ClassifyCorners(triangles, materials);
+  }
+
+  DecimatedSurface Run();
+
+private:
+  // Keys of a triangle: its two materials and its pair, numbered densely so that the link
+  // condition can treat material surfaces and pair sheets alike.
+  void NumberKeys(const long long* materials)
+  {
+    const std::size_t n = this->Tri.size();
+    std::vector<long long> labels(materials, materials + 2 * n);
+    std::sort(labels.begin(), labels.end());
+    labels.erase(std::unique(labels.begin(), labels.end()), labels.end());
+    std::vector<std::pair<long long, long long>> pairs(n);
+    for (std::size_t t = 0; t < n; ++t)
+    {
+      pairs[t] = std::minmax(materials[2 * t], materials[2 * t + 1]);
+    }
+    std::vector<std::pair<long long, long long>> distinct(pairs);
+    std::sort(distinct.begin(), distinct.end());
+    distinct.erase(std::unique(distinct.begin(), distinct.end()), distinct.end());
+    const Id materialCount = static_cast<Id>(labels.size());
+    this->Keys.resize(n);
+    for (std::size_t t = 0; t < n; ++t)
+    {
+      auto index = [&](long long label)
+      { return static_cast<Id>(std::lower_bound(labels.begin(), labels.end(), label) - labels.begin()); };
+      this->Keys[t] = { index(pairs[t].first), index(pairs[t].second),
+        materialCount +
+          static_cast<Id>(
+            std::lower_bound(distinct.begin(), distinct.end(), pairs[t]) - distinct.begin()) };
+    }
+  }
+
+  void ClassifyCorners(const long long* triangles, const long long* materials)
+  {
+    std::vector<std::uint8_t> types(this->X.size());
+    std::vector<long long> ordered(2 * this->Tri.size());
+    for (std::size_t t = 0; t < this->Tri.size(); ++t)
+    {
+      // ClassifyNodes needs the same order for the same two materials.
+      ordered[2 * t] = std::min(materials[2 * t], materials[2 * t + 1]);
+      ordered[2 * t + 1] = std::max(materials[2 * t], materials[2 * t + 1]);
+    }
+    ClassifyNodes<long long>(
+      this->X.size(), triangles, 3, this->Tri.size(), ordered.data(), types.data());
+    this->Corner.resize(this->X.size());
+    for (std::size_t p = 0; p < types.size(); ++p)
+    {
+      this->Corner[p] = types[p] == CornerNode;
+    }
+  }
+
+  Id PairOf(Id t) const { return this->Keys[t][2]; }
+
+  bool Contains(Id t, Id p) const
+  {
+    return this->Tri[t][0] == p || this->Tri[t][1] == p || this->Tri[t][2] == p;
+  }
+
+  void Box(Id t, double box[6]) const
+  {
+    const V3& a = this->X[this->Tri[t][0]];
+    const V3& b = this->X[this->Tri[t][1]];
+    const V3& c = this->X[this->Tri[t][2]];
+    box[0] = std::min({ a.x, b.x, c.x });
+    box[1] = std::max({ a.x, b.x, c.x });
+    box[2] = std::min({ a.y, b.y, c.y });
+    box[3] = std::max({ a.y, b.y, c.y });
+    box[4] = std::min({ a.z, b.z, c.z });
+    box[5] = std::max({ a.z, b.z, c.z });
+  }
+
+  // The sorted distinct pairs of the triangles around u (all of them, or with `through`
+  // >= 0, those also containing `through`).
+  void PairsAround(Id u, Id through, std::vector<Id>& pairs) const
+  {
+    pairs.clear();
+    for (const Id t : this->Around[u])
+    {
+      if (through < 0 || this->Contains(t, through))
+      {
+        pairs.push_back(this->PairOf(t));
+      }
+    }
+    std::sort(pairs.begin(), pairs.end());
+    pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
+  }
+
+  void NeighboursOf(Id u, std::vector<Id>& neighbours) const
+  {
+    neighbours.clear();
+    for (const Id t : this->Around[u])
+    {
+      for (const Id p : this->Tri[t])
+      {
+        if (p != u)
+        {
+          neighbours.push_back(p);
+        }
+      }
+    }
+    std::sort(neighbours.begin(), neighbours.end());
+    neighbours.erase(std::unique(neighbours.begin(), neighbours.end()), neighbours.end());
+  }
+
+  // u may move onto v only when their edge carries every pair around u: simple nodes
+  // move anywhere in their sheet, junction nodes along their curve only.
+  void AllowedTargets(Id u, Scratch& s) const
+  {
+    this->NeighboursOf(u, s.Neighbours);
+    this->PairsAround(u, -1, s.Pairs);
+    if (s.Pairs.size() == 1)
+    {
+      return;
+    }
+    std::size_t kept = 0;
+    for (const Id v : s.Neighbours)
+    {
+      this->PairsAround(u, v, s.EdgePairs);
+      if (s.EdgePairs == s.Pairs)
+      {
+        s.Neighbours[kept++] = v;
+      }
+    }
+    s.Neighbours.resize(kept);
+  }
+
+  V3 Rounded(V3 p) const
+  {
+    if (!this->Settings.SinglePrecision)
+    {
+      return p;
+    }
+    return { static_cast<float>(p.x), static_cast<float>(p.y), static_cast<float>(p.z) };
+  }
+
+  // The ways to remove u, best first (ties by target id).
+  void OptionsOf(Id u, Scratch& s) const
+  {
+    s.Options.clear();
+    if (this->Corner[u])
+    {
+      return;
+    }
+    this->AllowedTargets(u, s);
+    const bool quadrics = this->Settings.Method == DecimationMethod::EdgeCollapse;
+    for (const Id v : s.Neighbours)
+    {
+      Option option{ v, false, this->X[v], 0.0 };
+      if (quadrics)
+      {
+        Quadric q = this->Quadrics[u];
+        q += this->Quadrics[v];
+        // Both may move when v could also move onto u.
+        std::vector<Id>& vPairs = s.EdgePairs;
+        this->PairsAround(v, -1, vPairs);
+        if (!this->Corner[v] && vPairs == s.Pairs)
+        {
+          option.Merge = true;
+          const V3 a = this->X[u], b = this->X[v];
+          V3 best;
+          const bool free = s.Pairs.size() == 1 && q.Minimum(best) &&
+            Norm(best - 0.5 * (a + b)) <= Norm(b - a);
+          option.Position = this->Rounded(free ? best : q.SegmentMinimum(a, b));
+        }
+        option.Cost = q.Value(option.Position);
+      }
+      else
+      {
+        double worst = 1.0;
+        for (const Id t : this->Around[u])
+        {
+          if (!this->Contains(t, v))
+          {
+            V3 c[3];
+            for (int k = 0; k < 3; ++k)
+            {
+              c[k] = this->X[this->Tri[t][k] == u ? v : this->Tri[t][k]];
+            }
+            worst = std::min(worst, Quality(c[0], c[1], c[2]));
+          }
+        }
+        option.Cost = -worst;
+      }
+      s.Options.push_back(option);
+    }
+    std::sort(s.Options.begin(), s.Options.end(), [](const Option& a, const Option& b)
+      { return a.Cost < b.Cost || (a.Cost == b.Cost && a.Keep < b.Keep); });
+  }
+
+  // Priority of removing u (smaller first), infinity when u cannot go.
+  double NodeCost(Id u, Scratch& s) const
+  {
+    if (this->Corner[u] || this->Around[u].empty())
+    {
+      return Infinity;
+    }
+    if (this->Settings.Method == DecimationMethod::EdgeCollapse)
+    {
+      this->OptionsOf(u, s);
+      return s.Options.empty() ? Infinity : s.Options.front().Cost;
+    }
+    this->AllowedTargets(u, s);
+    const V3 x = this->X[u];
+    if (s.Pairs.size() == 1)
+    {
+      // Distance to the area-weighted average plane of the triangles around u.
+      V3 normal{ 0, 0, 0 }, centre{ 0, 0, 0 };
+      double weight = 0;
+      for (const Id t : this->Around[u])
+      {
+        const V3 a = this->X[this->Tri[t][0]], b = this->X[this->Tri[t][1]],
+                 c = this->X[this->Tri[t][2]];
+        const V3 n = Cross(b - a, c - a);
+        const double area = Norm(n);
+        normal = normal + n;
+        centre = centre + (area / 3.0) * (a + b + c);
+        weight += area;
+      }
+      const double length = Norm(normal);
+      if (!(length > 0) || !(weight > 0))
+      {
+        return Infinity;
+      }
+      return std::fabs(Dot(normal, x - (1.0 / weight) * centre)) / length;
+    }
+    if (s.Neighbours.size() != 2)
+    {
+      return Infinity;
+    }
+    return SegmentDistance(x, this->X[s.Neighbours[0]], this->X[s.Neighbours[1]]);
+  }
+
+  // The triangles that change when u goes by `option`, with their new corners.
+  void Changed(Id u, const Option& option, std::vector<NewTriangle>& fresh) const
+  {
+    fresh.clear();
+    const Id v = option.Keep;
+    auto add = [&](Id t)
+    {
+      NewTriangle n;
+      n.Triangle = t;
+      for (int k = 0; k < 3; ++k)
+      {
+        const Id p = this->Tri[t][k] == u ? v : this->Tri[t][k];
+        n.Ids[k] = p;
+        n.Corners[k] = p == v ? option.Position : this->X[p];
+      }
+      fresh.push_back(n);
+    };
+    for (const Id t : this->Around[u])
+    {
+      if (!this->Contains(t, v))
+      {
+        add(t);
+      }
+    }
+    if (option.Merge)
+    {
+      for (const Id t : this->Around[v])
+      {
+        if (!this->Contains(t, u))
+        {
+          add(t);
+        }
+      }
+    }
+  }
+
+  // (key, neighbour, triangles) entries: for each key of the triangles around u, the
+  // neighbours reached through them; `count` entries repeat per triangle on that edge.
+  void LinkOf(Id u, std::vector<std::pair<Id, Id>>& link) const
+  {
+    link.clear();
+    for (const Id t : this->Around[u])
+    {
+      for (const Id key : this->Keys[t])
+      {
+        for (const Id p : this->Tri[t])
+        {
+          if (p != u)
+          {
+            link.emplace_back(key, p);
+          }
+        }
+      }
+    }
+    std::sort(link.begin(), link.end());
+  }
+
+  static std::size_t Count(const std::vector<std::pair<Id, Id>>& link, std::pair<Id, Id> entry)
+  {
+    const auto range = std::equal_range(link.begin(), link.end(), entry);
+    return static_cast<std::size_t>(range.second - range.first);
+  }
+
+  // The link condition for every material surface and pair sheet around u and v, each
+  // sheet with a virtual vertex joined to its boundary (the junction curves), and no
+  // duplicate triangles. Holds when collapsing edge uv keeps each of them homeomorphic.
+  bool KeepsTopology(Id u, const Option& option, Scratch& s) const
+  {
+    const Id v = option.Keep;
+    this->LinkOf(u, s.LinkU);
+    this->LinkOf(v, s.LinkV);
+    s.Apexes.clear();
+    for (const Id t : this->Around[u])
+    {
+      if (this->Contains(t, v))
+      {
+        for (const Id key : this->Keys[t])
+        {
+          for (const Id p : this->Tri[t])
+          {
+            if (p != u && p != v)
+            {
+              s.Apexes.emplace_back(key, p);
+            }
+          }
+        }
+      }
+    }
+    std::sort(s.Apexes.begin(), s.Apexes.end());
+    auto checkSide = [&](const std::vector<std::pair<Id, Id>>& mine,
+                       const std::vector<std::pair<Id, Id>>& theirs, Id self, Id other)
+    {
+      // Per key: the edge to the other node exists; common neighbours are apexes; the
+      // sheet boundaries (edges with one triangle) meet only along the edge.
+      for (std::size_t i = 0; i < mine.size();)
+      {
+        const Id key = mine[i].first;
+        const std::size_t edgeCount = Count(mine, { key, other });
+        if (edgeCount == 0)
+        {
+          return false;
+        }
+        bool selfOnBoundary = false;
+        std::size_t j = i;
+        for (; j < mine.size() && mine[j].first == key;)
+        {
+          const Id w = mine[j].second;
+          std::size_t k = j;
+          while (k < mine.size() && mine[k] == mine[j])
+          {
+            ++k;
+          }
+          const std::size_t count = k - j;
+          selfOnBoundary = selfOnBoundary || count == 1;
+          if (w != other && w != self)
+          {
+            const std::size_t theirCount = Count(theirs, { key, w });
+            if (theirCount > 0 && !std::binary_search(s.Apexes.begin(), s.Apexes.end(), mine[j]))
+            {
+              return false;
+            }
+            if (count == 1 && theirCount == 1)
+            {
+              return false; // the virtual vertex's edge to w is in both links
+            }
+          }
+          j = k;
+        }
+        if (selfOnBoundary && edgeCount != 1)
+        {
+          // Is the other node on this key's boundary too?
+          bool otherOnBoundary = false;
+          for (auto it = std::lower_bound(theirs.begin(), theirs.end(), std::make_pair(key, Id(0)));
+               it != theirs.end() && it->first == key;)
+          {
+            auto end = std::upper_bound(it, theirs.end(), *it);
+            otherOnBoundary = otherOnBoundary || end - it == 1;
+            it = end;
+          }
+          if (otherOnBoundary)
+          {
+            return false;
+          }
+        }
+        i = j;
+      }
+      return true;
+    };
+    if (!checkSide(s.LinkU, s.LinkV, u, v) || (option.Merge && !checkSide(s.LinkV, s.LinkU, v, u)))
+    {
+      return false;
+    }
+    // No new triangle may repeat one that stays around v.
+    for (const NewTriangle& n : s.Fresh)
+    {
+      std::array<int, 3> mine{ n.Ids[0], n.Ids[1], n.Ids[2] };
+      std::sort(mine.begin(), mine.end());
+      for (const Id t : this->Around[v])
+      {
+        if (t == n.Triangle || this->Contains(t, u))
+        {
+          continue;
+        }
+        std::array<int, 3> theirs{ this->Tri[t][0], this->Tri[t][1], this->Tri[t][2] };
+        std::sort(theirs.begin(), theirs.end());
+        if (mine == theirs)
+        {
+          return false;
+        }
+      }
+      for (const NewTriangle& m : s.Fresh)
+      {
+        std::array<int, 3> other{ m.Ids[0], m.Ids[1], m.Ids[2] };
+        std::sort(other.begin(), other.end());
+        if (&m != &n && other == mine)
+        {
+          return false;
+        }
+      }
+    }
+    return true;
+  }
+
+  void MaterialsOf(Id p, std::vector<Id>& materials) const
+  {
+    materials.clear();
+    for (const Id t : this->Around[p])
+    {
+      materials.push_back(this->Keys[t][0]);
+      materials.push_back(this->Keys[t][1]);
+    }
+    std::sort(materials.begin(), materials.end());
+    materials.erase(std::unique(materials.begin(), materials.end()), materials.end());
+  }
+
+  // Neighbours of junction node w whose materials include all of w's (M3C.md: an edge
+  // node has exactly two), among `neighbours` without `skip`.
+  int Holding(const std::vector<Id>& wMaterials, const std::vector<Id>& neighbours, Id skip,
+    Scratch& s) const
+  {
+    int holding = 0;
+    for (const Id x : neighbours)
+    {
+      if (x != skip)
+      {
+        this->MaterialsOf(x, s.OtherMaterials);
+        holding += std::includes(s.OtherMaterials.begin(), s.OtherMaterials.end(),
+          wMaterials.begin(), wMaterials.end());
+      }
+    }
+    return holding;
+  }
+
+  // Material sets never change (a node moves only onto a neighbour holding all of its
+  // materials), but adjacency does: refuse a step that would turn an edge node of the
+  // neighbourhood into a corner or back, so junction curves keep their ends and corners
+  // stay corners.
+  bool KeepsNodeTypes(Id u, Id v, Scratch& s) const
+  {
+    this->NeighboursOf(u, s.RingU);
+    auto sameType = [](int before, int after) { return (before == 2) == (after == 2); };
+    for (const Id w : s.RingU)
+    {
+      this->MaterialsOf(w, s.OwnMaterials);
+      if (s.OwnMaterials.size() < 3)
+      {
+        continue;
+      }
+      this->NeighboursOf(w, s.RingW);
+      const int before = this->Holding(s.OwnMaterials, s.RingW, -1, s);
+      int after;
+      if (w == v)
+      {
+        // v's neighbours: its own and u's, without u.
+        const std::size_t own = s.RingW.size();
+        for (const Id x : s.RingU)
+        {
+          if (x != v && !std::binary_search(s.RingW.begin(), s.RingW.begin() + own, x))
+          {
+            s.RingW.push_back(x);
+          }
+        }
+        after = this->Holding(s.OwnMaterials, s.RingW, u, s);
+      }
+      else
+      {
+        const bool gainsV = !std::binary_search(s.RingW.begin(), s.RingW.end(), v);
+        this->MaterialsOf(u, s.OtherMaterials);
+        const bool uHolds = std::includes(s.OtherMaterials.begin(), s.OtherMaterials.end(),
+          s.OwnMaterials.begin(), s.OwnMaterials.end());
+        this->MaterialsOf(v, s.OtherMaterials);
+        const bool vHolds = std::includes(s.OtherMaterials.begin(), s.OtherMaterials.end(),
+          s.OwnMaterials.begin(), s.OwnMaterials.end());
+        after = before - uHolds + (gainsV && vHolds);
+      }
+      if (!sameType(before, after))
+      {
+        return false;
+      }
+    }
+    return true;
+  }
+
+  bool KeepsShape(Scratch& s) const
+  {
+    for (const NewTriangle& n : s.Fresh)
+    {
+      const auto& ids = this->Tri[n.Triangle];
+      const V3 a = this->X[ids[0]], b = this->X[ids[1]], c = this->X[ids[2]];
+      const V3 before = Cross(b - a, c - a);
+      const V3 after = Cross(n.Corners[1] - n.Corners[0], n.Corners[2] - n.Corners[0]);
+      // No flip, no strong turn, no sliver (unless the triangle was one already).
+      if (!(Dot(before, after) > 0.1 * Norm(before) * Norm(after)) ||
+        Quality(n.Corners[0], n.Corners[1], n.Corners[2]) < std::min(0.1, Quality(a, b, c)))
+      {
+        return false;
+      }
+    }
+    return true;
+  }
+
+  static void BoxOf(const NewTriangle& n, double margin, double box[6])
+  {
+    box[0] = std::min({ n.Corners[0].x, n.Corners[1].x, n.Corners[2].x }) - margin;
+    box[1] = std::max({ n.Corners[0].x, n.Corners[1].x, n.Corners[2].x }) + margin;
+    box[2] = std::min({ n.Corners[0].y, n.Corners[1].y, n.Corners[2].y }) - margin;
+    box[3] = std::max({ n.Corners[0].y, n.Corners[1].y, n.Corners[2].y }) + margin;
+    box[4] = std::min({ n.Corners[0].z, n.Corners[1].z, n.Corners[2].z }) - margin;
+    box[5] = std::max({ n.Corners[0].z, n.Corners[1].z, n.Corners[2].z }) + margin;
+  }
+
+  // True when no new triangle touches another new one or a current triangle near it
+  // (other than those the step replaces); with `round` >= 0 only the triangles changed in
+  // that round are looked at.
+  bool StaysApart(Id u, const Option& option, int round, Scratch& s) const
+  {
+    double region[6] = { Infinity, -Infinity, Infinity, -Infinity, Infinity, -Infinity };
+    for (const NewTriangle& n : s.Fresh)
+    {
+      double box[6];
+      BoxOf(n, this->Tolerance, box);
+      for (int k = 0; k < 3; ++k)
+      {
+        region[2 * k] = std::min(region[2 * k], box[2 * k]);
+        region[2 * k + 1] = std::max(region[2 * k + 1], box[2 * k + 1]);
+      }
+    }
+    s.Nearby.clear();
+    this->Grid.Visit(region,
+      [&](Id t)
+      {
+        if (this->TriAlive[t] && (round < 0 || this->TriRound[t] == round) &&
+          !this->Contains(t, u) && !(option.Merge && this->Contains(t, option.Keep)))
+        {
+          s.Nearby.push_back(t);
+        }
+      });
+    std::sort(s.Nearby.begin(), s.Nearby.end());
+    s.Nearby.erase(std::unique(s.Nearby.begin(), s.Nearby.end()), s.Nearby.end());
+    for (std::size_t i = 0; i < s.Fresh.size(); ++i)
+    {
+      const NewTriangle& n = s.Fresh[i];
+      double box[6];
+      BoxOf(n, this->Tolerance, box);
+      for (const Id t : s.Nearby)
+      {
+        double other[6];
+        this->Box(t, other);
+        if (other[0] > box[1] || other[1] < box[0] || other[2] > box[3] || other[3] < box[2] ||
+          other[4] > box[5] || other[5] < box[4])
+        {
+          continue;
+        }
+        const int ids[3] = { this->Tri[t][0], this->Tri[t][1], this->Tri[t][2] };
+        const V3 corners[3] = { this->X[ids[0]], this->X[ids[1]], this->X[ids[2]] };
+        if (Touch(n.Corners, n.Ids, corners, ids, this->Tolerance))
+        {
+          return false;
+        }
+      }
+      for (std::size_t j = round < 0 ? i + 1 : s.Fresh.size(); j < s.Fresh.size(); ++j)
+      {
+        if (Touch(n.Corners, n.Ids, s.Fresh[j].Corners, s.Fresh[j].Ids, this->Tolerance))
+        {
+          return false;
+        }
+      }
+    }
+    return true;
+  }
+
+  // Accumulated distance bound of the new triangles: the old bound of the patch plus the
+  // distance between the old and new patches, sampled both ways at the moved nodes and at
+  // points a sixth of an edge apart on their triangles.
+  double PatchError(Id u, const Option& option, const Scratch& s) const
+  {
+    auto forOld = [&](auto&& visit)
+    {
+      for (const Id t : this->Around[u])
+      {
+        visit(t);
+      }
+      if (option.Merge)
+      {
+        for (const Id t : this->Around[option.Keep])
+        {
+          if (!this->Contains(t, u))
+          {
+            visit(t);
+          }
+        }
+      }
+    };
+    double previous = 0;
+    forOld([&](Id t) { previous = std::max(previous, double(this->TriError[t])); });
+    auto toNew = [&](V3 p)
+    {
+      double d = Infinity;
+      for (const NewTriangle& n : s.Fresh)
+      {
+        d = std::min(d, TriangleDistance(p, n.Corners[0], n.Corners[1], n.Corners[2]));
+      }
+      return d;
+    };
+    auto toOld = [&](V3 p)
+    {
+      double d = Infinity;
+      forOld(
+        [&](Id t)
+        {
+          d = std::min(d,
+            TriangleDistance(
+              p, this->X[this->Tri[t][0]], this->X[this->Tri[t][1]], this->X[this->Tri[t][2]]));
+        });
+      return d;
+    };
+    auto samples = [](const V3 c[3], auto&& measure)
+    {
+      // The points of a triangle at barycentric coordinates in sixths, corners excluded
+      // (coarser samples were seen to miss the largest distance by up to 25%).
+      double d = 0;
+      constexpr int N = 6;
+      for (int i = 0; i <= N; ++i)
+      {
+        for (int j = 0; i + j <= N; ++j)
+        {
+          if (i < N && j < N && i + j > 0)
+          {
+            const double a = i / double(N), b = j / double(N);
+            d = std::max(d, measure(a * c[0] + b * c[1] + (1.0 - a - b) * c[2]));
+          }
+        }
+      }
+      return d;
+    };
+    if (s.Fresh.empty())
+    {
+      return previous;
+    }
+    double distance = toNew(this->X[u]);
+    if (option.Merge)
+    {
+      distance = std::max({ distance, toNew(this->X[option.Keep]), toOld(option.Position) });
+    }
+    forOld(
+      [&](Id t)
+      {
+        const V3 c[3] = { this->X[this->Tri[t][0]], this->X[this->Tri[t][1]],
+          this->X[this->Tri[t][2]] };
+        distance = std::max(distance, samples(c, toNew));
+      });
+    for (const NewTriangle& n : s.Fresh)
+    {
+      distance = std::max(distance, samples(n.Corners, toOld));
+    }
+    return previous + distance;
+  }
+
+  Outcome Check(Id u, Scratch& s) const
+  {
+    Outcome outcome;
+    this->OptionsOf(u, s);
+    const bool bounded = this->Settings.MaximumError < Infinity;
+    for (const Option& option : s.Options)
+    {
+      this->Changed(u, option, s.Fresh);
+      if (!this->KeepsTopology(u, option, s) || !this->KeepsNodeTypes(u, option.Keep, s) ||
+        !this->KeepsShape(s))
+      {
+        continue;
+      }
+      double error = 0;
+      if (bounded)
+      {
+        error = this->PatchError(u, option, s);
+        if (!(error <= this->Settings.MaximumError))
+        {
+          continue;
+        }
+      }
+      if (!this->StaysApart(u, option, -1, s))
+      {
+        continue;
+      }
+      outcome.Valid = true;
+      outcome.Chosen = option;
+      outcome.Error = static_cast<float>(error);
+      return outcome;
+    }
+    return outcome;
+  }
+
+  // Removes u by `option`; returns the number of triangles removed. The nodes whose cost
+  // may change are appended to `touched`.
+  std::size_t Apply(Id u, const Option& option, float error, int round, std::vector<Id>& touched)
+  {
+    const Id v = option.Keep;
+    std::size_t removed = 0;
+    std::vector<Id>& aroundV = this->Around[v];
+    this->Moved.clear();
+    for (const Id t : this->Around[u])
+    {
+      if (this->Contains(t, v))
+      {
+        this->TriAlive[t] = 0;
+        ++removed;
+        for (const Id p : this->Tri[t])
+        {
+          if (p != u)
+          {
+            auto& list = this->Around[p];
+            list.erase(std::find(list.begin(), list.end(), t));
+          }
+        }
+      }
+      else
+      {
+        std::replace(this->Tri[t].begin(), this->Tri[t].end(), u, v);
+        aroundV.push_back(t);
+        this->Moved.push_back(t);
+      }
+    }
+    this->Around[u].clear();
+    this->Around[u].shrink_to_fit();
+    this->Alive[u] = 0;
+    if (option.Merge)
+    {
+      this->Quadrics[v] += this->Quadrics[u];
+      this->Moved = aroundV;
+      this->MovedRound[v] = round;
+    }
+    this->X[v] = option.Position;
+    for (const Id t : this->Moved)
+    {
+      double box[6];
+      this->Box(t, box);
+      this->Grid.Insert(t, box);
+      this->TriRound[t] = round;
+      this->TriError[t] = error;
+    }
+    touched.push_back(v);
+    for (const Id t : aroundV)
+    {
+      for (const Id p : this->Tri[t])
+      {
+        touched.push_back(p);
+      }
+    }
+    return removed;
+  }
+
+  const DecimationSettings Settings;
+  std::vector<V3> X;
+  std::vector<std::array<Id, 3>> Tri;
+  std::vector<std::array<Id, 3>> Keys;
+  std::vector<std::uint8_t> Corner;
+  std::vector<std::uint8_t> TriAlive, Alive, Stuck;
+  std::vector<int> TriRound;
+  std::vector<float> TriError;
+  std::vector<std::vector<Id>> Around;
+  std::vector<Quadric> Quadrics;
+  std::vector<int> MovedRound; // the last round in which a merge moved the node
+  std::vector<Id> Moved;
+  TriangleGrid Grid;
+  double Tolerance = 0;
+};
+
+DecimatedSurface Decimator::Run()
+{
+  const std::size_t numberOfPoints = this->X.size();
+  const std::size_t numberOfTriangles = this->Tri.size();
+  DecimatedSurface result;
+
+  // Triangles around each point (in increasing triangle order).
+  this->Around.assign(numberOfPoints, {});
+  {
+    std::vector<Id> counts(numberOfPoints, 0);
+    for (const auto& t : this->Tri)
+    {
+      for (const Id p : t)
+      {
+        ++counts[p];
+      }
+    }
+    for (std::size_t p = 0; p < numberOfPoints; ++p)
+    {
+      this->Around[p].reserve(counts[p]);
+    }
+    for (std::size_t t = 0; t < numberOfTriangles; ++t)
+    {
+      for (const Id p : this->Tri[t])
+      {
+        this->Around[p].push_back(static_cast<Id>(t));
+      }
+    }
+  }
+  this->Alive.assign(numberOfPoints, 0);
+  for (std::size_t p = 0; p < numberOfPoints; ++p)
+  {
+    this->Alive[p] = !this->Around[p].empty();
+  }
+  this->TriAlive.assign(numberOfTriangles, 1);
+  this->TriRound.assign(numberOfTriangles, -1);
+  this->TriError.assign(numberOfTriangles, 0.0f);
+  this->Stuck.assign(numberOfPoints, 0);
+  this->MovedRound.assign(numberOfPoints, -1);
+
+  const double reduction = std::clamp(this->Settings.TargetReduction, 0.0, 1.0);
+  const std::size_t target = static_cast<std::size_t>(
+    std::llround((1.0 - reduction) * static_cast<double>(numberOfTriangles)));
+  std::size_t alive = numberOfTriangles;
+
+  if (alive > target)
+  {
+    // Grid cells about twice the mean edge, bounded in number.
+    double bounds[6] = { Infinity, -Infinity, Infinity, -Infinity, Infinity, -Infinity };
+    double edges = 0;
+    for (std::size_t p = 0; p < numberOfPoints; ++p)
+    {
+      const double c[3] = { this->X[p].x, this->X[p].y, this->X[p].z };
+      for (int k = 0; k < 3; ++k)
+      {
+        bounds[2 * k] = std::min(bounds[2 * k], c[k]);
+        bounds[2 * k + 1] = std::max(bounds[2 * k + 1], c[k]);
+      }
+    }
+    for (const auto& t : this->Tri)
+    {
+      edges += Norm(this->X[t[1]] - this->X[t[0]]);
+    }
+    const double meanEdge = edges / static_cast<double>(numberOfTriangles);
+    this->Tolerance = 1e-5 * meanEdge;
+    this->Grid.Reset(bounds, 2.0 * meanEdge, 2 * numberOfTriangles + 1);
+    for (std::size_t t = 0; t < numberOfTriangles; ++t)
+    {
+      double box[6];
+      this->Box(static_cast<Id>(t), box);
+      this->Grid.Insert(static_cast<Id>(t), box);
+    }
+    if (this->Settings.Method == DecimationMethod::EdgeCollapse)
+    {
+      this->Quadrics.assign(numberOfPoints, {});
+      vtkSMPTools::For(0, static_cast<Id>(numberOfPoints),
+        [&](Id first, Id past)
+        {
+          for (Id p = first; p < past; ++p)
+          {
+            for (const Id t : this->Around[p])
+            {
+              const V3 a = this->X[this->Tri[t][0]], b = this->X[this->Tri[t][1]],
+                       c = this->X[this->Tri[t][2]];
+              const V3 n = Cross(b - a, c - a);
+              const double area = Norm(n);
+              if (area > 0)
+              {
+                const V3 unit = (1.0 / area) * n;
+                this->Quadrics[p].AddPlane(unit, -Dot(unit, a), 0.5 * area);
+              }
+            }
+          }
+        });
+    }
+  }
+
+  std::vector<double> cost(numberOfPoints, Infinity);
+  std::vector<Id> dirty;
+  for (std::size_t p = 0; p < numberOfPoints; ++p)
+  {
+    if (this->Alive[p] && !this->Corner[p])
+    {
+      dirty.push_back(static_cast<Id>(p));
+    }
+  }
+  std::vector<std::uint8_t> isDirty(numberOfPoints, 0);
+  std::vector<int> locked(numberOfPoints, -1);
+  vtkSMPThreadLocal<Scratch> scratch;
+  std::vector<std::pair<double, Id>> candidates;
+  std::vector<Id> chosen, touched;
+  std::vector<Outcome> outcomes;
+  int resets = 0;
+  bool appliedSinceReset = false;
+  const std::size_t toRemove = numberOfTriangles - std::min(target, numberOfTriangles);
+
+  for (int round = 0; alive > target; ++round)
+  {
+    if (this->Settings.AbortRequested && this->Settings.AbortRequested())
+    {
+      result.Aborted = true;
+      return result;
+    }
+    vtkSMPTools::For(0, dirty.size(),
+      [&](std::size_t first, std::size_t past)
+      {
+        Scratch& s = scratch.Local();
+        for (std::size_t i = first; i < past; ++i)
+        {
+          const double c = this->NodeCost(dirty[i], s);
+          cost[dirty[i]] = std::isnan(c) ? Infinity : c;
+        }
+      });
+    for (const Id p : dirty)
+    {
+      isDirty[p] = 0;
+    }
+    dirty.clear();
+
+    candidates.clear();
+    for (std::size_t p = 0; p < numberOfPoints; ++p)
+    {
+      if (this->Alive[p] && !this->Stuck[p] && cost[p] < Infinity)
+      {
+        candidates.emplace_back(cost[p], static_cast<Id>(p));
+      }
+    }
+    if (candidates.empty())
+    {
+      // Steps refused earlier may have become possible through changes farther away.
+      if (!appliedSinceReset || resets == 4)
+      {
+        break;
+      }
+      ++resets;
+      appliedSinceReset = false;
+      std::fill(this->Stuck.begin(), this->Stuck.end(), 0);
+      continue;
+    }
+    // The cheapest quarter, in (cost, id) order; nodes with disjoint closed neighbourhoods.
+    const std::size_t considered = std::min(
+      candidates.size(), std::max<std::size_t>(1024, candidates.size() / 4));
+    std::nth_element(candidates.begin(), candidates.begin() + (considered - 1), candidates.end());
+    vtkSMPTools::Sort(candidates.begin(), candidates.begin() + considered);
+    const std::size_t budget = (alive - target + 1) / 2;
+    chosen.clear();
+    Scratch& serial = scratch.Local();
+    for (std::size_t i = 0; i < considered && chosen.size() < budget; ++i)
+    {
+      const Id u = candidates[i].second;
+      this->NeighboursOf(u, serial.Neighbours);
+      bool free = locked[u] != round;
+      for (std::size_t k = 0; free && k < serial.Neighbours.size(); ++k)
+      {
+        free = locked[serial.Neighbours[k]] != round;
+      }
+      if (free)
+      {
+        locked[u] = round;
+        for (const Id p : serial.Neighbours)
+        {
+          locked[p] = round;
+        }
+        chosen.push_back(u);
+      }
+    }
+
+    outcomes.assign(chosen.size(), Outcome{});
+    vtkSMPTools::For(0, chosen.size(),
+      [&](std::size_t first, std::size_t past)
+      {
+        Scratch& s = scratch.Local();
+        for (std::size_t i = first; i < past; ++i)
+        {
+          outcomes[i] = this->Check(chosen[i], s);
+        }
+      });
+
+    touched.clear();
+    for (std::size_t i = 0; i < chosen.size() && alive > target; ++i)
+    {
+      const Id u = chosen[i];
+      if (!outcomes[i].Valid)
+      {
+        this->Stuck[u] = 1;
+        continue;
+      }
+      // Steps of one round were checked against the mesh before the round. Disjoint
+      // neighbourhoods keep them independent, except that a merge may have moved a
+      // neighbour of this step's target (check again in full) and that triangles changed
+      // in the round may now be near (check against those).
+      if (outcomes[i].Chosen.Merge)
+      {
+        this->NeighboursOf(outcomes[i].Chosen.Keep, serial.Neighbours);
+        if (std::any_of(serial.Neighbours.begin(), serial.Neighbours.end(),
+              [&](Id p) { return this->MovedRound[p] == round; }))
+        {
+          outcomes[i] = this->Check(u, serial);
+          if (!outcomes[i].Valid)
+          {
+            continue;
+          }
+        }
+      }
+      this->Changed(u, outcomes[i].Chosen, serial.Fresh);
+      if (!this->StaysApart(u, outcomes[i].Chosen, round, serial))
+      {
+        continue;
+      }
+      alive -= this->Apply(u, outcomes[i].Chosen, outcomes[i].Error, round, touched);
+      appliedSinceReset = true;
+    }
+    for (const Id p : touched)
+    {
+      if (this->Alive[p])
+      {
+        this->Stuck[p] = 0;
+        if (!isDirty[p] && !this->Corner[p])
+        {
+          isDirty[p] = 1;
+          dirty.push_back(p);
+        }
+      }
+    }
+    if (this->Settings.Progress && toRemove > 0)
+    {
+      this->Settings.Progress(
+        static_cast<double>(numberOfTriangles - alive) / static_cast<double>(toRemove));
+    }
+  }
+
+  // Output in input order.
+  std::vector<long long> newId(numberOfPoints, -1);
+  for (std::size_t p = 0; p < numberOfPoints; ++p)
+  {
+    if (this->Alive[p])
+    {
+      newId[p] = static_cast<long long>(result.KeptPoints.size());
+      result.KeptPoints.push_back(static_cast<long long>(p));
+      result.Points.insert(result.Points.end(), { this->X[p].x, this->X[p].y, this->X[p].z });
+    }
+  }
+  for (std::size_t t = 0; t < numberOfTriangles; ++t)
+  {
+    if (this->TriAlive[t])
+    {
+      result.KeptTriangles.push_back(static_cast<long long>(t));
+      for (const Id p : this->Tri[t])
+      {
+        result.Triangles.push_back(newId[p]);
+      }
+    }
+  }
+  return result;
+}
+}
+
+DecimatedSurface DecimateSurface(const double* points, std::size_t numberOfPoints,
+  const long long* triangles, std::size_t numberOfTriangles, const long long* materials,
+  const DecimationSettings& settings)
+{
+  Decimator decimator(points, numberOfPoints, triangles, numberOfTriangles, materials, settings);
+  return decimator.Run();
+}
+
+bool TrianglesTouch(
+  const double a[3][3], const int aIds[3], const double b[3][3], const int bIds[3], double tolerance)
+{
+  const V3 pa[3] = { { a[0][0], a[0][1], a[0][2] }, { a[1][0], a[1][1], a[1][2] },
+    { a[2][0], a[2][1], a[2][2] } };
+  const V3 pb[3] = { { b[0][0], b[0][1], b[0][2] }, { b[1][0], b[1][1], b[1][2] },
+    { b[2][0], b[2][1], b[2][2] } };
+  return Touch(pa, aIds, pb, bIds, tolerance);
+}
+}

@@ -1,0 +1,86 @@
+// Decimation of a multi-material surface (M3C.md, "Decimation") that keeps the output
+// contract of CONVENTIONS.md: every material stays closed with its topology, junction
+// curves and corner nodes stay, no interface appears or vanishes, no triangle flips or
+// crosses another.
+//
+// Both methods remove one node per step by moving it onto a neighbour (a half-edge
+// collapse, which re-triangulates the node's hole as a fan from that neighbour) or, for
+// the quadric method, by merging two nodes at a new position:
+// - VertexRemoval (Schroeder-Zarge-Lorensen as in M3C.md): a simple node is judged by its
+//   distance to the area-weighted average plane of its triangles, an edge node by its
+//   distance to the segment joining its two junction neighbours; the hole becomes the fan
+//   of best minimum triangle quality among the neighbours allowed below.
+// - EdgeCollapse (Garland-Heckbert quadrics): an edge is judged by the quadric error of
+//   the merged node; two simple nodes merge at the quadric optimum, two nodes of one
+//   junction curve at the best point of their edge, otherwise the node moves onto the
+//   neighbour.
+// Constraints shared by both: corner nodes never move; a node may move onto a neighbour
+// only when the edge between them carries every material pair around the node (so
+// junction nodes move along their curve only and no new adjacency appears); the link
+// condition holds for every material's surface and for every pair's sheet (with its
+// junction curve as boundary), so each keeps its topology; no new triangle is a duplicate,
+// flips against the triangle it replaces, is a sliver, or touches any triangle other than
+// along shared edges and points (checked against nearby triangles in a uniform grid).
+//
+// Steps run in rounds: costs of changed nodes are computed in parallel, the cheapest
+// nodes with disjoint neighbourhoods are chosen in (cost, id) order, checked in parallel
+// and applied serially in that order, so the result does not depend on the thread count.
+// Plain C++ (vtkSMPTools for threads), no pipeline.
+#ifndef m3c_Decimation_h
+#define m3c_Decimation_h
+
+#include "vtkFiltersMultiMaterialModule.h" // For export macro
+
+#include <cstddef>
+#include <functional>
+#include <limits>
+#include <string>
+#include <vector>
+
+namespace m3c
+{
+enum class DecimationMethod
+{
+  VertexRemoval = 0,
+  EdgeCollapse = 1
+};
+
+struct DecimationSettings
+{
+  DecimationMethod Method = DecimationMethod::EdgeCollapse;
+  double TargetReduction = 0.9; // fraction of the triangles to remove, in [0, 1]
+  // Bound on the distance between the input and output surfaces (both ways), tracked as
+  // an accumulated estimate per triangle; infinity for no bound.
+  double MaximumError = std::numeric_limits<double>::infinity();
+  bool SinglePrecision = false;           // output points are floats: moved points round first
+  std::function<void(double)> Progress;   // fraction done, may be empty
+  std::function<bool()> AbortRequested;   // may be empty
+};
+
+struct DecimatedSurface
+{
+  std::vector<double> Points;          // 3 per kept point
+  std::vector<long long> KeptPoints;   // input id of each output point, increasing
+  std::vector<long long> Triangles;    // 3 output point ids per output triangle
+  std::vector<long long> KeptTriangles; // input id of each output triangle, increasing
+  bool Aborted = false;
+};
+
+/// points: 3 doubles per point; triangles: 3 point ids each; materials: 2 material
+/// numbers per triangle (the two sides; any integers). Points in no triangle are dropped.
+/// Throws std::invalid_argument for ids out of range, more than 2^31 - 1 points or
+/// triangles, or non-finite coordinates.
+VTKFILTERSMULTIMATERIAL_EXPORT DecimatedSurface DecimateSurface(const double* points,
+  std::size_t numberOfPoints, const long long* triangles, std::size_t numberOfTriangles,
+  const long long* materials, const DecimationSettings& settings);
+
+/// The intersection predicate of the decimation, exposed for unit tests: true when the
+/// two triangles come closer than `tolerance` anywhere except at the points they share
+/// by id (equal ids are the same point); a shared edge is allowed only with the two
+/// triangles on opposite sides of it or out of each other's plane. Degenerate triangles
+/// and triangles with all three ids in common count as touching.
+VTKFILTERSMULTIMATERIAL_EXPORT bool TrianglesTouch(const double a[3][3], const int aIds[3],
+  const double b[3][3], const int bIds[3], double tolerance);
+}
+
+#endif

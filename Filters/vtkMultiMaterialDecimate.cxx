@@ -1,0 +1,220 @@
+#include "vtkMultiMaterialDecimate.h"
+
+#include "Decimation.h"
+#include "NodeClassification.h"
+
+#include "vtkCellArray.h"
+#include "vtkCellData.h"
+#include "vtkDataArray.h"
+#include "vtkIdTypeArray.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkObjectFactory.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkSMPTools.h"
+#include "vtkSmartPointer.h"
+#include "vtkUnsignedCharArray.h"
+
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <vector>
+
+vtkStandardNewMacro(vtkMultiMaterialDecimate);
+
+vtkMultiMaterialDecimate::vtkMultiMaterialDecimate() = default;
+vtkMultiMaterialDecimate::~vtkMultiMaterialDecimate() = default;
+
+namespace
+{
+// NodeType of a triangle or segment mesh from its BoundaryLabels (sorted per cell so that
+// the same two materials read alike).
+void Classify(vtkPolyData* mesh, vtkCellArray* cells, int cellSize, vtkDataArray* labels)
+{
+  const vtkIdType count = cells->GetNumberOfCells();
+  std::vector<long long> connectivity(static_cast<std::size_t>(count) * cellSize);
+  std::vector<long long> pairs(2 * static_cast<std::size_t>(count));
+  vtkSMPTools::For(0, count,
+    [&](vtkIdType first, vtkIdType past)
+    {
+      for (vtkIdType c = first; c < past; ++c)
+      {
+        for (int k = 0; k < cellSize; ++k)
+        {
+          connectivity[c * cellSize + k] = cells->GetConnectivityArray()->GetComponent(c * cellSize + k, 0);
+        }
+        const long long a = static_cast<long long>(labels->GetComponent(c, 0));
+        const long long b = static_cast<long long>(labels->GetComponent(c, 1));
+        pairs[2 * c] = std::min(a, b);
+        pairs[2 * c + 1] = std::max(a, b);
+      }
+    });
+  auto types = vtkSmartPointer<vtkUnsignedCharArray>::New();
+  types->SetName("NodeType");
+  types->SetNumberOfValues(mesh->GetNumberOfPoints());
+  m3c::ClassifyNodes<long long>(static_cast<std::size_t>(mesh->GetNumberOfPoints()),
+    connectivity.data(), cellSize, static_cast<std::size_t>(count), pairs.data(),
+    types->GetPointer(0));
+  mesh->GetPointData()->AddArray(types);
+}
+}
+
+int vtkMultiMaterialDecimate::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
+  vtkPolyData* output = vtkPolyData::GetData(outputVector);
+  this->AchievedReduction = 0.0;
+  if (!input || !output)
+  {
+    vtkErrorMacro("Needs a vtkPolyData input.");
+    return 0;
+  }
+  const vtkIdType numberOfPoints = input->GetNumberOfPoints();
+  const vtkIdType triangles = input->GetNumberOfPolys();
+  const vtkIdType lines = input->GetNumberOfLines();
+  if (numberOfPoints == 0 && input->GetNumberOfCells() == 0)
+  {
+    return 1; // an empty surface (for example a failed filter upstream) stays empty
+  }
+  if (input->GetNumberOfVerts() > 0 || input->GetNumberOfStrips() > 0 ||
+    (triangles > 0 && lines > 0))
+  {
+    vtkErrorMacro("Needs triangles only (3D) or line segments only (2D); the input has "
+      << input->GetNumberOfVerts() << " vertex cells, " << lines << " lines, " << triangles
+      << " polygons and " << input->GetNumberOfStrips() << " strips.");
+    return 0;
+  }
+  vtkCellArray* cells = triangles > 0 ? input->GetPolys() : input->GetLines();
+  const int cellSize = triangles > 0 ? 3 : 2;
+  if (cells->GetNumberOfConnectivityIds() != cellSize * cells->GetNumberOfCells())
+  {
+    vtkErrorMacro("Needs " << (cellSize == 3 ? "triangles" : "two-point line segments")
+                           << " only; some cells have another number of points.");
+    return 0;
+  }
+  vtkDataArray* labels = input->GetCellData()->GetArray("BoundaryLabels");
+  if (!labels || labels->GetNumberOfComponents() != 2 ||
+    labels->GetNumberOfTuples() != input->GetNumberOfCells())
+  {
+    vtkErrorMacro("Needs cell data 'BoundaryLabels' with 2 components per cell (the output "
+                  "of vtkMultiMaterialMarchingCubes or vtkMultiMaterialSmooth).");
+    return 0;
+  }
+  std::vector<double> points(3 * static_cast<std::size_t>(numberOfPoints));
+  for (vtkIdType p = 0; p < numberOfPoints; ++p)
+  {
+    input->GetPoint(p, &points[3 * p]);
+    if (!std::isfinite(points[3 * p]) || !std::isfinite(points[3 * p + 1]) ||
+      !std::isfinite(points[3 * p + 2]))
+    {
+      vtkErrorMacro("Point " << p << " has a coordinate that is not finite.");
+      return 0;
+    }
+  }
+
+  if (cellSize == 2)
+  {
+    // 2D contours are passed through: the filter's rules are those of surfaces.
+    output->ShallowCopy(input);
+    Classify(output, output->GetLines(), 2, labels);
+    return 1;
+  }
+
+  m3c::DecimationSettings settings;
+  settings.Method = this->DecimationMethod == VERTEX_REMOVAL ? m3c::DecimationMethod::VertexRemoval
+                                                             : m3c::DecimationMethod::EdgeCollapse;
+  settings.TargetReduction = this->TargetReduction;
+  settings.MaximumError =
+    this->MaximumError >= VTK_DOUBLE_MAX ? std::numeric_limits<double>::infinity() : this->MaximumError;
+  settings.SinglePrecision = input->GetPoints()->GetDataType() == VTK_FLOAT;
+  settings.Progress = [this](double done) { this->UpdateProgress(0.05 + 0.9 * done); };
+  settings.AbortRequested = [this]() { return this->GetAbortExecute() != 0; };
+
+  std::vector<long long> connectivity(3 * static_cast<std::size_t>(triangles));
+  std::vector<long long> materials(2 * static_cast<std::size_t>(triangles));
+  vtkDataArray* ids = cells->GetConnectivityArray();
+  for (vtkIdType c = 0; c < triangles; ++c)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      connectivity[3 * c + k] = static_cast<long long>(ids->GetComponent(3 * c + k, 0));
+    }
+    materials[2 * c] = static_cast<long long>(labels->GetComponent(c, 0));
+    materials[2 * c + 1] = static_cast<long long>(labels->GetComponent(c, 1));
+  }
+  this->UpdateProgress(0.05);
+
+  m3c::DecimatedSurface surface;
+  try
+  {
+    surface = m3c::DecimateSurface(points.data(), static_cast<std::size_t>(numberOfPoints),
+      connectivity.data(), static_cast<std::size_t>(triangles), materials.data(), settings);
+  }
+  catch (const std::exception& e)
+  {
+    vtkErrorMacro("Cannot decimate: " << e.what() << ".");
+    return 0;
+  }
+  if (surface.Aborted)
+  {
+    return 1;
+  }
+
+  const vtkIdType keptPoints = static_cast<vtkIdType>(surface.KeptPoints.size());
+  const vtkIdType keptTriangles = static_cast<vtkIdType>(surface.KeptTriangles.size());
+  auto outPoints = vtkSmartPointer<vtkPoints>::New();
+  outPoints->SetDataType(input->GetPoints()->GetDataType());
+  outPoints->SetNumberOfPoints(keptPoints);
+  for (vtkIdType p = 0; p < keptPoints; ++p)
+  {
+    outPoints->SetPoint(p, &surface.Points[3 * p]);
+  }
+  auto offsets = vtkSmartPointer<vtkIdTypeArray>::New();
+  offsets->SetNumberOfValues(keptTriangles + 1);
+  auto outIds = vtkSmartPointer<vtkIdTypeArray>::New();
+  outIds->SetNumberOfValues(3 * keptTriangles);
+  for (vtkIdType c = 0; c <= keptTriangles; ++c)
+  {
+    offsets->SetValue(c, 3 * c);
+  }
+  std::copy(surface.Triangles.begin(), surface.Triangles.end(), outIds->GetPointer(0));
+  auto polys = vtkSmartPointer<vtkCellArray>::New();
+  polys->SetData(offsets, outIds);
+  output->SetPoints(outPoints);
+  output->SetPolys(polys);
+
+  vtkPointData* inPointData = input->GetPointData();
+  vtkPointData* outPointData = output->GetPointData();
+  outPointData->CopyAllocate(inPointData, keptPoints);
+  for (vtkIdType p = 0; p < keptPoints; ++p)
+  {
+    outPointData->CopyData(inPointData, surface.KeptPoints[p], p);
+  }
+  vtkCellData* inCellData = input->GetCellData();
+  vtkCellData* outCellData = output->GetCellData();
+  outCellData->CopyAllocate(inCellData, keptTriangles);
+  for (vtkIdType c = 0; c < keptTriangles; ++c)
+  {
+    outCellData->CopyData(inCellData, surface.KeptTriangles[c], c);
+  }
+  output->GetFieldData()->PassData(input->GetFieldData());
+  Classify(output, polys, 3, outCellData->GetArray("BoundaryLabels"));
+
+  this->AchievedReduction =
+    triangles > 0 ? 1.0 - static_cast<double>(keptTriangles) / static_cast<double>(triangles) : 0.0;
+  this->UpdateProgress(1.0);
+  return 1;
+}
+
+void vtkMultiMaterialDecimate::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "DecimationMethod: "
+     << (this->DecimationMethod == VERTEX_REMOVAL ? "VertexRemoval" : "EdgeCollapse") << "\n";
+  os << indent << "TargetReduction: " << this->TargetReduction << "\n";
+  os << indent << "MaximumError: " << this->MaximumError << "\n";
+  os << indent << "AchievedReduction: " << this->AchievedReduction << "\n";
+}

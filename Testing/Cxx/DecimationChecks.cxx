@@ -1,0 +1,178 @@
+#include "DecimationChecks.h"
+
+#include <vtkCellArray.h>
+#include <vtkCellData.h>
+#include <vtkDataArray.h>
+#include <vtkGenericCell.h>
+#include <vtkIdList.h>
+#include <vtkNew.h>
+#include <vtkPointData.h>
+#include <vtkPolyData.h>
+#include <vtkCellLocator.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <numeric>
+#include <vector>
+
+namespace mmtest
+{
+namespace
+{
+vtkIdType Root(std::vector<vtkIdType>& parent, vtkIdType i)
+{
+  while (parent[i] != i)
+  {
+    parent[i] = parent[parent[i]];
+    i = parent[i];
+  }
+  return i;
+}
+}
+
+std::map<long long, SurfaceTopology> MaterialTopology(vtkPolyData* mesh, long long background)
+{
+  vtkDataArray* labels = mesh->GetCellData()->GetArray("BoundaryLabels");
+  std::map<long long, std::vector<vtkIdType>> cellsOf;
+  for (vtkIdType c = 0; c < mesh->GetNumberOfCells(); ++c)
+  {
+    for (int k = 0; k < 2; ++k)
+    {
+      const long long label = static_cast<long long>(labels->GetComponent(c, k));
+      if (label != background)
+      {
+        cellsOf[label].push_back(c);
+      }
+    }
+  }
+  std::map<long long, SurfaceTopology> result;
+  std::vector<vtkIdType> parent(mesh->GetNumberOfPoints());
+  vtkNew<vtkIdList> ids;
+  for (const auto& [label, cells] : cellsOf)
+  {
+    std::vector<vtkIdType> points;
+    std::vector<std::pair<vtkIdType, vtkIdType>> edges;
+    for (const vtkIdType c : cells)
+    {
+      mesh->GetCellPoints(c, ids);
+      for (vtkIdType k = 0; k < 3; ++k)
+      {
+        const vtkIdType a = ids->GetId(k), b = ids->GetId((k + 1) % 3);
+        points.push_back(a);
+        edges.emplace_back(std::min(a, b), std::max(a, b));
+      }
+    }
+    std::sort(points.begin(), points.end());
+    points.erase(std::unique(points.begin(), points.end()), points.end());
+    std::sort(edges.begin(), edges.end());
+    edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
+    for (const vtkIdType p : points)
+    {
+      parent[p] = p;
+    }
+    long long components = static_cast<long long>(points.size());
+    for (const auto& [a, b] : edges)
+    {
+      const vtkIdType ra = Root(parent, a), rb = Root(parent, b);
+      if (ra != rb)
+      {
+        parent[ra] = rb;
+        --components;
+      }
+    }
+    result[label] = { components,
+      static_cast<long long>(points.size()) - static_cast<long long>(edges.size()) +
+        static_cast<long long>(cells.size()) };
+  }
+  return result;
+}
+
+std::set<std::pair<long long, long long>> MaterialPairs(vtkPolyData* mesh)
+{
+  std::set<std::pair<long long, long long>> pairs;
+  vtkDataArray* labels = mesh->GetCellData()->GetArray("BoundaryLabels");
+  for (vtkIdType c = 0; labels && c < labels->GetNumberOfTuples(); ++c)
+  {
+    pairs.insert(std::minmax(static_cast<long long>(labels->GetComponent(c, 0)),
+      static_cast<long long>(labels->GetComponent(c, 1))));
+  }
+  return pairs;
+}
+
+vtkIdType MissingCorners(vtkPolyData* before, vtkPolyData* after)
+{
+  auto corners = [](vtkPolyData* mesh)
+  {
+    std::set<std::array<double, 3>> found;
+    vtkDataArray* types = mesh->GetPointData()->GetArray("NodeType");
+    for (vtkIdType p = 0; types && p < mesh->GetNumberOfPoints(); ++p)
+    {
+      if (types->GetComponent(p, 0) == 2)
+      {
+        std::array<double, 3> x;
+        mesh->GetPoint(p, x.data());
+        found.insert(x);
+      }
+    }
+    return found;
+  };
+  const auto was = corners(before), is = corners(after);
+  vtkIdType missing = 0;
+  for (const auto& x : was)
+  {
+    missing += is.count(x) == 0;
+  }
+  return missing;
+}
+
+namespace
+{
+// Largest distance from the sample points of `from` to the triangles of `to`.
+double OneSided(vtkPolyData* from, vtkPolyData* to, vtkIdType maxSamples)
+{
+  vtkNew<vtkCellLocator> locator;
+  locator->SetDataSet(to);
+  locator->BuildLocator();
+  const vtkIdType cells = from->GetNumberOfCells();
+  const vtkIdType step = std::max<vtkIdType>(1, cells / std::max<vtkIdType>(1, maxSamples));
+  // Serial: VTK 9.1 does not promise thread-safe closest-point queries.
+  vtkNew<vtkGenericCell> cell;
+  vtkNew<vtkIdList> ids;
+  double worst = 0.0;
+  for (vtkIdType c = 0; c < cells; c += step)
+  {
+        from->GetCellPoints(c, ids);
+        double x[3][3];
+        for (int k = 0; k < 3; ++k)
+        {
+          from->GetPoint(ids->GetId(k), x[k]);
+        }
+        double samples[7][3];
+        for (int d = 0; d < 3; ++d)
+        {
+          for (int k = 0; k < 3; ++k)
+          {
+            samples[k][d] = x[k][d];
+            samples[3 + k][d] = 0.5 * (x[k][d] + x[(k + 1) % 3][d]);
+          }
+          samples[6][d] = (x[0][d] + x[1][d] + x[2][d]) / 3.0;
+        }
+        for (auto& sample : samples)
+        {
+          double closest[3], distance2;
+          vtkIdType found;
+          int subId;
+          locator->FindClosestPoint(sample, closest, cell, found, subId, distance2);
+          worst = std::max(worst, std::sqrt(distance2));
+        }
+  }
+  return worst;
+}
+}
+
+double SampledHausdorff(vtkPolyData* a, vtkPolyData* b, vtkIdType maxSamples)
+{
+  return std::max(OneSided(a, b, maxSamples), OneSided(b, a, maxSamples));
+}
+}

@@ -1,0 +1,44 @@
+// Test-side measures of what decimation must keep: per-material topology, the set of
+// material pairs, corner nodes, and the two-sided distance between two surfaces.
+// Shared by the decimation tests and the decimation benchmark.
+#ifndef mmtest_DecimationChecks_h
+#define mmtest_DecimationChecks_h
+
+#include <vtkType.h>
+
+#include <map>
+#include <set>
+#include <utility>
+
+class vtkPolyData;
+
+namespace mmtest
+{
+struct SurfaceTopology
+{
+  long long components = 0;
+  long long euler = 0; // V - E + F
+  bool operator==(const SurfaceTopology& other) const
+  {
+    return components == other.components && euler == other.euler;
+  }
+};
+
+/// For each material label in BoundaryLabels (background excluded): the connected
+/// components (through shared points) and the Euler characteristic of its triangles.
+std::map<long long, SurfaceTopology> MaterialTopology(vtkPolyData* mesh, long long background);
+
+/// The (smaller, larger) label pairs present in BoundaryLabels.
+std::set<std::pair<long long, long long>> MaterialPairs(vtkPolyData* mesh);
+
+/// Number of points of `before` with NodeType corner (2) that are missing from `after` as a
+/// corner point at exactly the same coordinates.
+vtkIdType MissingCorners(vtkPolyData* before, vtkPolyData* after);
+
+/// Two-sided Hausdorff distance between the triangle surfaces, sampled at every point,
+/// every triangle centre and edge midpoint of each mesh (at most `maxSamples` triangles
+/// per side, evenly spread), against the other mesh's triangles.
+double SampledHausdorff(vtkPolyData* a, vtkPolyData* b, vtkIdType maxSamples = 200000);
+}
+
+#endif

@@ -1,0 +1,484 @@
+// vtkMultiMaterialDecimate and its core (Decimation.h): the output contract of
+// CONVENTIONS.md after decimation, what decimation must keep (material pairs, each
+// material's components and Euler characteristic, corner nodes, distance to the input),
+// thread independence, the atlases, the phantoms' baselines and bad input.
+#include "BaselineCompare.h"
+#include "Decimation.h"
+#include "DecimationChecks.h"
+#include "MeshChecks.h"
+#include "vtkMultiMaterialDecimate.h"
+#include "vtkMultiMaterialMarchingCubes.h"
+
+#include <vtkCallbackCommand.h>
+#include <vtkCellArray.h>
+#include <vtkCellData.h>
+#include <vtkCommand.h>
+#include <vtkFloatArray.h>
+#include <vtkImageData.h>
+#include <vtkNIFTIImageReader.h>
+#include <vtkNew.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkSMPTools.h>
+#include <vtkSmartPointer.h>
+#include <vtkTypeInt32Array.h>
+#include <vtkUnsignedCharArray.h>
+#include <vtkXMLImageDataReader.h>
+#include <vtkXMLPolyDataReader.h>
+#include <vtkXMLPolyDataWriter.h>
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <random>
+#include <string>
+#include <tuple>
+
+namespace
+{
+// Labels 1..count in random overlapping balls (later balls win) in a background of 0,
+// with a share of voxels set to random labels so that small components and every kind of
+// junction turn up.
+vtkSmartPointer<vtkImageData> BallVolume(
+  int size, int count, double noise, unsigned seed, int depth = -1)
+{
+  depth = depth < 0 ? size : depth;
+  std::mt19937 random(seed);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  auto image = vtkSmartPointer<vtkImageData>::New();
+  image->SetDimensions(size, size, depth);
+  auto labels = vtkSmartPointer<vtkTypeInt32Array>::New();
+  labels->SetName("labels");
+  labels->SetNumberOfValues(static_cast<vtkIdType>(size) * size * depth);
+  labels->FillValue(0);
+  for (int ball = 0; ball < 3 * count; ++ball)
+  {
+    const double centre[3] = { size * unit(random), size * unit(random), size * unit(random) };
+    const double radius = size * (0.12 + 0.2 * unit(random));
+    const int label = 1 + ball % count;
+    for (int z = 0; z < depth; ++z)
+      for (int y = 0; y < size; ++y)
+        for (int x = 0; x < size; ++x)
+        {
+          const double d[3] = { x - centre[0], y - centre[1], z - centre[2] };
+          if (d[0] * d[0] + d[1] * d[1] + d[2] * d[2] < radius * radius)
+          {
+            labels->SetValue((static_cast<vtkIdType>(z) * size + y) * size + x, label);
+          }
+        }
+  }
+  for (vtkIdType i = 0; i < labels->GetNumberOfValues(); ++i)
+  {
+    if (unit(random) < noise)
+    {
+      labels->SetValue(i, static_cast<int>(unit(random) * (count + 1)) % (count + 1));
+    }
+  }
+  image->GetPointData()->SetScalars(labels);
+  return image;
+}
+
+vtkSmartPointer<vtkPolyData> Extract(vtkImageData* image)
+{
+  vtkNew<vtkMultiMaterialMarchingCubes> m3c;
+  m3c->SetInputData(image);
+  m3c->Update();
+  auto mesh = vtkSmartPointer<vtkPolyData>::New();
+  mesh->DeepCopy(m3c->GetOutput());
+  return mesh;
+}
+
+struct Run
+{
+  int method = vtkMultiMaterialDecimate::EDGE_COLLAPSE;
+  double target = 0.9;
+  double maximumError = VTK_DOUBLE_MAX;
+};
+
+vtkSmartPointer<vtkPolyData> Decimate(vtkPolyData* input, const Run& run, double* achieved = nullptr)
+{
+  vtkNew<vtkMultiMaterialDecimate> decimate;
+  decimate->SetInputData(input);
+  decimate->SetDecimationMethod(run.method);
+  decimate->SetTargetReduction(run.target);
+  decimate->SetMaximumError(run.maximumError);
+  decimate->Update();
+  if (achieved)
+  {
+    *achieved = decimate->GetAchievedReduction();
+  }
+  auto mesh = vtkSmartPointer<vtkPolyData>::New();
+  mesh->DeepCopy(decimate->GetOutput());
+  return mesh;
+}
+
+// Everything decimation promises, for an input and its decimated output.
+void ExpectKept(vtkPolyData* input, vtkPolyData* output, double achieved)
+{
+  const auto report = mmtest::CheckInvariants(output, 0);
+  EXPECT_TRUE(report.ok()) << mmtest::Describe(report);
+  EXPECT_EQ(mmtest::MaterialPairs(output), mmtest::MaterialPairs(input));
+  const auto before = mmtest::MaterialTopology(input, 0);
+  const auto after = mmtest::MaterialTopology(output, 0);
+  ASSERT_EQ(after.size(), before.size());
+  for (const auto& [label, topology] : before)
+  {
+    ASSERT_TRUE(after.count(label)) << "label " << label;
+    EXPECT_EQ(after.at(label).components, topology.components) << "label " << label;
+    EXPECT_EQ(after.at(label).euler, topology.euler) << "label " << label;
+  }
+  EXPECT_EQ(mmtest::MissingCorners(input, output), 0);
+  EXPECT_NEAR(achieved,
+    1.0 - double(output->GetNumberOfCells()) / double(input->GetNumberOfCells()), 1e-12);
+}
+
+const char* MethodName(int method)
+{
+  return method == vtkMultiMaterialDecimate::VERTEX_REMOVAL ? "VertexRemoval" : "EdgeCollapse";
+}
+
+class RandomVolume : public ::testing::TestWithParam<std::tuple<int, double>>
+{
+};
+
+TEST_P(RandomVolume, KeepsTheContractAndTheTopology)
+{
+  const auto [method, target] = GetParam();
+  for (unsigned seed = 1; seed <= 3; ++seed)
+  {
+    for (const double noise : { 0.0, 0.01 })
+    {
+      SCOPED_TRACE("seed " + std::to_string(seed) + " noise " + std::to_string(noise));
+      const auto input = Extract(BallVolume(28, 5, noise, seed));
+      double achieved = 0;
+      const auto output = Decimate(input, { method, target }, &achieved);
+      ExpectKept(input, output, achieved);
+      EXPECT_LE(achieved, target + 0.002);
+      if (noise == 0.0)
+      {
+        // Smooth shapes: the constraints leave room for the whole target up to 90%.
+        EXPECT_GE(achieved, std::min(target, 0.9) - 0.01);
+      }
+    }
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Decimate, RandomVolume,
+  ::testing::Combine(::testing::Values(vtkMultiMaterialDecimate::VERTEX_REMOVAL,
+                       vtkMultiMaterialDecimate::EDGE_COLLAPSE),
+    ::testing::Values(0.5, 0.9, 0.95)),
+  [](const ::testing::TestParamInfo<std::tuple<int, double>>& info)
+  {
+    return std::string(MethodName(std::get<0>(info.param))) + "_" +
+      std::to_string(static_cast<int>(std::lround(100 * std::get<1>(info.param))));
+  });
+
+TEST(Decimate, MaximumErrorBoundsTheDistanceToTheInput)
+{
+  const auto input = Extract(BallVolume(28, 5, 0.0, 7));
+  for (const int method :
+    { vtkMultiMaterialDecimate::VERTEX_REMOVAL, vtkMultiMaterialDecimate::EDGE_COLLAPSE })
+  {
+    SCOPED_TRACE(MethodName(method));
+    for (const double bound : { 0.1, 0.4 })
+    {
+      double achieved = 0;
+      const auto output = Decimate(input, { method, 0.99, bound }, &achieved);
+      ExpectKept(input, output, achieved);
+      EXPECT_LE(mmtest::SampledHausdorff(input, output), bound);
+      EXPECT_GT(achieved, 0.3) << "bound " << bound; // flat parts still go
+      EXPECT_LT(achieved, 0.98) << "bound " << bound;
+    }
+  }
+}
+
+TEST(Decimate, SameOutputForOneAndTwoThreads)
+{
+  const auto input = Extract(BallVolume(32, 6, 0.005, 11));
+  for (const int method :
+    { vtkMultiMaterialDecimate::VERTEX_REMOVAL, vtkMultiMaterialDecimate::EDGE_COLLAPSE })
+  {
+    vtkSMPTools::Initialize(1);
+    const auto one = Decimate(input, { method, 0.9 });
+    vtkSMPTools::Initialize(2);
+    const auto two = Decimate(input, { method, 0.9 });
+    vtkSMPTools::Initialize(0);
+    EXPECT_EQ(mmtest::CompareMeshes(two, one, 0.0, { "BoundaryLabels" }, { "NodeType" }), "")
+      << MethodName(method);
+  }
+}
+
+TEST(Decimate, ZeroTargetKeepsTheMeshAndBoundsAreClamped)
+{
+  const auto input = Extract(BallVolume(20, 4, 0.0, 3));
+  double achieved = 1;
+  const auto same = Decimate(input, { vtkMultiMaterialDecimate::EDGE_COLLAPSE, 0.0 }, &achieved);
+  EXPECT_EQ(achieved, 0.0);
+  EXPECT_EQ(mmtest::CompareMeshes(same, input, 0.0, { "BoundaryLabels" }, { "NodeType" }), "");
+
+  vtkNew<vtkMultiMaterialDecimate> decimate;
+  decimate->SetTargetReduction(1.5);
+  EXPECT_EQ(decimate->GetTargetReduction(), 1.0);
+  decimate->SetTargetReduction(-0.5);
+  EXPECT_EQ(decimate->GetTargetReduction(), 0.0);
+  decimate->SetMaximumError(-1);
+  EXPECT_EQ(decimate->GetMaximumError(), 0.0);
+  decimate->SetDecimationMethod(7);
+  EXPECT_EQ(decimate->GetDecimationMethod(), vtkMultiMaterialDecimate::EDGE_COLLAPSE);
+  decimate->SetDecimationMethodToVertexRemoval();
+  EXPECT_EQ(decimate->GetDecimationMethod(), vtkMultiMaterialDecimate::VERTEX_REMOVAL);
+  EXPECT_EQ(vtkNew<vtkMultiMaterialDecimate>()->GetDecimationMethod(),
+    vtkMultiMaterialDecimate::EDGE_COLLAPSE);
+  EXPECT_EQ(vtkNew<vtkMultiMaterialDecimate>()->GetTargetReduction(), 0.9);
+  EXPECT_EQ(vtkNew<vtkMultiMaterialDecimate>()->GetMaximumError(), VTK_DOUBLE_MAX);
+
+  // A zero error bound allows no step that moves the surface.
+  const auto bounded =
+    Decimate(input, { vtkMultiMaterialDecimate::EDGE_COLLAPSE, 0.9, 0.0 }, &achieved);
+  ExpectKept(input, bounded, achieved);
+  EXPECT_LT(mmtest::SampledHausdorff(input, bounded), 1e-9);
+  EXPECT_GT(achieved, 0.02); // exactly flat parts still go
+}
+
+TEST(Decimate, VertexRemovalKeepsPointsInPlace)
+{
+  const auto input = Extract(BallVolume(24, 4, 0.0, 5));
+  const auto output = Decimate(input, { vtkMultiMaterialDecimate::VERTEX_REMOVAL, 0.9 });
+  std::set<std::array<double, 3>> original;
+  for (vtkIdType p = 0; p < input->GetNumberOfPoints(); ++p)
+  {
+    std::array<double, 3> x;
+    input->GetPoint(p, x.data());
+    original.insert(x);
+  }
+  for (vtkIdType p = 0; p < output->GetNumberOfPoints(); ++p)
+  {
+    std::array<double, 3> x;
+    output->GetPoint(p, x.data());
+    ASSERT_TRUE(original.count(x)) << "point " << p;
+  }
+}
+
+TEST(Decimate, PlanesPassThroughUnchanged)
+{
+  const auto input = Extract(BallVolume(30, 4, 0.0, 2, 1));
+  ASSERT_GT(input->GetNumberOfLines(), 0);
+  double achieved = 1;
+  const auto output = Decimate(input, {}, &achieved);
+  EXPECT_EQ(achieved, 0.0);
+  EXPECT_EQ(mmtest::CompareMeshes(output, input, 0.0, { "BoundaryLabels" }, { "NodeType" }), "");
+}
+
+TEST(Decimate, ReportsProgressAndHonoursAbort)
+{
+  const auto input = Extract(BallVolume(24, 4, 0.0, 9));
+  vtkNew<vtkMultiMaterialDecimate> decimate;
+  decimate->SetInputData(input);
+  std::vector<double> progress;
+  vtkNew<vtkCallbackCommand> observer;
+  observer->SetClientData(&progress);
+  observer->SetCallback(
+    [](vtkObject* caller, unsigned long, void* data, void*)
+    {
+      static_cast<std::vector<double>*>(data)->push_back(
+        static_cast<vtkAlgorithm*>(caller)->GetProgress());
+    });
+  decimate->AddObserver(vtkCommand::ProgressEvent, observer);
+  decimate->Update();
+  ASSERT_GE(progress.size(), 3u);
+  EXPECT_TRUE(std::is_sorted(progress.begin(), progress.end()));
+  EXPECT_EQ(progress.back(), 1.0);
+
+  vtkNew<vtkCallbackCommand> aborter;
+  aborter->SetCallback([](vtkObject* caller, unsigned long, void*, void*)
+    { static_cast<vtkAlgorithm*>(caller)->SetAbortExecute(1); });
+  decimate->AddObserver(vtkCommand::ProgressEvent, aborter);
+  decimate->Modified();
+  decimate->Update();
+  EXPECT_EQ(decimate->GetOutput()->GetNumberOfCells(), 0);
+}
+
+TEST(Decimate, BadInputGivesAnErrorAndEmptyOutput)
+{
+  vtkNew<mmtest::SilentOutputWindow> window;
+  vtkOutputWindow::SetInstance(window);
+  const auto good = Extract(BallVolume(16, 3, 0.0, 4));
+  auto expectRefused = [&](vtkPolyData* input, const std::string& what)
+  {
+    const int errors = window->Errors;
+    vtkNew<vtkMultiMaterialDecimate> decimate;
+    decimate->SetInputData(input);
+    decimate->Update();
+    EXPECT_GT(window->Errors, errors) << what;
+    EXPECT_EQ(decimate->GetOutput()->GetNumberOfPoints(), 0) << what;
+    EXPECT_EQ(decimate->GetOutput()->GetNumberOfCells(), 0) << what;
+  };
+
+  vtkNew<vtkPolyData> noLabels;
+  noLabels->DeepCopy(good);
+  noLabels->GetCellData()->RemoveArray("BoundaryLabels");
+  expectRefused(noLabels, "no BoundaryLabels");
+
+  vtkNew<vtkPolyData> oneComponent;
+  oneComponent->DeepCopy(good);
+  vtkNew<vtkTypeInt32Array> single;
+  single->SetName("BoundaryLabels");
+  single->SetNumberOfValues(good->GetNumberOfCells());
+  single->FillValue(1);
+  oneComponent->GetCellData()->AddArray(single);
+  expectRefused(oneComponent, "one-component BoundaryLabels");
+
+  vtkNew<vtkPolyData> quads;
+  quads->DeepCopy(good);
+  vtkNew<vtkCellArray> quadCells;
+  const vtkIdType quad[4] = { 0, 1, 2, 3 };
+  quadCells->InsertNextCell(4, quad);
+  quads->SetPolys(quadCells);
+  quads->GetCellData()->GetArray("BoundaryLabels")->SetNumberOfTuples(1);
+  expectRefused(quads, "a quad");
+
+  vtkNew<vtkPolyData> mixed;
+  mixed->DeepCopy(good);
+  vtkNew<vtkCellArray> vertices;
+  const vtkIdType vertex = 0;
+  vertices->InsertNextCell(1, &vertex);
+  mixed->SetVerts(vertices);
+  expectRefused(mixed, "a vertex cell");
+
+  vtkNew<vtkPolyData> notANumber;
+  notANumber->DeepCopy(good);
+  notANumber->GetPoints()->SetPoint(3, std::nan(""), 0, 0);
+  expectRefused(notANumber, "NaN point");
+
+  // An empty input (the output of a failed filter) is valid and stays empty, silently.
+  vtkNew<vtkPolyData> empty;
+  const int errors = window->Errors;
+  const auto none = Decimate(empty, {});
+  EXPECT_EQ(window->Errors, errors);
+  EXPECT_EQ(none->GetNumberOfCells(), 0);
+  vtkOutputWindow::SetInstance(nullptr);
+}
+
+// The predicate behind "no new intersections".
+TEST(DecimationCore, TrianglesTouchExceptAtSharedPoints)
+{
+  const double base[3][3] = { { 0, 0, 0 }, { 1, 0, 0 }, { 0, 1, 0 } };
+  const int baseIds[3] = { 0, 1, 2 };
+  auto touches = [&](const double other[3][3], const int ids[3])
+  { return m3c::TrianglesTouch(base, baseIds, other, ids, 1e-9); };
+  const int fresh[3] = { 10, 11, 12 };
+  const double crossing[3][3] = { { 0.2, 0.2, -1 }, { 0.2, 0.2, 1 }, { 2, 2, 0 } };
+  EXPECT_TRUE(touches(crossing, fresh));
+  const double above[3][3] = { { 0, 0, 0.1 }, { 1, 0, 0.1 }, { 0, 1, 0.1 } };
+  EXPECT_FALSE(touches(above, fresh));
+  const double coplanarOverlap[3][3] = { { 0.2, 0.2, 0 }, { 2, 0.2, 0 }, { 0.2, 2, 0 } };
+  EXPECT_TRUE(touches(coplanarOverlap, fresh));
+  const double touchingVertex[3][3] = { { 0.3, 0.3, 0 }, { 1, 1, 1 }, { 1, 1, -1 } };
+  EXPECT_TRUE(touches(touchingVertex, fresh));
+  // Sharing edge 1-2: flat neighbour on the other side is fine, folded onto it is not.
+  const int edgeIds[3] = { 1, 2, 13 };
+  const double flat[3][3] = { { 1, 0, 0 }, { 0, 1, 0 }, { 1, 1, 0 } };
+  EXPECT_FALSE(touches(flat, edgeIds));
+  const double bent[3][3] = { { 1, 0, 0 }, { 0, 1, 0 }, { 1, 1, 0.5 } };
+  EXPECT_FALSE(touches(bent, edgeIds));
+  const double folded[3][3] = { { 1, 0, 0 }, { 0, 1, 0 }, { 0.1, 0.1, 0 } };
+  EXPECT_TRUE(touches(folded, edgeIds));
+  // Sharing vertex 0: apart is fine, an edge through the other triangle is not.
+  const int vertexIds[3] = { 0, 14, 15 };
+  const double apart[3][3] = { { 0, 0, 0 }, { -1, 0, 0.5 }, { 0, -1, 0.5 } };
+  EXPECT_FALSE(touches(apart, vertexIds));
+  const double through[3][3] = { { 0, 0, 0 }, { 0.3, 0.3, 1 }, { 0.3, 0.3, -1 } };
+  EXPECT_TRUE(touches(through, vertexIds));
+  const double inPlaneInside[3][3] = { { 0, 0, 0 }, { 0.5, 0.2, 0 }, { 0.3, 0.3, 1 } };
+  EXPECT_TRUE(touches(inPlaneInside, vertexIds));
+  const double inPlaneOutside[3][3] = { { 0, 0, 0 }, { -0.5, -0.2, 0 }, { 0.3, 0.3, 1 } };
+  EXPECT_FALSE(touches(inPlaneOutside, vertexIds));
+  // The same triangle, and a degenerate one.
+  EXPECT_TRUE(touches(base, baseIds));
+  const double line[3][3] = { { 5, 5, 5 }, { 6, 6, 6 }, { 7, 7, 7 } };
+  EXPECT_TRUE(touches(line, fresh));
+}
+
+TEST(DecimationCore, CoreRejectsBadArrays)
+{
+  const double points[9] = { 0, 0, 0, 1, 0, 0, 0, 1, 0 };
+  const long long triangle[3] = { 0, 1, 5 };
+  const long long materials[2] = { 1, 0 };
+  EXPECT_THROW(m3c::DecimateSurface(points, 3, triangle, 1, materials, {}), std::invalid_argument);
+  const double infinite[9] = { 0, 0, 0, 1, 0, 0, 0, INFINITY, 0 };
+  const long long good[3] = { 0, 1, 2 };
+  EXPECT_THROW(m3c::DecimateSurface(infinite, 3, good, 1, materials, {}), std::invalid_argument);
+}
+
+// ---- The atlases ---------------------------------------------------------------------
+
+vtkSmartPointer<vtkPolyData> AtlasSurface(const std::string& name)
+{
+  static std::map<std::string, vtkSmartPointer<vtkPolyData>> cache;
+  if (!cache.count(name))
+  {
+    const std::string path = std::string(MULTIMATERIAL_ATLAS_DIR) + "/" + name;
+    if (!std::filesystem::exists(path))
+    {
+      return nullptr;
+    }
+    vtkNew<vtkNIFTIImageReader> reader;
+    reader->SetFileName(path.c_str());
+    reader->Update();
+    cache[name] = Extract(reader->GetOutput());
+  }
+  return cache[name];
+}
+
+class AtlasDecimation : public ::testing::TestWithParam<std::tuple<std::string, double>>
+{
+};
+
+TEST_P(AtlasDecimation, KeepsEveryInvariant)
+{
+  const auto [name, target] = GetParam();
+  const auto input = AtlasSurface(name);
+  ASSERT_TRUE(input) << name << " is missing: install Debian's mricron-data";
+  double achieved = 0;
+  const auto output = Decimate(input, { vtkMultiMaterialDecimate::EDGE_COLLAPSE, target }, &achieved);
+  ExpectKept(input, output, achieved);
+  EXPECT_NEAR(achieved, target, 0.005);
+  // Within two voxels of the input everywhere, and each material's volume kept.
+  EXPECT_LT(mmtest::SampledHausdorff(input, output, 50000), 2.0);
+  const auto before = mmtest::CheckInvariants(input, 0, { false }).materials;
+  const auto after = mmtest::CheckInvariants(output, 0, { false }).materials;
+  ASSERT_EQ(before.size(), after.size());
+  std::vector<double> changes;
+  for (std::size_t m = 0; m < before.size(); ++m)
+  {
+    changes.push_back(std::fabs(after[m].volume - before[m].volume) / before[m].volume);
+  }
+  std::nth_element(changes.begin(), changes.begin() + changes.size() / 2, changes.end());
+  EXPECT_LT(changes[changes.size() / 2], 0.01);
+}
+
+INSTANTIATE_TEST_SUITE_P(MricronData, AtlasDecimation,
+  ::testing::Combine(
+    ::testing::Values("aal.nii.gz", "HarvardOxford-cort-maxprob-thr0-1mm.nii.gz"),
+    ::testing::Values(0.5, 0.9, 0.95)),
+  [](const ::testing::TestParamInfo<std::tuple<std::string, double>>& info)
+  {
+    return std::string(std::get<0>(info.param).substr(0, 3) == "aal" ? "AAL" : "HarvardOxford") +
+      "_" + std::to_string(static_cast<int>(std::lround(100 * std::get<1>(info.param))));
+  });
+
+TEST(AtlasDecimation, VertexRemovalOnAAL)
+{
+  const auto input = AtlasSurface("aal.nii.gz");
+  ASSERT_TRUE(input);
+  double achieved = 0;
+  const auto output =
+    Decimate(input, { vtkMultiMaterialDecimate::VERTEX_REMOVAL, 0.9 }, &achieved);
+  ExpectKept(input, output, achieved);
+  EXPECT_NEAR(achieved, 0.9, 0.005);
+}
+}
