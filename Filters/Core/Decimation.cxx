@@ -236,6 +236,47 @@ bool OffPlane(const V3 t[3], const int tIds[3], const int otherIds[3], V3 n, V3 
   return free > 0 && (above == free || below == free);
 }
 
+// For triangles in one plane (unit normal n): an edge line of one triangle with the other
+// beyond it by more than tolerance, except for shared points on that line.
+bool SeparatedInPlane(
+  const V3 a[3], const int aIds[3], const V3 b[3], const int bIds[3], V3 n, double tolerance)
+{
+  for (int side = 0; side < 2; ++side)
+  {
+    const V3* t = side ? b : a;
+    const V3* other = side ? a : b;
+    const int* tIds = side ? bIds : aIds;
+    const int* otherIds = side ? aIds : bIds;
+    for (int i = 0; i < 3; ++i)
+    {
+      const int j = (i + 1) % 3;
+      V3 m = Cross(t[j] - t[i], n);
+      const double length = Norm(m);
+      if (!(length > 0))
+      {
+        continue;
+      }
+      m = (1.0 / length) * m;
+      if (Dot(m, t[(i + 2) % 3] - t[i]) > 0)
+      {
+        m = -1.0 * m; // points away from t
+      }
+      bool separated = true;
+      for (int k = 0; k < 3 && separated; ++k)
+      {
+        separated = HasId(tIds, otherIds[k])
+          ? otherIds[k] == tIds[i] || otherIds[k] == tIds[j]
+          : Dot(m, other[k] - t[i]) > tolerance;
+      }
+      if (separated)
+      {
+        return true;
+      }
+    }
+  }
+  return false;
+}
+
 bool Touch(const V3 a[3], const int aIds[3], const V3 b[3], const int bIds[3], double tolerance)
 {
   if (HasId(bIds, aIds[0]) && HasId(bIds, aIds[1]) && HasId(bIds, aIds[2]))
@@ -251,6 +292,12 @@ bool Touch(const V3 a[3], const int aIds[3], const V3 b[3], const int bIds[3], d
   na = (1.0 / la) * na;
   nb = (1.0 / lb) * nb;
   if (OffPlane(b, bIds, aIds, na, a[0], tolerance) || OffPlane(a, aIds, bIds, nb, b[0], tolerance))
+  {
+    return false;
+  }
+  const bool coplanar = std::fabs(Dot(na, b[0] - a[0])) <= tolerance &&
+    std::fabs(Dot(na, b[1] - a[0])) <= tolerance && std::fabs(Dot(na, b[2] - a[0])) <= tolerance;
+  if (coplanar && SeparatedInPlane(a, aIds, b, bIds, na, tolerance))
   {
     return false;
   }
@@ -339,9 +386,8 @@ struct Quadric
   }
 };
 
-// Triangles bucketed by the grid cells their bounding boxes overlap. Entries are never
-// removed: a changed triangle is added again and readers skip dead or stale entries by
-// testing the current geometry.
+// Triangles bucketed by the grid cells their bounding boxes overlap; a triangle is
+// removed before it changes and inserted again after.
 class TriangleGrid
 {
 public:
@@ -389,6 +435,23 @@ public:
         for (long long x = low[0]; x <= high[0]; ++x)
         {
           this->Cells[(z * this->Dims[1] + y) * this->Dims[0] + x].push_back(triangle);
+        }
+  }
+  void Remove(Id triangle, const double box[6])
+  {
+    long long low[3], high[3];
+    this->Range(box, low, high);
+    for (long long z = low[2]; z <= high[2]; ++z)
+      for (long long y = low[1]; y <= high[1]; ++y)
+        for (long long x = low[0]; x <= high[0]; ++x)
+        {
+          auto& cell = this->Cells[(z * this->Dims[1] + y) * this->Dims[0] + x];
+          const auto found = std::find(cell.begin(), cell.end(), triangle);
+          if (found != cell.end())
+          {
+            *found = cell.back();
+            cell.pop_back();
+          }
         }
   }
   template <typename Visitor>
@@ -639,10 +702,21 @@ private:
       {
         Quadric q = this->Quadrics[u];
         q += this->Quadrics[v];
-        // Both may move when v could also move onto u.
-        std::vector<Id>& vPairs = s.EdgePairs;
-        this->PairsAround(v, -1, vPairs);
-        if (!this->Corner[v] && vPairs == s.Pairs)
+        // Both may move when v could also move onto u: v carries u's pairs only.
+        bool mergeable = !this->Corner[v];
+        if (mergeable && s.Pairs.size() == 1)
+        {
+          for (const Id t : this->Around[v])
+          {
+            mergeable = mergeable && this->PairOf(t) == s.Pairs[0];
+          }
+        }
+        else if (mergeable)
+        {
+          this->PairsAround(v, -1, s.EdgePairs);
+          mergeable = s.EdgePairs == s.Pairs;
+        }
+        if (mergeable)
         {
           option.Merge = true;
           const V3 a = this->X[u], b = this->X[v];
@@ -1198,6 +1272,23 @@ private:
     const Id v = option.Keep;
     std::size_t removed = 0;
     std::vector<Id>& aroundV = this->Around[v];
+    auto unlist = [&](Id t)
+    {
+      double box[6];
+      this->Box(t, box);
+      this->Grid.Remove(t, box);
+    };
+    std::for_each(this->Around[u].begin(), this->Around[u].end(), unlist);
+    if (option.Merge)
+    {
+      for (const Id t : aroundV)
+      {
+        if (!this->Contains(t, u))
+        {
+          unlist(t);
+        }
+      }
+    }
     this->Moved.clear();
     for (const Id t : this->Around[u])
     {

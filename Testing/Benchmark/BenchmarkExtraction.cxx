@@ -5,6 +5,7 @@
 // Usage: BenchmarkExtraction [--threads N] [--repeats R] [--warmup W] [--skip-large]
 //                            [--skip-per-label] [files...]
 
+#include "BenchmarkMachine.h"
 #include "vtkMultiMaterialMarchingCubes.h"
 
 #include "vtkCellArray.h"
@@ -71,14 +72,6 @@ struct BenchmarkImage
   bool Large = false;
 };
 
-struct MachineInfo
-{
-  int ProcessorCount = 0;
-  std::string CpuModel;
-  std::string VTKVersion;
-  std::string SMPBackend;
-  int SMPThreads = 0;
-};
 
 struct MemoryUsage
 {
@@ -228,37 +221,6 @@ bool ResetPeakRss()
 double KiBToMiB(long long kib)
 {
   return kib < 0 ? -1.0 : static_cast<double>(kib) / 1024.0;
-}
-
-//------------------------------------------------------------------------------
-MachineInfo GetMachineInfo()
-{
-  MachineInfo info;
-  info.ProcessorCount = static_cast<int>(sysconf(_SC_NPROCESSORS_ONLN));
-  std::ifstream cpuinfo("/proc/cpuinfo");
-  std::string line;
-  while (std::getline(cpuinfo, line))
-  {
-    if (line.compare(0, 10, "model name") == 0)
-    {
-      const size_t colon = line.find(':');
-      if (colon != std::string::npos)
-      {
-        info.CpuModel = line.substr(line.find_first_not_of(" \t", colon + 1));
-      }
-      break;
-    }
-  }
-  if (info.CpuModel.empty())
-  {
-    info.CpuModel = "unknown";
-  }
-  // Distribution builds may leave the full (git) version empty.
-  const char* fullVersion = vtkVersion::GetVTKVersionFull();
-  info.VTKVersion = fullVersion && *fullVersion ? fullVersion : vtkVersion::GetVTKVersion();
-  info.SMPBackend = vtkSMPTools::GetBackend();
-  info.SMPThreads = vtkSMPTools::GetEstimatedNumberOfThreads();
-  return info;
 }
 
 //------------------------------------------------------------------------------

@@ -23,3 +23,32 @@ vtk_module_autoinit(
 # Documented location: build/bin/BenchmarkExtraction.
 set_target_properties(BenchmarkExtraction PROPERTIES
   RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")
+
+# BenchmarkDecimation: vtkMultiMaterialDecimate against vtkQuadricDecimation, and the
+# contract of the 95% result (uses the test suite's mesh checks).
+add_executable(BenchmarkDecimation
+  BenchmarkDecimation.cxx
+  ../Cxx/DecimationChecks.cxx
+  ../Cxx/MeshChecks.cxx)
+target_include_directories(BenchmarkDecimation PRIVATE ../Cxx)
+target_link_libraries(BenchmarkDecimation
+  PRIVATE
+    MultiMaterial::FiltersMultiMaterial
+    VTK::CommonCore
+    VTK::CommonDataModel
+    VTK::CommonExecutionModel
+    VTK::FiltersCore  # vtkQuadricDecimation
+    VTK::IOImage
+    VTK::IOXML)
+vtk_module_autoinit(
+  TARGETS BenchmarkDecimation
+  MODULES
+    MultiMaterial::FiltersMultiMaterial
+    VTK::CommonCore
+    VTK::CommonDataModel
+    VTK::CommonExecutionModel
+    VTK::FiltersCore
+    VTK::IOImage
+    VTK::IOXML)
+set_target_properties(BenchmarkDecimation PROPERTIES
+  RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")

@@ -1,0 +1,247 @@
+// BenchmarkDecimation: times vtkMultiMaterialDecimate (both methods) against VTK's
+// vtkQuadricDecimation on the same multi-material surface, in one process, warm, medians
+// of several repeats; then checks the 95% result against the contract (invariants,
+// material topology, corners, sampled Hausdorff distance, per-material volume change).
+// A plain timing program, not a test.
+//
+// Usage: BenchmarkDecimation [--threads N] [--repeats R] [--skip-quadric] [INPUT]
+// INPUT: a label image (.nii/.nii.gz, meshed with vtkMultiMaterialMarchingCubes) or a
+// surface (.vtp, for example a smoothed one); default the AAL atlas.
+
+#include "BenchmarkMachine.h"
+#include "DecimationChecks.h"
+#include "MeshChecks.h"
+#include "vtkMultiMaterialDecimate.h"
+#include "vtkMultiMaterialMarchingCubes.h"
+
+#include "vtkCellData.h"
+#include "vtkFieldData.h"
+#include "vtkNIFTIImageReader.h"
+#include "vtkNew.h"
+#include "vtkPolyData.h"
+#include "vtkQuadricDecimation.h"
+#include "vtkSMPTools.h"
+#include "vtkSmartPointer.h"
+#include "vtkXMLPolyDataReader.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+#include <cstring>
+#include <functional>
+#include <iomanip>
+#include <iostream>
+#include <string>
+#include <vector>
+
+namespace
+{
+double Seconds(const std::function<void()>& work)
+{
+  const auto start = std::chrono::steady_clock::now();
+  work();
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+double Median(std::vector<double> values)
+{
+  std::sort(values.begin(), values.end());
+  const std::size_t n = values.size();
+  return n % 2 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
+}
+
+// Median of `repeats` timed runs after one warm-up run.
+double MedianSeconds(int repeats, const std::function<void()>& work)
+{
+  std::cout << "  (warm-up " << Seconds(work) << " s)";
+  std::vector<double> times;
+  for (int r = 0; r < repeats; ++r)
+  {
+    times.push_back(Seconds(work));
+  }
+  std::cout << "\n";
+  return Median(times);
+}
+
+vtkSmartPointer<vtkPolyData> LoadSurface(const std::string& path)
+{
+  auto surface = vtkSmartPointer<vtkPolyData>::New();
+  if (path.size() > 4 && path.compare(path.size() - 4, 4, ".vtp") == 0)
+  {
+    vtkNew<vtkXMLPolyDataReader> reader;
+    reader->SetFileName(path.c_str());
+    reader->Update();
+    surface->DeepCopy(reader->GetOutput());
+    return surface;
+  }
+  vtkNew<vtkNIFTIImageReader> reader;
+  reader->SetFileName(path.c_str());
+  vtkNew<vtkMultiMaterialMarchingCubes> m3c;
+  m3c->SetInputConnection(reader->GetOutputPort());
+  m3c->Update();
+  surface->DeepCopy(m3c->GetOutput());
+  return surface;
+}
+
+vtkSmartPointer<vtkPolyData> Decimate(vtkPolyData* input, int method, double target)
+{
+  vtkNew<vtkMultiMaterialDecimate> decimate;
+  decimate->SetInputData(input);
+  decimate->SetDecimationMethod(method);
+  decimate->SetTargetReduction(target);
+  decimate->Update();
+  auto output = vtkSmartPointer<vtkPolyData>::New();
+  output->ShallowCopy(decimate->GetOutput());
+  return output;
+}
+
+// The contract after decimation; prints one line per check and returns the failures.
+int Audit(vtkPolyData* input, vtkPolyData* output, double spacing)
+{
+  int failures = 0;
+  auto report = [&](const std::string& what, bool ok, const std::string& detail)
+  {
+    std::cout << "    " << std::left << std::setw(44) << what << (ok ? "ok  " : "FAIL") << "  "
+              << detail << "\n";
+    failures += !ok;
+  };
+  const auto invariants = mmtest::CheckInvariants(output, 0);
+  report("invariants (closed, no intersections, ...)", invariants.ok(),
+    invariants.ok() ? "" : invariants.problems.front());
+  report("material pairs unchanged", mmtest::MaterialPairs(output) == mmtest::MaterialPairs(input),
+    std::to_string(mmtest::MaterialPairs(output).size()) + " pairs");
+  const auto before = mmtest::MaterialTopology(input, 0), after = mmtest::MaterialTopology(output, 0);
+  report("components and Euler characteristic kept", before == after,
+    std::to_string(before.size()) + " materials");
+  const vtkIdType missing = mmtest::MissingCorners(input, output);
+  report("corner nodes kept", missing == 0, std::to_string(missing) + " missing");
+  const double hausdorff = mmtest::SampledHausdorff(input, output);
+  report("sampled Hausdorff < 2 voxel spacings", hausdorff < 2 * spacing,
+    std::to_string(hausdorff) + " (spacing " + std::to_string(spacing) + ")");
+  const auto volumesBefore = mmtest::CheckInvariants(input, 0, { false }).materials;
+  std::vector<double> changes;
+  for (std::size_t m = 0; m < volumesBefore.size() && m < invariants.materials.size(); ++m)
+  {
+    changes.push_back(std::fabs(invariants.materials[m].volume - volumesBefore[m].volume) /
+      volumesBefore[m].volume);
+  }
+  const double median = changes.empty() ? 0.0 : Median(changes);
+  report("median per-material volume change < 1%", median < 0.01,
+    std::to_string(100 * median) + "% (max " +
+      std::to_string(100 * *std::max_element(changes.begin(), changes.end())) + "%)");
+  return failures;
+}
+}
+
+int main(int argc, char* argv[])
+{
+  int threads = 2, repeats = 3;
+  bool quadric = true;
+  std::string input = "/usr/share/mricron/templates/aal.nii.gz";
+  for (int i = 1; i < argc; ++i)
+  {
+    if (!std::strcmp(argv[i], "--threads") && i + 1 < argc)
+    {
+      threads = std::atoi(argv[++i]);
+    }
+    else if (!std::strcmp(argv[i], "--repeats") && i + 1 < argc)
+    {
+      repeats = std::max(1, std::atoi(argv[++i]));
+    }
+    else if (!std::strcmp(argv[i], "--skip-quadric"))
+    {
+      quadric = false;
+    }
+    else if (argv[i][0] == '-')
+    {
+      std::cerr << "usage: " << argv[0] << " [--threads N] [--repeats R] [--skip-quadric] [INPUT]\n";
+      return 2;
+    }
+    else
+    {
+      input = argv[i];
+    }
+  }
+  std::cout << std::unitbuf; // progress shows while the long runs go
+  vtkSMPTools::Initialize(threads);
+  const MachineInfo machine = GetMachineInfo();
+  std::cout << "machine: " << machine.CpuModel << ", " << machine.ProcessorCount
+            << " processors; VTK " << machine.VTKVersion << ", SMP " << machine.SMPBackend << " with "
+            << machine.SMPThreads << " threads\n";
+  const auto surface = LoadSurface(input);
+  if (surface->GetNumberOfCells() == 0)
+  {
+    std::cerr << "error: no surface from " << input << "\n";
+    return 1;
+  }
+  double spacing = 1.0;
+  if (vtkDataArray* voxel = surface->GetFieldData()->GetArray("VoxelSpacing"))
+  {
+    spacing = std::max({ voxel->GetComponent(0, 0), voxel->GetComponent(0, 1), voxel->GetComponent(0, 2) });
+  }
+  std::cout << "input: " << input << ": " << surface->GetNumberOfCells() << " triangles, "
+            << surface->GetNumberOfPoints() << " points\n";
+
+  std::cout << "\n90% target, median of " << repeats << " warm runs:\n";
+  struct Row
+  {
+    std::string name;
+    double seconds;
+    vtkIdType triangles;
+  };
+  std::vector<Row> rows;
+  for (const int method :
+    { vtkMultiMaterialDecimate::EDGE_COLLAPSE, vtkMultiMaterialDecimate::VERTEX_REMOVAL })
+  {
+    vtkSmartPointer<vtkPolyData> output;
+    const double seconds = MedianSeconds(repeats, [&] { output = Decimate(surface, method, 0.9); });
+    rows.push_back({ method == vtkMultiMaterialDecimate::EDGE_COLLAPSE
+        ? "vtkMultiMaterialDecimate edge collapse"
+        : "vtkMultiMaterialDecimate vertex removal",
+      seconds, output->GetNumberOfCells() });
+  }
+  if (quadric)
+  {
+    vtkIdType triangles = 0;
+    const double seconds = MedianSeconds(repeats,
+      [&]
+      {
+        vtkNew<vtkQuadricDecimation> decimate;
+        decimate->SetInputData(surface);
+        decimate->SetTargetReduction(0.9);
+        decimate->Update();
+        triangles = decimate->GetOutput()->GetNumberOfCells();
+      });
+    rows.push_back({ "vtkQuadricDecimation (no constraints)", seconds, triangles });
+  }
+  for (const Row& row : rows)
+  {
+    std::cout << "  " << std::left << std::setw(42) << row.name << std::right << std::setw(9)
+              << std::fixed << std::setprecision(3) << row.seconds << " s  " << std::setw(9)
+              << row.triangles << " triangles";
+    if (quadric)
+    {
+      std::cout << "  (" << std::setprecision(1) << rows.back().seconds / row.seconds << "x)";
+    }
+    std::cout << "\n";
+  }
+
+  int failures = 0;
+  for (const double target : { 0.9, 0.95 })
+  {
+    for (const int method :
+      { vtkMultiMaterialDecimate::EDGE_COLLAPSE, vtkMultiMaterialDecimate::VERTEX_REMOVAL })
+    {
+      const auto output = Decimate(surface, method, target);
+      std::cout << "\n" << std::setprecision(0) << 100 * target << "% target, "
+                << (method == vtkMultiMaterialDecimate::EDGE_COLLAPSE ? "edge collapse" : "vertex removal")
+                << ": " << output->GetNumberOfCells() << " triangles ("
+                << std::setprecision(2)
+                << 100.0 * (1.0 - double(output->GetNumberOfCells()) / surface->GetNumberOfCells())
+                << "% removed)\n";
+      failures += Audit(surface, output, spacing);
+    }
+  }
+  return failures == 0 ? 0 : 1;
+}
