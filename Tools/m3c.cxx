@@ -6,6 +6,7 @@
 // the target and renamed over it only when complete.
 
 #include "NrrdHeaderCheck.h"
+#include "vtkMultiMaterialDecimate.h"
 #include "vtkMultiMaterialMarchingCubes.h"
 
 #include "MaterialClosure.h"
@@ -96,6 +97,13 @@ const char* const UsageText =
   "  --labels a,b,...       mesh only these labels; the others count as background\n"
   "  --threads N            number of threads (0 or absent: all cores; at most the\n"
   "                         number of cores)\n"
+  "  --decimate R           remove the fraction R (0 to 1) of the triangles with\n"
+  "                         vtkMultiMaterialDecimate (default 0: off); materials stay\n"
+  "                         closed, junction curves and corners stay\n"
+  "  --max-error D          with --decimate: keep the surface within distance D of the\n"
+  "                         undecimated one (world units; default no bound)\n"
+  "  --decimate-method M    with --decimate: edge-collapse (default, quadric error) or\n"
+  "                         vertex-removal (M3C's criteria; points never move)\n"
   "  --stats FILE.json      write per-material figures (triangles, area, enclosed\n"
   "                         volume, voxel count and volume, closed) as JSON\n"
   "  -q, --quiet            print nothing but errors\n"
@@ -455,6 +463,10 @@ struct Options
   std::vector<long long> Priority;
   std::vector<long long> Labels;
   int Threads = 0;
+  double Decimate = 0.0; // fraction of the triangles to remove; 0: no decimation
+  double MaxError = -1.0; // negative: no bound
+  int DecimateMethod = vtkMultiMaterialDecimate::EDGE_COLLAPSE;
+  bool DecimateOptionsGiven = false; // --max-error or --decimate-method
   bool Quiet = false;
   InputFormat Reader = InputFormat::NIfTI;
   OutputFormat Writer = OutputFormat::XMLPolyData;
@@ -583,6 +595,19 @@ std::string JoinLabels(const std::vector<long long>& labels)
 }
 
 // Returns false when --help or --version was handled (exit 0).
+double ParseReal(const std::string& text, const std::string& option)
+{
+  errno = 0;
+  char* end = nullptr;
+  const double value = text.empty() ? 0.0 : std::strtod(text.c_str(), &end);
+  if (text.empty() || end == text.c_str() || *end != '\0' ||
+    std::isspace(static_cast<unsigned char>(text[0])) || !std::isfinite(value) || errno == ERANGE)
+  {
+    UsageFail(Quoted(text) + " is not a finite number (" + option + ")");
+  }
+  return value;
+}
+
 bool ParseCommandLine(int argc, char* argv[], Options& options)
 {
   bool optionsEnded = false;
@@ -686,6 +711,42 @@ bool ParseCommandLine(int argc, char* argv[], Options& options)
       }
       options.Threads = static_cast<int>(threads);
     }
+    else if (name == "--decimate")
+    {
+      const std::string text = takeValue();
+      options.Decimate = ParseReal(text, name);
+      if (options.Decimate < 0.0 || options.Decimate > 1.0)
+      {
+        UsageFail("--decimate must be between 0 and 1, not " + text);
+      }
+    }
+    else if (name == "--max-error")
+    {
+      const std::string text = takeValue();
+      options.MaxError = ParseReal(text, name);
+      options.DecimateOptionsGiven = true;
+      if (options.MaxError < 0.0)
+      {
+        UsageFail("--max-error must not be negative, not " + text);
+      }
+    }
+    else if (name == "--decimate-method")
+    {
+      const std::string method = takeValue();
+      options.DecimateOptionsGiven = true;
+      if (method == "edge-collapse")
+      {
+        options.DecimateMethod = vtkMultiMaterialDecimate::EDGE_COLLAPSE;
+      }
+      else if (method == "vertex-removal")
+      {
+        options.DecimateMethod = vtkMultiMaterialDecimate::VERTEX_REMOVAL;
+      }
+      else
+      {
+        UsageFail("--decimate-method must be edge-collapse or vertex-removal, not " + Quoted(method));
+      }
+    }
     else if (name == "--stats")
     {
       options.StatsPath = takeValue();
@@ -716,6 +777,10 @@ bool ParseCommandLine(int argc, char* argv[], Options& options)
   if (!options.StatsPath.empty() && options.StatsPath == options.Output)
   {
     UsageFail("--stats and -o name the same file " + Quoted(options.Output));
+  }
+  if (options.DecimateOptionsGiven && options.Decimate == 0.0)
+  {
+    UsageFail("--max-error and --decimate-method need --decimate R with R > 0");
   }
   options.Reader = InputFormatOf(options.Input);
   options.Writer = OutputFormatOf(options.Output);
@@ -1063,6 +1128,7 @@ struct MeshResult
   int CellSize = 3; // 3 triangles, 2 segments
   std::vector<long long> CellPoints;
   std::vector<long long> BoundaryLabels;
+  double AchievedReduction = -1.0; // after --decimate
 };
 
 MeshResult Mesh(vtkImageData* image, const Options& options)
@@ -1158,6 +1224,34 @@ MeshResult Mesh(vtkImageData* image, const Options& options)
   }
   result.BoundaryLabels = Flatten<long long>(labels);
   return result;
+}
+
+// --decimate: replaces the surface by its decimation; fails like meshing does.
+void Decimate(MeshResult& mesh, const Options& options)
+{
+  vtkNew<vtkMultiMaterialDecimate> filter;
+  filter->SetInputData(mesh.Surface);
+  filter->SetDecimationMethod(options.DecimateMethod);
+  filter->SetTargetReduction(options.Decimate);
+  if (options.MaxError >= 0.0)
+  {
+    filter->SetMaximumError(options.MaxError);
+  }
+  vtkNew<MessageCollector> messages;
+  messages->Watch(filter);
+  const std::size_t globalErrorsBefore = GlobalOutputWindow->Errors.size();
+  filter->Update();
+  std::string problem = FirstError(*messages, globalErrorsBefore);
+  if (!problem.empty() || filter->GetErrorCode() != 0)
+  {
+    Fail("cannot decimate the surface of " + Quoted(options.Input) + ": " +
+      (problem.empty() || IsExecutiveFailure(problem) ? std::string("the filter failed") : problem));
+  }
+  mesh.Surface = filter->GetOutput();
+  vtkCellArray* cells = mesh.CellSize == 3 ? mesh.Surface->GetPolys() : mesh.Surface->GetLines();
+  mesh.CellPoints = CellPointIds(cells, mesh.CellSize);
+  mesh.BoundaryLabels = Flatten<long long>(mesh.Surface->GetCellData()->GetArray("BoundaryLabels"));
+  mesh.AchievedReduction = filter->GetAchievedReduction();
 }
 
 struct MaterialFigures
@@ -1481,6 +1575,7 @@ struct Timings
 {
   double Read = 0.0;
   double Mesh = 0.0;
+  double Decimate = 0.0;
   double Check = 0.0; // closure and measures
   double Write = 0.0;
 };
@@ -1582,6 +1677,11 @@ void PrintSummary(vtkImageData* image, const MeshResult& mesh, const Analysis& a
   std::printf("  points     %s\n", WithThousands(mesh.Surface->GetNumberOfPoints()).c_str());
   std::printf("  %-10s %s\n", mesh.CellSize == 3 ? "triangles" : "segments",
     WithThousands(static_cast<long long>(numCells)).c_str());
+  if (mesh.AchievedReduction >= 0.0)
+  {
+    std::printf("  decimated  %.1f%% of the triangles removed in %.2f s\n",
+      100.0 * mesh.AchievedReduction, timings.Decimate);
+  }
   std::printf("  closed     %zu of %zu materials", analysis.ClosedCount, analysis.Materials.size());
   if (!analysis.OpenLabels.empty())
   {
@@ -1632,8 +1732,14 @@ int Run(int argc, char* argv[])
   }
 
   start = Clock::now();
-  const MeshResult mesh = Mesh(image, options);
+  MeshResult mesh = Mesh(image, options);
   timings.Mesh = SecondsSince(start);
+  if (options.Decimate > 0.0)
+  {
+    start = Clock::now();
+    Decimate(mesh, options);
+    timings.Decimate = SecondsSince(start);
+  }
 
   const bool needAnalysis = !options.Quiet || stats;
   Analysis analysis;
