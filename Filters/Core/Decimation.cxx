@@ -295,6 +295,20 @@ bool Touch(const V3 a[3], const int aIds[3], const V3 b[3], const int bIds[3], d
   {
     return false;
   }
+  int sharedCount = 0, aApex = 0, bApex = 0;
+  for (int k = 0; k < 3; ++k)
+  {
+    sharedCount += HasId(bIds, aIds[k]);
+    aApex = HasId(bIds, aIds[k]) ? aApex : k;
+    bApex = HasId(aIds, bIds[k]) ? bApex : k;
+  }
+  if (sharedCount == 2)
+  {
+    // Both apexes in one plane with the edge (else OffPlane returned): they touch when
+    // folded onto the same side of the shared edge.
+    const V3 s = a[(aApex + 1) % 3], edge = a[(aApex + 2) % 3] - s;
+    return Dot(Cross(edge, a[aApex] - s), Cross(edge, b[bApex] - s)) >= 0;
+  }
   const bool coplanar = std::fabs(Dot(na, b[0] - a[0])) <= tolerance &&
     std::fabs(Dot(na, b[1] - a[0])) <= tolerance && std::fabs(Dot(na, b[2] - a[0])) <= tolerance;
   if (coplanar && SeparatedInPlane(a, aIds, b, bIds, na, tolerance))
@@ -405,6 +419,7 @@ public:
       if (cells <= maxCells)
       {
         this->Cells.assign(cells, {});
+        this->CellRound.assign(cells, -1);
         break;
       }
       size *= 1.26;
@@ -426,7 +441,8 @@ public:
         this->Dims[k] - 1);
     }
   }
-  void Insert(Id triangle, const double box[6])
+  // `round` marks the cells so that Visit can look at the cells changed in a round only.
+  void Insert(Id triangle, const double box[6], int round)
   {
     long long low[3], high[3];
     this->Range(box, low, high);
@@ -434,7 +450,9 @@ public:
       for (long long y = low[1]; y <= high[1]; ++y)
         for (long long x = low[0]; x <= high[0]; ++x)
         {
-          this->Cells[(z * this->Dims[1] + y) * this->Dims[0] + x].push_back(triangle);
+          const long long cell = (z * this->Dims[1] + y) * this->Dims[0] + x;
+          this->Cells[cell].push_back(triangle);
+          this->CellRound[cell] = round;
         }
   }
   void Remove(Id triangle, const double box[6])
@@ -454,8 +472,10 @@ public:
           }
         }
   }
+  // Calls visit(t) for the triangles of the cells overlapping box (with round >= 0, of
+  // the cells that received a triangle in that round).
   template <typename Visitor>
-  void Visit(const double box[6], Visitor&& visit) const
+  void Visit(const double box[6], int round, Visitor&& visit) const
   {
     long long low[3], high[3];
     this->Range(box, low, high);
@@ -463,15 +483,20 @@ public:
       for (long long y = low[1]; y <= high[1]; ++y)
         for (long long x = low[0]; x <= high[0]; ++x)
         {
-          for (const Id t : this->Cells[(z * this->Dims[1] + y) * this->Dims[0] + x])
+          const long long cell = (z * this->Dims[1] + y) * this->Dims[0] + x;
+          if (round < 0 || this->CellRound[cell] == round)
           {
-            visit(t);
+            for (const Id t : this->Cells[cell])
+            {
+              visit(t);
+            }
           }
         }
   }
 
 private:
   std::vector<std::vector<Id>> Cells;
+  std::vector<int> CellRound;
   double Origin[3] = {};
   double Size = 1;
   long long Dims[3] = { 1, 1, 1 };
@@ -500,6 +525,7 @@ struct Scratch
   std::vector<Id> Neighbours, Pairs, EdgePairs, Nearby;
   std::vector<Id> RingU, RingW, OwnMaterials, OtherMaterials;
   std::vector<std::pair<Id, Id>> LinkU, LinkV, Apexes;
+  std::vector<std::array<double, 6>> NearbyBoxes;
   std::vector<Option> Options;
   std::vector<NewTriangle> Fresh;
 };
@@ -1101,26 +1127,37 @@ private:
       }
     }
     s.Nearby.clear();
-    this->Grid.Visit(region,
+    this->Grid.Visit(region, round,
       [&](Id t)
       {
         if (this->TriAlive[t] && (round < 0 || this->TriRound[t] == round) &&
           !this->Contains(t, u) && !(option.Merge && this->Contains(t, option.Keep)))
         {
-          s.Nearby.push_back(t);
+          double box[6];
+          this->Box(t, box);
+          if (box[0] <= region[1] && box[1] >= region[0] && box[2] <= region[3] &&
+            box[3] >= region[2] && box[4] <= region[5] && box[5] >= region[4])
+          {
+            s.Nearby.push_back(t);
+          }
         }
       });
     std::sort(s.Nearby.begin(), s.Nearby.end());
     s.Nearby.erase(std::unique(s.Nearby.begin(), s.Nearby.end()), s.Nearby.end());
+    s.NearbyBoxes.resize(s.Nearby.size());
+    for (std::size_t k = 0; k < s.Nearby.size(); ++k)
+    {
+      this->Box(s.Nearby[k], s.NearbyBoxes[k].data());
+    }
     for (std::size_t i = 0; i < s.Fresh.size(); ++i)
     {
       const NewTriangle& n = s.Fresh[i];
       double box[6];
       BoxOf(n, this->Tolerance, box);
-      for (const Id t : s.Nearby)
+      for (std::size_t k = 0; k < s.Nearby.size(); ++k)
       {
-        double other[6];
-        this->Box(t, other);
+        const Id t = s.Nearby[k];
+        const double* other = s.NearbyBoxes[k].data();
         if (other[0] > box[1] || other[1] < box[0] || other[2] > box[3] || other[3] < box[2] ||
           other[4] > box[5] || other[5] < box[4])
         {
@@ -1326,7 +1363,7 @@ private:
     {
       double box[6];
       this->Box(t, box);
-      this->Grid.Insert(t, box);
+      this->Grid.Insert(t, box, round);
       this->TriRound[t] = round;
       this->TriError[t] = error;
     }
@@ -1427,7 +1464,7 @@ DecimatedSurface Decimator::Run()
     {
       double box[6];
       this->Box(static_cast<Id>(t), box);
-      this->Grid.Insert(static_cast<Id>(t), box);
+      this->Grid.Insert(static_cast<Id>(t), box, -1);
     }
     if (this->Settings.Method == DecimationMethod::EdgeCollapse)
     {

@@ -4,7 +4,9 @@
 // material topology, corners, sampled Hausdorff distance, per-material volume change).
 // A plain timing program, not a test.
 //
-// Usage: BenchmarkDecimation [--threads N] [--repeats R] [--skip-quadric] [INPUT]
+// Usage: BenchmarkDecimation [--threads N] [--repeats R] [--skip-quadric]
+//                            [--once edge-collapse|vertex-removal] [INPUT]
+// --once times one 90% run of one method and stops (for profiling).
 // INPUT: a label image (.nii/.nii.gz, meshed with vtkMultiMaterialMarchingCubes) or a
 // surface (.vtp, for example a smoothed one); default the AAL atlas.
 
@@ -138,6 +140,7 @@ int main(int argc, char* argv[])
 {
   int threads = 2, repeats = 3;
   bool quadric = true;
+  int once = -1;
   std::string input = "/usr/share/mricron/templates/aal.nii.gz";
   for (int i = 1; i < argc; ++i)
   {
@@ -153,9 +156,15 @@ int main(int argc, char* argv[])
     {
       quadric = false;
     }
+    else if (!std::strcmp(argv[i], "--once") && i + 1 < argc)
+    {
+      once = !std::strcmp(argv[++i], "vertex-removal") ? vtkMultiMaterialDecimate::VERTEX_REMOVAL
+                                                       : vtkMultiMaterialDecimate::EDGE_COLLAPSE;
+    }
     else if (argv[i][0] == '-')
     {
-      std::cerr << "usage: " << argv[0] << " [--threads N] [--repeats R] [--skip-quadric] [INPUT]\n";
+      std::cerr << "usage: " << argv[0]
+                << " [--threads N] [--repeats R] [--skip-quadric] [--once METHOD] [INPUT]\n";
       return 2;
     }
     else
@@ -183,6 +192,13 @@ int main(int argc, char* argv[])
   std::cout << "input: " << input << ": " << surface->GetNumberOfCells() << " triangles, "
             << surface->GetNumberOfPoints() << " points\n";
 
+  if (once >= 0)
+  {
+    vtkSmartPointer<vtkPolyData> output;
+    const double seconds = Seconds([&] { output = Decimate(surface, once, 0.9); });
+    std::cout << "one 90% run: " << seconds << " s, " << output->GetNumberOfCells() << " triangles\n";
+    return 0;
+  }
   std::cout << "\n90% target, median of " << repeats << " warm runs:\n";
   struct Row
   {

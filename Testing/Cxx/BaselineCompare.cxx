@@ -7,8 +7,12 @@
 #include "vtkNew.h"
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
+#include "vtkXMLPolyDataReader.h"
+#include "vtkXMLPolyDataWriter.h"
 
 #include <cmath>
+#include <cstdlib>
+#include <filesystem>
 #include <sstream>
 
 namespace mmtest
@@ -180,5 +184,33 @@ std::string CompareMeshes(vtkPolyData* actual, vtkPolyData* baseline, double tol
     }
   }
   return std::string();
+}
+
+vtkSmartPointer<vtkPolyData> ReadBaseline(const std::string& path)
+{
+  vtkNew<vtkXMLPolyDataReader> reader;
+  reader->SetFileName(path.c_str());
+  reader->Update();
+  auto mesh = vtkSmartPointer<vtkPolyData>::New();
+  mesh->ShallowCopy(reader->GetOutput());
+  return mesh;
+}
+
+bool WriteBaseline(vtkPolyData* mesh, const std::string& path)
+{
+  std::filesystem::create_directories(std::filesystem::path(path).parent_path());
+  vtkNew<vtkXMLPolyDataWriter> writer;
+  writer->SetFileName(path.c_str());
+  writer->SetInputData(mesh);
+  writer->SetDataModeToAppended();
+  writer->EncodeAppendedDataOff();
+  writer->SetCompressorTypeToZLib();
+  return writer->Write() == 1;
+}
+
+bool UpdatingBaselines()
+{
+  const char* value = std::getenv("MULTIMATERIAL_UPDATE_BASELINES");
+  return value && std::string(value) == "1";
 }
 } // namespace mmtest

@@ -414,6 +414,43 @@ TEST(DecimationCore, CoreRejectsBadArrays)
   EXPECT_THROW(m3c::DecimateSurface(infinite, 3, good, 1, materials, {}), std::invalid_argument);
 }
 
+// ---- Regression baselines of the phantoms (Data/make_phantoms.py) ------------------------
+
+class DecimationBaseline : public ::testing::TestWithParam<std::tuple<std::string, int>>
+{
+};
+
+TEST_P(DecimationBaseline, MatchesBaseline)
+{
+  const auto [phantom, method] = GetParam();
+  const std::string imagePath = std::string(MULTIMATERIAL_DATA_DIR) + "/" + phantom + ".vti";
+  ASSERT_TRUE(std::filesystem::exists(imagePath)) << imagePath;
+  vtkNew<vtkXMLImageDataReader> reader;
+  reader->SetFileName(imagePath.c_str());
+  reader->Update();
+  const auto input = Extract(reader->GetOutput());
+  double achieved = 0;
+  const auto output = Decimate(input, { method, 0.8 }, &achieved);
+  const std::string path = std::string(MULTIMATERIAL_DATA_DIR) + "/Baseline/" + phantom +
+    "_decimated_" + (method == vtkMultiMaterialDecimate::VERTEX_REMOVAL ? "vr" : "ec") + ".vtp";
+  if (mmtest::UpdatingBaselines())
+  {
+    ExpectKept(input, output, achieved); // never store a broken mesh
+    ASSERT_FALSE(HasFailure());
+    ASSERT_TRUE(mmtest::WriteBaseline(output, path)) << path;
+    GTEST_SKIP() << "wrote " << path;
+  }
+  const auto baseline = mmtest::ReadBaseline(path);
+  ASSERT_GT(baseline->GetNumberOfCells(), 0) << "missing baseline " << path;
+  EXPECT_EQ(mmtest::CompareMeshes(output, baseline, 1e-6, { "BoundaryLabels" }, { "NodeType" }), "");
+}
+
+INSTANTIATE_TEST_SUITE_P(Phantoms, DecimationBaseline,
+  ::testing::Combine(::testing::Values("four_junction", "nested_spheres", "thin_sheet"),
+    ::testing::Values(vtkMultiMaterialDecimate::VERTEX_REMOVAL, vtkMultiMaterialDecimate::EDGE_COLLAPSE)),
+  [](const ::testing::TestParamInfo<std::tuple<std::string, int>>& info)
+  { return std::get<0>(info.param) + "_" + MethodName(std::get<1>(info.param)); });
+
 // ---- The atlases ---------------------------------------------------------------------
 
 vtkSmartPointer<vtkPolyData> AtlasSurface(const std::string& name)

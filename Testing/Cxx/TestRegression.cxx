@@ -54,12 +54,6 @@ std::string BaselinePath(const std::string& baselineName)
   return DataPath("Baseline/" + baselineName + ".vtp");
 }
 
-bool UpdatingBaselines()
-{
-  const char* value = std::getenv("MULTIMATERIAL_UPDATE_BASELINES");
-  return value && std::string(value) == "1";
-}
-
 vtkSmartPointer<vtkImageData> ReadPhantom(const std::string& name)
 {
   const std::string path = DataPath(name + ".vti");
@@ -86,28 +80,6 @@ vtkSmartPointer<vtkPolyData> Extract(vtkImageData* image, const std::vector<long
   }
   m3c->Update();
   return m3c->GetOutput();
-}
-
-vtkSmartPointer<vtkPolyData> ReadBaseline(const std::string& path)
-{
-  vtkNew<vtkXMLPolyDataReader> reader;
-  reader->SetFileName(path.c_str());
-  reader->Update();
-  auto mesh = vtkSmartPointer<vtkPolyData>::New();
-  mesh->ShallowCopy(reader->GetOutput());
-  return mesh;
-}
-
-bool WriteBaseline(vtkPolyData* mesh, const std::string& path)
-{
-  std::filesystem::create_directories(std::filesystem::path(path).parent_path());
-  vtkNew<vtkXMLPolyDataWriter> writer;
-  writer->SetFileName(path.c_str());
-  writer->SetInputData(mesh);
-  writer->SetDataModeToAppended();
-  writer->EncodeAppendedDataOff();
-  writer->SetCompressorTypeToZLib();
-  return writer->Write() == 1;
 }
 
 std::set<long long> MaterialsInImage(vtkImageData* image)
@@ -208,9 +180,9 @@ int CountSurfacePieces(vtkPolyData* mesh, long long material)
 void CheckAgainstBaseline(vtkPolyData* mesh, const std::string& baselineName)
 {
   const std::string path = BaselinePath(baselineName);
-  if (UpdatingBaselines())
+  if (mmtest::UpdatingBaselines())
   {
-    ASSERT_TRUE(WriteBaseline(mesh, path)) << "could not write " << path;
+    ASSERT_TRUE(mmtest::WriteBaseline(mesh, path)) << "could not write " << path;
     // Skipped rather than passed: nothing was compared.
     GTEST_SKIP() << "MULTIMATERIAL_UPDATE_BASELINES=1: wrote baseline " << path << " ("
                  << mesh->GetNumberOfPoints() << " points, " << mesh->GetNumberOfCells()
@@ -219,7 +191,7 @@ void CheckAgainstBaseline(vtkPolyData* mesh, const std::string& baselineName)
   ASSERT_TRUE(std::filesystem::exists(path))
     << "baseline " << path
     << " is missing; create it with MULTIMATERIAL_UPDATE_BASELINES=1 after checking the output";
-  vtkSmartPointer<vtkPolyData> baseline = ReadBaseline(path);
+  vtkSmartPointer<vtkPolyData> baseline = mmtest::ReadBaseline(path);
   ASSERT_GT(baseline->GetNumberOfCells(), 0) << "cannot read baseline " << path;
   const std::string difference = mmtest::CompareMeshes(
     mesh, baseline, CoordinateTolerance, ComparedCellArrays, ComparedPointArrays);
@@ -273,7 +245,7 @@ TEST(RegressionPriority, ReversedPriorityChangesTheResult)
   EXPECT_EQ(CountSurfacePieces(reversedMesh, 1), 2);
   EXPECT_EQ(CountSurfacePieces(reversedMesh, 2), 1);
 
-  if (UpdatingBaselines())
+  if (mmtest::UpdatingBaselines())
   {
     return; // The baselines may not be written yet; the meshes above are what they hold.
   }
@@ -281,7 +253,7 @@ TEST(RegressionPriority, ReversedPriorityChangesTheResult)
   const std::string reversedPath = BaselinePath("four_junction_priority");
   ASSERT_TRUE(std::filesystem::exists(defaultPath)) << defaultPath << " is missing";
   ASSERT_TRUE(std::filesystem::exists(reversedPath)) << reversedPath << " is missing";
-  EXPECT_NE(mmtest::CompareMeshes(ReadBaseline(reversedPath), ReadBaseline(defaultPath),
+  EXPECT_NE(mmtest::CompareMeshes(mmtest::ReadBaseline(reversedPath), mmtest::ReadBaseline(defaultPath),
               CoordinateTolerance, ComparedCellArrays, ComparedPointArrays),
     "")
     << "the two four_junction baselines are identical";
