@@ -43,7 +43,8 @@ void Classify(vtkPolyData* mesh, vtkCellArray* cells, int cellSize, vtkDataArray
       {
         for (int k = 0; k < cellSize; ++k)
         {
-          connectivity[c * cellSize + k] = cells->GetConnectivityArray()->GetComponent(c * cellSize + k, 0);
+          connectivity[c * cellSize + k] =
+            cells->GetConnectivityArray()->GetComponent(c * cellSize + k, 0);
         }
         const long long a = static_cast<long long>(labels->GetComponent(c, 0));
         const long long b = static_cast<long long>(labels->GetComponent(c, 1));
@@ -127,8 +128,9 @@ int vtkMultiMaterialDecimate::RequestData(
   settings.Method = this->DecimationMethod == VERTEX_REMOVAL ? m3c::DecimationMethod::VertexRemoval
                                                              : m3c::DecimationMethod::EdgeCollapse;
   settings.TargetReduction = this->TargetReduction;
-  settings.MaximumError =
-    this->MaximumError >= VTK_DOUBLE_MAX ? std::numeric_limits<double>::infinity() : this->MaximumError;
+  settings.MaximumError = this->MaximumError >= VTK_DOUBLE_MAX
+    ? std::numeric_limits<double>::infinity()
+    : this->MaximumError;
   settings.SinglePrecision = input->GetPoints()->GetDataType() == VTK_FLOAT;
   settings.Progress = [this](double done) { this->UpdateProgress(0.05 + 0.9 * done); };
   settings.AbortRequested = [this]() { return this->GetAbortExecute() != 0; };

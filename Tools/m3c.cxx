@@ -463,7 +463,7 @@ struct Options
   std::vector<long long> Priority;
   std::vector<long long> Labels;
   int Threads = 0;
-  double Decimate = 0.0; // fraction of the triangles to remove; 0: no decimation
+  double Decimate = 0.0;  // fraction of the triangles to remove; 0: no decimation
   double MaxError = -1.0; // negative: no bound
   int DecimateMethod = vtkMultiMaterialDecimate::EDGE_COLLAPSE;
   bool DecimateOptionsGiven = false; // --max-error or --decimate-method
@@ -744,7 +744,8 @@ bool ParseCommandLine(int argc, char* argv[], Options& options)
       }
       else
       {
-        UsageFail("--decimate-method must be edge-collapse or vertex-removal, not " + Quoted(method));
+        UsageFail(
+          "--decimate-method must be edge-collapse or vertex-removal, not " + Quoted(method));
       }
     }
     else if (name == "--stats")
@@ -1245,7 +1246,8 @@ void Decimate(MeshResult& mesh, const Options& options)
   if (!problem.empty() || filter->GetErrorCode() != 0)
   {
     Fail("cannot decimate the surface of " + Quoted(options.Input) + ": " +
-      (problem.empty() || IsExecutiveFailure(problem) ? std::string("the filter failed") : problem));
+      (problem.empty() || IsExecutiveFailure(problem) ? std::string("the filter failed")
+                                                      : problem));
   }
   mesh.Surface = filter->GetOutput();
   vtkCellArray* cells = mesh.CellSize == 3 ? mesh.Surface->GetPolys() : mesh.Surface->GetLines();

@@ -175,8 +175,8 @@ bool EntersCorner(const V3 t[3], int corner, V3 n, V3 direction)
     Dot(n, Cross(direction, e2)) >= -angleTolerance * Norm(e2) * length;
 }
 
-bool SegmentTouchesTriangle(V3 p, V3 q, int pId, int qId, const V3 t[3], const int tIds[3], V3 n,
-  double tolerance)
+bool SegmentTouchesTriangle(
+  V3 p, V3 q, int pId, int qId, const V3 t[3], const int tIds[3], V3 n, double tolerance)
 {
   const bool pShared = HasId(tIds, pId), qShared = HasId(tIds, qId);
   if (pShared && qShared)
@@ -219,8 +219,8 @@ bool SegmentTouchesTriangle(V3 p, V3 q, int pId, int qId, const V3 t[3], const i
 
 // The vertices of t not shared with `other` all lie beyond tolerance on one side of the
 // plane (unit normal n through `origin`): then t meets that plane at shared points only.
-bool OffPlane(const V3 t[3], const int tIds[3], const int otherIds[3], V3 n, V3 origin,
-  double tolerance)
+bool OffPlane(
+  const V3 t[3], const int tIds[3], const int otherIds[3], V3 n, V3 origin, double tolerance)
 {
   int above = 0, below = 0, free = 0;
   for (int i = 0; i < 3; ++i)
@@ -264,9 +264,8 @@ bool SeparatedInPlane(
       bool separated = true;
       for (int k = 0; k < 3 && separated; ++k)
       {
-        separated = HasId(tIds, otherIds[k])
-          ? otherIds[k] == tIds[i] || otherIds[k] == tIds[j]
-          : Dot(m, other[k] - t[i]) > tolerance;
+        separated = HasId(tIds, otherIds[k]) ? otherIds[k] == tIds[i] || otherIds[k] == tIds[j]
+                                             : Dot(m, other[k] - t[i]) > tolerance;
       }
       if (separated)
       {
@@ -434,8 +433,9 @@ public:
   {
     for (int k = 0; k < 3; ++k)
     {
-      low[k] = std::clamp(static_cast<long long>(std::floor((box[2 * k] - this->Origin[k]) / this->Size)),
-        0LL, this->Dims[k] - 1);
+      low[k] =
+        std::clamp(static_cast<long long>(std::floor((box[2 * k] - this->Origin[k]) / this->Size)),
+          0LL, this->Dims[k] - 1);
       high[k] = std::clamp(
         static_cast<long long>(std::floor((box[2 * k + 1] - this->Origin[k]) / this->Size)), 0LL,
         this->Dims[k] - 1);
@@ -567,7 +567,8 @@ public:
         const long long p = triangles[3 * t + k];
         if (p < 0 || static_cast<std::size_t>(p) >= numberOfPoints)
         {
-          throw std::invalid_argument("triangle " + std::to_string(t) + " has a point id out of range");
+          throw std::invalid_argument(
+            "triangle " + std::to_string(t) + " has a point id out of range");
         }
         this->Tri[t][k] = static_cast<Id>(p);
       }
@@ -599,8 +600,10 @@ private:
     this->Keys.resize(n);
     for (std::size_t t = 0; t < n; ++t)
     {
-      auto index = [&](long long label)
-      { return static_cast<Id>(std::lower_bound(labels.begin(), labels.end(), label) - labels.begin()); };
+      auto index = [&](long long label) {
+        return static_cast<Id>(
+          std::lower_bound(labels.begin(), labels.end(), label) - labels.begin());
+      };
       this->Keys[t] = { index(pairs[t].first), index(pairs[t].second),
         materialCount +
           static_cast<Id>(
@@ -747,8 +750,8 @@ private:
           option.Merge = true;
           const V3 a = this->X[u], b = this->X[v];
           V3 best;
-          const bool free = s.Pairs.size() == 1 && q.Minimum(best) &&
-            Norm(best - 0.5 * (a + b)) <= Norm(b - a);
+          const bool free =
+            s.Pairs.size() == 1 && q.Minimum(best) && Norm(best - 0.5 * (a + b)) <= Norm(b - a);
           option.Position = this->Rounded(free ? best : q.SegmentMinimum(a, b));
         }
         option.Cost = q.Value(option.Position);
@@ -772,7 +775,8 @@ private:
       }
       s.Options.push_back(option);
     }
-    std::sort(s.Options.begin(), s.Options.end(), [](const Option& a, const Option& b)
+    std::sort(s.Options.begin(), s.Options.end(),
+      [](const Option& a, const Option& b)
       { return a.Cost < b.Cost || (a.Cost == b.Cost && a.Keep < b.Keep); });
   }
 
@@ -1016,8 +1020,8 @@ private:
 
   // Neighbours of junction node w whose materials include all of w's (M3C.md: an edge
   // node has exactly two), among `neighbours` without `skip`.
-  int Holding(const std::vector<Id>& wMaterials, const std::vector<Id>& neighbours, Id skip,
-    Scratch& s) const
+  int Holding(
+    const std::vector<Id>& wMaterials, const std::vector<Id>& neighbours, Id skip, Scratch& s) const
   {
     int holding = 0;
     for (const Id x : neighbours)
@@ -1025,8 +1029,8 @@ private:
       if (x != skip)
       {
         this->MaterialsOf(x, s.OtherMaterials);
-        holding += std::includes(s.OtherMaterials.begin(), s.OtherMaterials.end(),
-          wMaterials.begin(), wMaterials.end());
+        holding += std::includes(
+          s.OtherMaterials.begin(), s.OtherMaterials.end(), wMaterials.begin(), wMaterials.end());
       }
     }
     return holding;
@@ -1554,8 +1558,8 @@ DecimatedSurface Decimator::Run()
       continue;
     }
     // The cheapest quarter, in (cost, id) order; nodes with disjoint closed neighbourhoods.
-    const std::size_t considered = std::min(
-      candidates.size(), std::max<std::size_t>(1024, candidates.size() / 4));
+    const std::size_t considered =
+      std::min(candidates.size(), std::max<std::size_t>(1024, candidates.size() / 4));
     std::nth_element(candidates.begin(), candidates.begin() + (considered - 1), candidates.end());
     vtkSMPTools::Sort(candidates.begin(), candidates.begin() + considered);
     const std::size_t budget = (alive - target + 1) / 2;
@@ -1679,8 +1683,8 @@ DecimatedSurface DecimateSurface(const double* points, std::size_t numberOfPoint
   return decimator.Run();
 }
 
-bool TrianglesTouch(
-  const double a[3][3], const int aIds[3], const double b[3][3], const int bIds[3], double tolerance)
+bool TrianglesTouch(const double a[3][3], const int aIds[3], const double b[3][3],
+  const int bIds[3], double tolerance)
 {
   const V3 pa[3] = { { a[0][0], a[0][1], a[0][2] }, { a[1][0], a[1][1], a[1][2] },
     { a[2][0], a[2][1], a[2][2] } };

@@ -52,16 +52,16 @@ struct DecimationSettings
   // Bound on the distance between the input and output surfaces (both ways), tracked as
   // an accumulated estimate per triangle; infinity for no bound.
   double MaximumError = std::numeric_limits<double>::infinity();
-  bool SinglePrecision = false;           // output points are floats: moved points round first
-  std::function<void(double)> Progress;   // fraction done, may be empty
-  std::function<bool()> AbortRequested;   // may be empty
+  bool SinglePrecision = false;         // output points are floats: moved points round first
+  std::function<void(double)> Progress; // fraction done, may be empty
+  std::function<bool()> AbortRequested; // may be empty
 };
 
 struct DecimatedSurface
 {
-  std::vector<double> Points;          // 3 per kept point
-  std::vector<long long> KeptPoints;   // input id of each output point, increasing
-  std::vector<long long> Triangles;    // 3 output point ids per output triangle
+  std::vector<double> Points;           // 3 per kept point
+  std::vector<long long> KeptPoints;    // input id of each output point, increasing
+  std::vector<long long> Triangles;     // 3 output point ids per output triangle
   std::vector<long long> KeptTriangles; // input id of each output triangle, increasing
   bool Aborted = false;
 };

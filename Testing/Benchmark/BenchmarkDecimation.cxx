@@ -113,7 +113,8 @@ int Audit(vtkPolyData* input, vtkPolyData* output, double spacing)
     invariants.ok() ? "" : invariants.problems.front());
   report("material pairs unchanged", mmtest::MaterialPairs(output) == mmtest::MaterialPairs(input),
     std::to_string(mmtest::MaterialPairs(output).size()) + " pairs");
-  const auto before = mmtest::MaterialTopology(input, 0), after = mmtest::MaterialTopology(output, 0);
+  const auto before = mmtest::MaterialTopology(input, 0),
+             after = mmtest::MaterialTopology(output, 0);
   report("components and Euler characteristic kept", before == after,
     std::to_string(before.size()) + " materials");
   const vtkIdType missing = mmtest::MissingCorners(input, output);
@@ -176,8 +177,8 @@ int main(int argc, char* argv[])
   vtkSMPTools::Initialize(threads);
   const MachineInfo machine = GetMachineInfo();
   std::cout << "machine: " << machine.CpuModel << ", " << machine.ProcessorCount
-            << " processors; VTK " << machine.VTKVersion << ", SMP " << machine.SMPBackend << " with "
-            << machine.SMPThreads << " threads\n";
+            << " processors; VTK " << machine.VTKVersion << ", SMP " << machine.SMPBackend
+            << " with " << machine.SMPThreads << " threads\n";
   const auto surface = LoadSurface(input);
   if (surface->GetNumberOfCells() == 0)
   {
@@ -187,7 +188,8 @@ int main(int argc, char* argv[])
   double spacing = 1.0;
   if (vtkDataArray* voxel = surface->GetFieldData()->GetArray("VoxelSpacing"))
   {
-    spacing = std::max({ voxel->GetComponent(0, 0), voxel->GetComponent(0, 1), voxel->GetComponent(0, 2) });
+    spacing =
+      std::max({ voxel->GetComponent(0, 0), voxel->GetComponent(0, 1), voxel->GetComponent(0, 2) });
   }
   std::cout << "input: " << input << ": " << surface->GetNumberOfCells() << " triangles, "
             << surface->GetNumberOfPoints() << " points\n";
@@ -196,7 +198,8 @@ int main(int argc, char* argv[])
   {
     vtkSmartPointer<vtkPolyData> output;
     const double seconds = Seconds([&] { output = Decimate(surface, once, 0.9); });
-    std::cout << "one 90% run: " << seconds << " s, " << output->GetNumberOfCells() << " triangles\n";
+    std::cout << "one 90% run: " << seconds << " s, " << output->GetNumberOfCells()
+              << " triangles\n";
     return 0;
   }
   std::cout << "\n90% target, median of " << repeats << " warm runs:\n";
@@ -250,10 +253,11 @@ int main(int argc, char* argv[])
       { vtkMultiMaterialDecimate::EDGE_COLLAPSE, vtkMultiMaterialDecimate::VERTEX_REMOVAL })
     {
       const auto output = Decimate(surface, method, target);
-      std::cout << "\n" << std::setprecision(0) << 100 * target << "% target, "
-                << (method == vtkMultiMaterialDecimate::EDGE_COLLAPSE ? "edge collapse" : "vertex removal")
-                << ": " << output->GetNumberOfCells() << " triangles ("
-                << std::setprecision(2)
+      std::cout << "\n"
+                << std::setprecision(0) << 100 * target << "% target, "
+                << (method == vtkMultiMaterialDecimate::EDGE_COLLAPSE ? "edge collapse"
+                                                                      : "vertex removal")
+                << ": " << output->GetNumberOfCells() << " triangles (" << std::setprecision(2)
                 << 100.0 * (1.0 - double(output->GetNumberOfCells()) / surface->GetNumberOfCells())
                 << "% removed)\n";
       failures += Audit(surface, output, spacing);

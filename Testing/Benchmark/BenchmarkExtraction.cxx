@@ -72,7 +72,6 @@ struct BenchmarkImage
   bool Large = false;
 };
 
-
 struct MemoryUsage
 {
   bool PeakResetWorked = false;

@@ -2,13 +2,13 @@
 
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
+#include <vtkCellLocator.h>
 #include <vtkDataArray.h>
 #include <vtkGenericCell.h>
 #include <vtkIdList.h>
 #include <vtkNew.h>
 #include <vtkPointData.h>
 #include <vtkPolyData.h>
-#include <vtkCellLocator.h>
 
 #include <algorithm>
 #include <array>
@@ -142,30 +142,30 @@ double OneSided(vtkPolyData* from, vtkPolyData* to, vtkIdType maxSamples)
   double worst = 0.0;
   for (vtkIdType c = 0; c < cells; c += step)
   {
-        from->GetCellPoints(c, ids);
-        double x[3][3];
-        for (int k = 0; k < 3; ++k)
-        {
-          from->GetPoint(ids->GetId(k), x[k]);
-        }
-        double samples[7][3];
-        for (int d = 0; d < 3; ++d)
-        {
-          for (int k = 0; k < 3; ++k)
-          {
-            samples[k][d] = x[k][d];
-            samples[3 + k][d] = 0.5 * (x[k][d] + x[(k + 1) % 3][d]);
-          }
-          samples[6][d] = (x[0][d] + x[1][d] + x[2][d]) / 3.0;
-        }
-        for (auto& sample : samples)
-        {
-          double closest[3], distance2;
-          vtkIdType found;
-          int subId;
-          locator->FindClosestPoint(sample, closest, cell, found, subId, distance2);
-          worst = std::max(worst, std::sqrt(distance2));
-        }
+    from->GetCellPoints(c, ids);
+    double x[3][3];
+    for (int k = 0; k < 3; ++k)
+    {
+      from->GetPoint(ids->GetId(k), x[k]);
+    }
+    double samples[7][3];
+    for (int d = 0; d < 3; ++d)
+    {
+      for (int k = 0; k < 3; ++k)
+      {
+        samples[k][d] = x[k][d];
+        samples[3 + k][d] = 0.5 * (x[k][d] + x[(k + 1) % 3][d]);
+      }
+      samples[6][d] = (x[0][d] + x[1][d] + x[2][d]) / 3.0;
+    }
+    for (auto& sample : samples)
+    {
+      double closest[3], distance2;
+      vtkIdType found;
+      int subId;
+      locator->FindClosestPoint(sample, closest, cell, found, subId, distance2);
+      worst = std::max(worst, std::sqrt(distance2));
+    }
   }
   return worst;
 }

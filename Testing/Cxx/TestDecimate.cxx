@@ -99,7 +99,8 @@ struct Run
   double maximumError = VTK_DOUBLE_MAX;
 };
 
-vtkSmartPointer<vtkPolyData> Decimate(vtkPolyData* input, const Run& run, double* achieved = nullptr)
+vtkSmartPointer<vtkPolyData> Decimate(
+  vtkPolyData* input, const Run& run, double* achieved = nullptr)
 {
   vtkNew<vtkMultiMaterialDecimate> decimate;
   decimate->SetInputData(input);
@@ -132,8 +133,8 @@ void ExpectKept(vtkPolyData* input, vtkPolyData* output, double achieved)
     EXPECT_EQ(after.at(label).euler, topology.euler) << "label " << label;
   }
   EXPECT_EQ(mmtest::MissingCorners(input, output), 0);
-  EXPECT_NEAR(achieved,
-    1.0 - double(output->GetNumberOfCells()) / double(input->GetNumberOfCells()), 1e-12);
+  EXPECT_NEAR(
+    achieved, 1.0 - double(output->GetNumberOfCells()) / double(input->GetNumberOfCells()), 1e-12);
 }
 
 const char* MethodName(int method)
@@ -442,12 +443,14 @@ TEST_P(DecimationBaseline, MatchesBaseline)
   }
   const auto baseline = mmtest::ReadBaseline(path);
   ASSERT_GT(baseline->GetNumberOfCells(), 0) << "missing baseline " << path;
-  EXPECT_EQ(mmtest::CompareMeshes(output, baseline, 1e-6, { "BoundaryLabels" }, { "NodeType" }), "");
+  EXPECT_EQ(
+    mmtest::CompareMeshes(output, baseline, 1e-6, { "BoundaryLabels" }, { "NodeType" }), "");
 }
 
 INSTANTIATE_TEST_SUITE_P(Phantoms, DecimationBaseline,
   ::testing::Combine(::testing::Values("four_junction", "nested_spheres", "thin_sheet"),
-    ::testing::Values(vtkMultiMaterialDecimate::VERTEX_REMOVAL, vtkMultiMaterialDecimate::EDGE_COLLAPSE)),
+    ::testing::Values(
+      vtkMultiMaterialDecimate::VERTEX_REMOVAL, vtkMultiMaterialDecimate::EDGE_COLLAPSE)),
   [](const ::testing::TestParamInfo<std::tuple<std::string, int>>& info)
   { return std::get<0>(info.param) + "_" + MethodName(std::get<1>(info.param)); });
 
@@ -481,7 +484,8 @@ TEST_P(AtlasDecimation, KeepsEveryInvariant)
   const auto input = AtlasSurface(name);
   ASSERT_TRUE(input) << name << " is missing: install Debian's mricron-data";
   double achieved = 0;
-  const auto output = Decimate(input, { vtkMultiMaterialDecimate::EDGE_COLLAPSE, target }, &achieved);
+  const auto output =
+    Decimate(input, { vtkMultiMaterialDecimate::EDGE_COLLAPSE, target }, &achieved);
   ExpectKept(input, output, achieved);
   EXPECT_NEAR(achieved, target, 0.005);
   // Within two voxels of the input everywhere, and each material's volume kept.
@@ -499,8 +503,7 @@ TEST_P(AtlasDecimation, KeepsEveryInvariant)
 }
 
 INSTANTIATE_TEST_SUITE_P(MricronData, AtlasDecimation,
-  ::testing::Combine(
-    ::testing::Values("aal.nii.gz", "HarvardOxford-cort-maxprob-thr0-1mm.nii.gz"),
+  ::testing::Combine(::testing::Values("aal.nii.gz", "HarvardOxford-cort-maxprob-thr0-1mm.nii.gz"),
     ::testing::Values(0.5, 0.9, 0.95)),
   [](const ::testing::TestParamInfo<std::tuple<std::string, double>>& info)
   {
@@ -513,8 +516,7 @@ TEST(AtlasDecimation, VertexRemovalOnAAL)
   const auto input = AtlasSurface("aal.nii.gz");
   ASSERT_TRUE(input);
   double achieved = 0;
-  const auto output =
-    Decimate(input, { vtkMultiMaterialDecimate::VERTEX_REMOVAL, 0.9 }, &achieved);
+  const auto output = Decimate(input, { vtkMultiMaterialDecimate::VERTEX_REMOVAL, 0.9 }, &achieved);
   ExpectKept(input, output, achieved);
   EXPECT_NEAR(achieved, 0.9, 0.005);
 }

@@ -19,13 +19,10 @@
 #include "vtkPolyData.h"
 #include "vtkSmartPointer.h"
 #include "vtkXMLImageDataReader.h"
-#include "vtkXMLPolyDataReader.h"
-#include "vtkXMLPolyDataWriter.h"
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <cstdlib>
 #include <filesystem>
 #include <map>
 #include <set>
@@ -253,8 +250,9 @@ TEST(RegressionPriority, ReversedPriorityChangesTheResult)
   const std::string reversedPath = BaselinePath("four_junction_priority");
   ASSERT_TRUE(std::filesystem::exists(defaultPath)) << defaultPath << " is missing";
   ASSERT_TRUE(std::filesystem::exists(reversedPath)) << reversedPath << " is missing";
-  EXPECT_NE(mmtest::CompareMeshes(mmtest::ReadBaseline(reversedPath), mmtest::ReadBaseline(defaultPath),
-              CoordinateTolerance, ComparedCellArrays, ComparedPointArrays),
+  EXPECT_NE(
+    mmtest::CompareMeshes(mmtest::ReadBaseline(reversedPath), mmtest::ReadBaseline(defaultPath),
+      CoordinateTolerance, ComparedCellArrays, ComparedPointArrays),
     "")
     << "the two four_junction baselines are identical";
 }
