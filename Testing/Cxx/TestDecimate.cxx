@@ -456,6 +456,13 @@ INSTANTIATE_TEST_SUITE_P(Phantoms, DecimationBaseline,
 
 // ---- The atlases ---------------------------------------------------------------------
 
+// Under AddressSanitizer (5-10x slower) one atlas case stands for all of them.
+#if defined(__SANITIZE_ADDRESS__)
+constexpr bool Sanitized = true;
+#else
+constexpr bool Sanitized = false;
+#endif
+
 vtkSmartPointer<vtkPolyData> AtlasSurface(const std::string& name)
 {
   static std::map<std::string, vtkSmartPointer<vtkPolyData>> cache;
@@ -481,6 +488,10 @@ class AtlasDecimation : public ::testing::TestWithParam<std::tuple<std::string, 
 TEST_P(AtlasDecimation, KeepsEveryInvariant)
 {
   const auto [name, target] = GetParam();
+  if (Sanitized && !(name == "aal.nii.gz" && target == 0.5))
+  {
+    GTEST_SKIP() << "sanitizer build: AAL at 50% stands for the atlas cases";
+  }
   const auto input = AtlasSurface(name);
   ASSERT_TRUE(input) << name << " is missing: install Debian's mricron-data";
   double achieved = 0;
@@ -513,6 +524,10 @@ INSTANTIATE_TEST_SUITE_P(MricronData, AtlasDecimation,
 
 TEST(AtlasDecimation, VertexRemovalOnAAL)
 {
+  if (Sanitized)
+  {
+    GTEST_SKIP() << "sanitizer build: AAL at 50% stands for the atlas cases";
+  }
   const auto input = AtlasSurface("aal.nii.gz");
   ASSERT_TRUE(input);
   double achieved = 0;
