@@ -11,8 +11,10 @@ add_executable(MultiMaterialTests
   Cxx/TestCubeCases.cxx
   Cxx/TestDecimate.cxx
   Cxx/TestExtraction.cxx
+  Cxx/TestImages.cxx
   Cxx/TestMeshChecks.cxx
-  Cxx/TestRegression.cxx)
+  Cxx/TestRegression.cxx
+  Cxx/TestSmoothing.cxx)
 target_link_libraries(MultiMaterialTests
   PRIVATE
     MultiMaterial::FiltersMultiMaterial

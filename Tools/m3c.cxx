@@ -8,6 +8,7 @@
 #include "NrrdHeaderCheck.h"
 #include "vtkMultiMaterialDecimate.h"
 #include "vtkMultiMaterialMarchingCubes.h"
+#include "vtkMultiMaterialSmooth.h"
 
 #include "MaterialClosure.h"
 #include "MeshMeasures.h"
@@ -97,6 +98,13 @@ const char* const UsageText =
   "  --labels a,b,...       mesh only these labels; the others count as background\n"
   "  --threads N            number of threads (0 or absent: all cores; at most the\n"
   "                         number of cores)\n"
+  "  --smooth-iterations N  smooth the surface with N iterations (default 0: off;\n"
+  "                         40 is the filter's default)\n"
+  "  --smooth-method M      windowed-sinc (default, keeps volumes) or laplacian\n"
+  "  --relaxation L         laplacian: step factor lambda in (0, 1] (default 0.5)\n"
+  "  --pass-band K          windowed-sinc: pass band in (0, 2) (default 0.15)\n"
+  "  --smooth-constraint D  how far a node may move: a distance, 'auto' (default:\n"
+  "                         half the smallest voxel spacing) or 'none'\n"
   "  --decimate R           remove the fraction R (0 to 1) of the triangles with\n"
   "                         vtkMultiMaterialDecimate (default 0: off); materials stay\n"
   "                         closed, junction curves and corners stay\n"
@@ -463,8 +471,13 @@ struct Options
   std::vector<long long> Priority;
   std::vector<long long> Labels;
   int Threads = 0;
-  double Decimate = 0.0;  // fraction of the triangles to remove; 0: no decimation
-  double MaxError = -1.0; // negative: no bound
+  int SmoothIterations = 0;
+  int SmoothMethod = vtkMultiMaterialSmooth::WINDOWED_SINC;
+  double Relaxation = 0.5;
+  double PassBand = 0.15;
+  double SmoothConstraint = 0.0; // 0: automatic, < 0: none
+  double Decimate = 0.0;         // fraction of the triangles to remove; 0: no decimation
+  double MaxError = -1.0;        // negative: no bound
   int DecimateMethod = vtkMultiMaterialDecimate::EDGE_COLLAPSE;
   bool DecimateOptionsGiven = false; // --max-error or --decimate-method
   bool Quiet = false;
@@ -556,6 +569,24 @@ long long ParseInteger(const std::string& text, const std::string& option)
 }
 
 // "a,b,c" -> labels; duplicates are dropped, keeping the first (it decides priority).
+// A finite number in (low, high), or (low, high] when the top is allowed; `range` says
+// which in the error message.
+// A `low` for ParseReal that lets 0 in (ParseReal's low bound is exclusive).
+const double ZeroAllowed = std::nextafter(0.0, -1.0);
+
+double ParseReal(const std::string& text, const std::string& option, double low, double high,
+  bool highAllowed, const std::string& range)
+{
+  char* end = nullptr;
+  const double value = std::strtod(text.c_str(), &end);
+  const bool inside = value > low && (value < high || (highAllowed && value == high));
+  if (text.empty() || *end != '\0' || !std::isfinite(value) || !inside)
+  {
+    UsageFail(option + " must be " + range + ", not " + Quoted(text));
+  }
+  return value;
+}
+
 std::vector<long long> ParseLabelList(const std::string& text, const std::string& option)
 {
   std::vector<long long> labels;
@@ -595,19 +626,6 @@ std::string JoinLabels(const std::vector<long long>& labels)
 }
 
 // Returns false when --help or --version was handled (exit 0).
-double ParseReal(const std::string& text, const std::string& option)
-{
-  errno = 0;
-  char* end = nullptr;
-  const double value = text.empty() ? 0.0 : std::strtod(text.c_str(), &end);
-  if (text.empty() || end == text.c_str() || *end != '\0' ||
-    std::isspace(static_cast<unsigned char>(text[0])) || !std::isfinite(value) || errno == ERANGE)
-  {
-    UsageFail(Quoted(text) + " is not a finite number (" + option + ")");
-  }
-  return value;
-}
-
 bool ParseCommandLine(int argc, char* argv[], Options& options)
 {
   bool optionsEnded = false;
@@ -711,24 +729,51 @@ bool ParseCommandLine(int argc, char* argv[], Options& options)
       }
       options.Threads = static_cast<int>(threads);
     }
+    else if (name == "--smooth-iterations")
+    {
+      const long long iterations = ParseInteger(takeValue(), name);
+      if (iterations < 0 || iterations > 100000)
+      {
+        UsageFail(
+          "--smooth-iterations must be between 0 and 100000, not " + std::to_string(iterations));
+      }
+      options.SmoothIterations = static_cast<int>(iterations);
+    }
+    else if (name == "--smooth-method")
+    {
+      const std::string method = takeValue();
+      if (method != "windowed-sinc" && method != "laplacian")
+      {
+        UsageFail("--smooth-method must be windowed-sinc or laplacian, not " + Quoted(method));
+      }
+      options.SmoothMethod = method == "laplacian" ? vtkMultiMaterialSmooth::LAPLACIAN
+                                                   : vtkMultiMaterialSmooth::WINDOWED_SINC;
+    }
+    else if (name == "--relaxation")
+    {
+      options.Relaxation = ParseReal(takeValue(), name, 0.0, 1.0, true, "a number in (0, 1]");
+    }
+    else if (name == "--pass-band")
+    {
+      options.PassBand = ParseReal(takeValue(), name, 0.0, 2.0, false, "a number in (0, 2)");
+    }
+    else if (name == "--smooth-constraint")
+    {
+      const std::string value = takeValue();
+      options.SmoothConstraint = value == "auto" ? 0.0
+        : value == "none"
+        ? -1.0
+        : ParseReal(value, name, 0.0, HUGE_VAL, false, "a positive distance, auto or none");
+    }
     else if (name == "--decimate")
     {
-      const std::string text = takeValue();
-      options.Decimate = ParseReal(text, name);
-      if (options.Decimate < 0.0 || options.Decimate > 1.0)
-      {
-        UsageFail("--decimate must be between 0 and 1, not " + text);
-      }
+      options.Decimate = ParseReal(takeValue(), name, ZeroAllowed, 1.0, true, "a number in [0, 1]");
     }
     else if (name == "--max-error")
     {
-      const std::string text = takeValue();
-      options.MaxError = ParseReal(text, name);
+      options.MaxError =
+        ParseReal(takeValue(), name, ZeroAllowed, HUGE_VAL, false, "a distance >= 0");
       options.DecimateOptionsGiven = true;
-      if (options.MaxError < 0.0)
-      {
-        UsageFail("--max-error must not be negative, not " + text);
-      }
     }
     else if (name == "--decimate-method")
     {
@@ -839,11 +884,20 @@ private:
 ProgressBar TheProgressBar;
 ProgressBar* ActiveProgressBar = nullptr;
 
+// One pipeline step's part of the progress bar: [From, From + Share).
+struct ProgressSpan
+{
+  ProgressBar* Bar;
+  double From;
+  double Share;
+};
+
 void OnProgress(vtkObject*, unsigned long, void* clientData, void* callData)
 {
-  if (callData)
+  const auto* span = static_cast<const ProgressSpan*>(clientData);
+  if (callData && span->Bar)
   {
-    static_cast<ProgressBar*>(clientData)->Update(*static_cast<double*>(callData));
+    span->Bar->Update(span->From + span->Share * *static_cast<double*>(callData));
   }
 }
 
@@ -1148,21 +1202,66 @@ MeshResult Mesh(vtkImageData* image, const Options& options)
     filter->SetSelectedLabel(static_cast<int>(i), options.Labels[i]);
   }
 
-  vtkNew<MessageCollector> messages;
-  messages->Watch(filter);
-  const std::size_t globalErrorsBefore = GlobalOutputWindow->Errors.size();
-  vtkNew<vtkCallbackCommand> progress;
-  if (ActiveProgressBar)
+  vtkNew<vtkMultiMaterialSmooth> smooth;
+  smooth->SetInputConnection(filter->GetOutputPort());
+  smooth->SetNumberOfIterations(options.SmoothIterations);
+  smooth->SetSmoothingMethod(options.SmoothMethod);
+  smooth->SetRelaxationFactor(options.Relaxation);
+  smooth->SetPassBand(options.PassBand);
+  smooth->SetConstrainMotion(options.SmoothConstraint >= 0.0);
+  smooth->SetConstraintDistance(std::max(options.SmoothConstraint, 0.0));
+  // The steps of the pipeline, each with its share of the progress bar.
+  std::vector<std::pair<vtkPolyDataAlgorithm*, double>> steps{ { filter, 1.0 } };
+  if (options.SmoothIterations > 0)
   {
-    progress->SetCallback(OnProgress);
-    progress->SetClientData(ActiveProgressBar);
-    filter->AddObserver(vtkCommand::ProgressEvent, progress);
+    steps = { { filter, 0.4 }, { smooth, 0.6 } };
+  }
+  vtkNew<vtkMultiMaterialDecimate> decimate;
+  if (options.Decimate > 0.0)
+  {
+    decimate->SetInputConnection(steps.back().first->GetOutputPort());
+    decimate->SetDecimationMethod(options.DecimateMethod);
+    decimate->SetTargetReduction(options.Decimate);
+    if (options.MaxError >= 0.0)
+    {
+      decimate->SetMaximumError(options.MaxError);
+    }
+    for (auto& step : steps)
+    {
+      step.second *= 0.5;
+    }
+    steps.push_back({ decimate, 0.5 });
   }
 
-  filter->Update();
+  vtkNew<MessageCollector> messages;
+  const std::size_t globalErrorsBefore = GlobalOutputWindow->Errors.size();
+  std::vector<ProgressSpan> spans;
+  spans.reserve(steps.size());
+  std::vector<vtkSmartPointer<vtkCallbackCommand>> progress;
+  double done = 0.0;
+  for (const auto& [step, share] : steps)
+  {
+    messages->Watch(step);
+    spans.push_back({ ActiveProgressBar, done, share });
+    done += share;
+    if (ActiveProgressBar)
+    {
+      progress.push_back(vtkSmartPointer<vtkCallbackCommand>::New());
+      progress.back()->SetCallback(OnProgress);
+      progress.back()->SetClientData(&spans.back());
+      step->AddObserver(vtkCommand::ProgressEvent, progress.back());
+    }
+  }
+
+  vtkPolyDataAlgorithm* last = steps.back().first;
+  last->Update();
 
   std::string problem = FirstError(*messages, globalErrorsBefore);
-  const bool failed = !problem.empty() || filter->GetErrorCode() != 0;
+  bool failed = !problem.empty();
+  for (const auto& step : steps)
+  {
+    failed = failed || step.first->GetErrorCode() != 0;
+  }
   if (IsExecutiveFailure(problem))
   {
     problem.clear();
@@ -1185,7 +1284,7 @@ MeshResult Mesh(vtkImageData* image, const Options& options)
   }
 
   MeshResult result;
-  result.Surface = filter->GetOutput();
+  result.Surface = last->GetOutput();
   vtkPolyData* surface = result.Surface;
   if (surface->GetNumberOfPolys() > 0)
   {
@@ -1224,36 +1323,11 @@ MeshResult Mesh(vtkImageData* image, const Options& options)
       ")");
   }
   result.BoundaryLabels = Flatten<long long>(labels);
+  if (options.Decimate > 0.0)
+  {
+    result.AchievedReduction = decimate->GetAchievedReduction();
+  }
   return result;
-}
-
-// --decimate: replaces the surface by its decimation; fails like meshing does.
-void Decimate(MeshResult& mesh, const Options& options)
-{
-  vtkNew<vtkMultiMaterialDecimate> filter;
-  filter->SetInputData(mesh.Surface);
-  filter->SetDecimationMethod(options.DecimateMethod);
-  filter->SetTargetReduction(options.Decimate);
-  if (options.MaxError >= 0.0)
-  {
-    filter->SetMaximumError(options.MaxError);
-  }
-  vtkNew<MessageCollector> messages;
-  messages->Watch(filter);
-  const std::size_t globalErrorsBefore = GlobalOutputWindow->Errors.size();
-  filter->Update();
-  std::string problem = FirstError(*messages, globalErrorsBefore);
-  if (!problem.empty() || filter->GetErrorCode() != 0)
-  {
-    Fail("cannot decimate the surface of " + Quoted(options.Input) + ": " +
-      (problem.empty() || IsExecutiveFailure(problem) ? std::string("the filter failed")
-                                                      : problem));
-  }
-  mesh.Surface = filter->GetOutput();
-  vtkCellArray* cells = mesh.CellSize == 3 ? mesh.Surface->GetPolys() : mesh.Surface->GetLines();
-  mesh.CellPoints = CellPointIds(cells, mesh.CellSize);
-  mesh.BoundaryLabels = Flatten<long long>(mesh.Surface->GetCellData()->GetArray("BoundaryLabels"));
-  mesh.AchievedReduction = filter->GetAchievedReduction();
 }
 
 struct MaterialFigures
@@ -1577,7 +1651,6 @@ struct Timings
 {
   double Read = 0.0;
   double Mesh = 0.0;
-  double Decimate = 0.0;
   double Check = 0.0; // closure and measures
   double Write = 0.0;
 };
@@ -1681,8 +1754,7 @@ void PrintSummary(vtkImageData* image, const MeshResult& mesh, const Analysis& a
     WithThousands(static_cast<long long>(numCells)).c_str());
   if (mesh.AchievedReduction >= 0.0)
   {
-    std::printf("  decimated  %.1f%% of the triangles removed in %.2f s\n",
-      100.0 * mesh.AchievedReduction, timings.Decimate);
+    std::printf("  decimated  %.1f%% of the triangles removed\n", 100.0 * mesh.AchievedReduction);
   }
   std::printf("  closed     %zu of %zu materials", analysis.ClosedCount, analysis.Materials.size());
   if (!analysis.OpenLabels.empty())
@@ -1734,14 +1806,8 @@ int Run(int argc, char* argv[])
   }
 
   start = Clock::now();
-  MeshResult mesh = Mesh(image, options);
+  const MeshResult mesh = Mesh(image, options);
   timings.Mesh = SecondsSince(start);
-  if (options.Decimate > 0.0)
-  {
-    start = Clock::now();
-    Decimate(mesh, options);
-    timings.Decimate = SecondsSince(start);
-  }
 
   const bool needAnalysis = !options.Quiet || stats;
   Analysis analysis;

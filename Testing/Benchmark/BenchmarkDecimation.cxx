@@ -1,24 +1,24 @@
 // BenchmarkDecimation: times vtkMultiMaterialDecimate (both methods) against VTK's
 // vtkQuadricDecimation on the same multi-material surface, in one process, warm, medians
-// of several repeats; then checks the 95% result against the contract (invariants,
-// material topology, corners, sampled Hausdorff distance, per-material volume change).
-// A plain timing program, not a test.
+// of several repeats; then checks the 90% and 95% results against the contract
+// (invariants, material topology, corners, sampled Hausdorff distance, per-material
+// volume change). A plain timing program, not a test.
 //
-// Usage: BenchmarkDecimation [--threads N] [--repeats R] [--skip-quadric]
+// Usage: BenchmarkDecimation [--threads N] [--repeats R] [--unsmoothed] [--skip-quadric]
 //                            [--once edge-collapse|vertex-removal] [INPUT]
-// --once times one 90% run of one method and stops (for profiling).
-// INPUT: a label image (.nii/.nii.gz, meshed with vtkMultiMaterialMarchingCubes) or a
-// surface (.vtp, for example a smoothed one); default the AAL atlas.
+// INPUT: a label image, meshed with vtkMultiMaterialMarchingCubes and smoothed with
+// vtkMultiMaterialSmooth (defaults; --unsmoothed: not smoothed), or a surface (.vtp);
+// default the AAL atlas. --once times one 90% run of one method and stops (profiling).
 
-#include "BenchmarkMachine.h"
+#include "BenchmarkCommon.h"
 #include "DecimationChecks.h"
 #include "MeshChecks.h"
 #include "vtkMultiMaterialDecimate.h"
 #include "vtkMultiMaterialMarchingCubes.h"
+#include "vtkMultiMaterialSmooth.h"
 
 #include "vtkCellData.h"
 #include "vtkFieldData.h"
-#include "vtkNIFTIImageReader.h"
 #include "vtkNew.h"
 #include "vtkPolyData.h"
 #include "vtkQuadricDecimation.h"
@@ -41,35 +41,19 @@ namespace
 {
 double Seconds(const std::function<void()>& work)
 {
-  const auto start = std::chrono::steady_clock::now();
-  work();
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
-
-double Median(std::vector<double> values)
-{
-  std::sort(values.begin(), values.end());
-  const std::size_t n = values.size();
-  return n % 2 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
+  return TimeRepeats(work, 1, 0).front();
 }
 
 // Median of `repeats` timed runs after one warm-up run.
 double MedianSeconds(int repeats, const std::function<void()>& work)
 {
-  std::cout << "  (warm-up " << Seconds(work) << " s)";
-  std::vector<double> times;
-  for (int r = 0; r < repeats; ++r)
-  {
-    times.push_back(Seconds(work));
-  }
-  std::cout << "\n";
-  return Median(times);
+  return Median(TimeRepeats(work, repeats, 1));
 }
 
-vtkSmartPointer<vtkPolyData> LoadSurface(const std::string& path)
+vtkSmartPointer<vtkPolyData> LoadSurface(const std::string& path, bool smooth)
 {
   auto surface = vtkSmartPointer<vtkPolyData>::New();
-  if (path.size() > 4 && path.compare(path.size() - 4, 4, ".vtp") == 0)
+  if (EndsWith(path, ".vtp"))
   {
     vtkNew<vtkXMLPolyDataReader> reader;
     reader->SetFileName(path.c_str());
@@ -77,12 +61,18 @@ vtkSmartPointer<vtkPolyData> LoadSurface(const std::string& path)
     surface->DeepCopy(reader->GetOutput());
     return surface;
   }
-  vtkNew<vtkNIFTIImageReader> reader;
-  reader->SetFileName(path.c_str());
+  const auto image = ReadLabelImage(path);
+  if (!image)
+  {
+    return surface;
+  }
   vtkNew<vtkMultiMaterialMarchingCubes> m3c;
-  m3c->SetInputConnection(reader->GetOutputPort());
-  m3c->Update();
-  surface->DeepCopy(m3c->GetOutput());
+  m3c->SetInputData(image);
+  vtkNew<vtkMultiMaterialSmooth> smoother;
+  smoother->SetInputConnection(m3c->GetOutputPort());
+  vtkPolyDataAlgorithm* last = smooth ? static_cast<vtkPolyDataAlgorithm*>(smoother) : m3c;
+  last->Update();
+  surface->DeepCopy(last->GetOutput());
   return surface;
 }
 
@@ -140,7 +130,7 @@ int Audit(vtkPolyData* input, vtkPolyData* output, double spacing)
 int main(int argc, char* argv[])
 {
   int threads = 2, repeats = 3;
-  bool quadric = true;
+  bool quadric = true, smooth = true;
   int once = -1;
   std::string input = "/usr/share/mricron/templates/aal.nii.gz";
   for (int i = 1; i < argc; ++i)
@@ -152,6 +142,10 @@ int main(int argc, char* argv[])
     else if (!std::strcmp(argv[i], "--repeats") && i + 1 < argc)
     {
       repeats = std::max(1, std::atoi(argv[++i]));
+    }
+    else if (!std::strcmp(argv[i], "--unsmoothed"))
+    {
+      smooth = false;
     }
     else if (!std::strcmp(argv[i], "--skip-quadric"))
     {
@@ -165,7 +159,8 @@ int main(int argc, char* argv[])
     else if (argv[i][0] == '-')
     {
       std::cerr << "usage: " << argv[0]
-                << " [--threads N] [--repeats R] [--skip-quadric] [--once METHOD] [INPUT]\n";
+                << " [--threads N] [--repeats R] [--unsmoothed] [--skip-quadric] [--once METHOD]"
+                   " [INPUT]\n";
       return 2;
     }
     else
@@ -174,12 +169,13 @@ int main(int argc, char* argv[])
     }
   }
   std::cout << std::unitbuf; // progress shows while the long runs go
+  KeepFreedMemory();
   vtkSMPTools::Initialize(threads);
   const MachineInfo machine = GetMachineInfo();
   std::cout << "machine: " << machine.CpuModel << ", " << machine.ProcessorCount
             << " processors; VTK " << machine.VTKVersion << ", SMP " << machine.SMPBackend
             << " with " << machine.SMPThreads << " threads\n";
-  const auto surface = LoadSurface(input);
+  const auto surface = LoadSurface(input, smooth);
   if (surface->GetNumberOfCells() == 0)
   {
     std::cerr << "error: no surface from " << input << "\n";
@@ -191,8 +187,9 @@ int main(int argc, char* argv[])
     spacing =
       std::max({ voxel->GetComponent(0, 0), voxel->GetComponent(0, 1), voxel->GetComponent(0, 2) });
   }
-  std::cout << "input: " << input << ": " << surface->GetNumberOfCells() << " triangles, "
-            << surface->GetNumberOfPoints() << " points\n";
+  std::cout << "input: " << input << (smooth ? " (smoothed)" : "") << ": "
+            << surface->GetNumberOfCells() << " triangles, " << surface->GetNumberOfPoints()
+            << " points\n";
 
   if (once >= 0)
   {

@@ -1,54 +1,32 @@
-# BenchmarkExtraction: a plain timing program (not a test, not registered with ctest) that
-# compares M3C with VTK's discrete flying edges on label images.
-add_executable(BenchmarkExtraction BenchmarkExtraction.cxx)
-target_link_libraries(BenchmarkExtraction
+# Plain timing programs (not tests, not registered with ctest), at build/bin/:
+# BenchmarkExtraction compares M3C with VTK's discrete flying edges on label images,
+# BenchmarkSmoothing the smoothing filter with VTK's windowed-sinc smoother,
+# BenchmarkDecimation the decimation filter with vtkQuadricDecimation.
+add_library(BenchmarkCommon STATIC BenchmarkCommon.cxx)
+target_link_libraries(BenchmarkCommon
+  PUBLIC
+    VTK::CommonCore
+    VTK::CommonDataModel
   PRIVATE
-    MultiMaterial::FiltersMultiMaterial
-    VTK::CommonCore
-    VTK::CommonDataModel
     VTK::CommonExecutionModel
-    VTK::FiltersGeneral # vtkDiscreteFlyingEdges3D
-    VTK::IOImage        # NIfTI and MetaImage readers
-    VTK::IOXML)         # .vti input
-vtk_module_autoinit(
-  TARGETS BenchmarkExtraction
-  MODULES
-    MultiMaterial::FiltersMultiMaterial
-    VTK::CommonCore
-    VTK::CommonDataModel
-    VTK::CommonExecutionModel
-    VTK::FiltersGeneral
-    VTK::IOImage
-    VTK::IOXML)
-# Documented location: build/bin/BenchmarkExtraction.
-set_target_properties(BenchmarkExtraction PROPERTIES
-  RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")
+    VTK::IOImage # NIfTI and MetaImage readers
+    VTK::IOXML)  # .vti input
 
-# BenchmarkDecimation: vtkMultiMaterialDecimate against vtkQuadricDecimation, and the
-# contract of the 95% result (uses the test suite's mesh checks).
-add_executable(BenchmarkDecimation
-  BenchmarkDecimation.cxx
-  ../Cxx/DecimationChecks.cxx
-  ../Cxx/MeshChecks.cxx)
+set(benchmark_modules
+  MultiMaterial::FiltersMultiMaterial
+  VTK::CommonCore
+  VTK::CommonDataModel
+  VTK::CommonExecutionModel
+  VTK::FiltersCore    # vtkWindowedSincPolyDataFilter, vtkQuadricDecimation
+  VTK::FiltersGeneral # vtkDiscreteFlyingEdges3D
+  VTK::IOImage
+  VTK::IOXML)
+foreach (benchmark IN ITEMS BenchmarkExtraction BenchmarkSmoothing BenchmarkDecimation)
+  add_executable(${benchmark} ${benchmark}.cxx)
+  target_link_libraries(${benchmark} PRIVATE BenchmarkCommon ${benchmark_modules})
+  vtk_module_autoinit(TARGETS ${benchmark} MODULES ${benchmark_modules})
+  set_target_properties(${benchmark} PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")
+endforeach ()
+# BenchmarkDecimation audits its results with the test suite's mesh checks.
+target_sources(BenchmarkDecimation PRIVATE ../Cxx/DecimationChecks.cxx ../Cxx/MeshChecks.cxx)
 target_include_directories(BenchmarkDecimation PRIVATE ../Cxx)
-target_link_libraries(BenchmarkDecimation
-  PRIVATE
-    MultiMaterial::FiltersMultiMaterial
-    VTK::CommonCore
-    VTK::CommonDataModel
-    VTK::CommonExecutionModel
-    VTK::FiltersCore  # vtkQuadricDecimation
-    VTK::IOImage
-    VTK::IOXML)
-vtk_module_autoinit(
-  TARGETS BenchmarkDecimation
-  MODULES
-    MultiMaterial::FiltersMultiMaterial
-    VTK::CommonCore
-    VTK::CommonDataModel
-    VTK::CommonExecutionModel
-    VTK::FiltersCore
-    VTK::IOImage
-    VTK::IOXML)
-set_target_properties(BenchmarkDecimation PROPERTIES
-  RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")

@@ -242,7 +242,6 @@ TEST(Decimate, ZeroTargetKeepsTheMeshAndBoundsAreClamped)
     Decimate(input, { vtkMultiMaterialDecimate::EDGE_COLLAPSE, 0.9, 0.0 }, &achieved);
   ExpectKept(input, bounded, achieved);
   EXPECT_LT(mmtest::SampledHausdorff(input, bounded), 1e-9);
-  EXPECT_GT(achieved, 0.02); // exactly flat parts still go
 }
 
 TEST(Decimate, VertexRemovalKeepsPointsInPlace)

@@ -78,11 +78,11 @@ class Decimation(ToolTestCase):
 
     def test_bad_values_fail_cleanly(self):
         cases = [
-            (["--decimate", "1.5"], "between 0 and 1"),
-            (["--decimate", "-0.1"], "between 0 and 1"),
-            (["--decimate", "half"], "not a finite number"),
-            (["--decimate", "nan"], "not a finite number"),
-            (["--decimate", "0.5", "--max-error", "-1"], "must not be negative"),
+            (["--decimate", "1.5"], "a number in [0, 1]"),
+            (["--decimate", "-0.1"], "a number in [0, 1]"),
+            (["--decimate", "half"], "a number in [0, 1]"),
+            (["--decimate", "nan"], "a number in [0, 1]"),
+            (["--decimate", "0.5", "--max-error", "-1"], "a distance >= 0"),
             (["--decimate", "0.5", "--decimate-method", "fast"], "edge-collapse or vertex-removal"),
             (["--max-error", "0.5"], "need --decimate"),
             (["--decimate-method", "vertex-removal"], "need --decimate"),
