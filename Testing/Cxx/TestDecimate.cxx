@@ -34,7 +34,10 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <map>
+#include <memory>
 #include <random>
+#include <set>
 #include <string>
 #include <tuple>
 
@@ -117,13 +120,28 @@ vtkSmartPointer<vtkPolyData> Decimate(
   return mesh;
 }
 
-// Everything decimation promises, for an input and its decimated output.
-void ExpectKept(vtkPolyData* input, vtkPolyData* output, double achieved)
+// What an input's decimations are compared with (computed once per input).
+struct Reference
 {
+  explicit Reference(vtkPolyData* input)
+    : Mesh(input)
+    , Pairs(mmtest::MaterialPairs(input))
+    , Topology(mmtest::MaterialTopology(input, 0))
+  {
+  }
+  vtkSmartPointer<vtkPolyData> Mesh;
+  std::set<std::pair<long long, long long>> Pairs;
+  std::map<long long, mmtest::SurfaceTopology> Topology;
+};
+
+// Everything decimation promises, for an input and its decimated output.
+void ExpectKept(const Reference& reference, vtkPolyData* output, double achieved)
+{
+  vtkPolyData* input = reference.Mesh;
   const auto report = mmtest::CheckInvariants(output, 0);
   EXPECT_TRUE(report.ok()) << mmtest::Describe(report);
-  EXPECT_EQ(mmtest::MaterialPairs(output), mmtest::MaterialPairs(input));
-  const auto before = mmtest::MaterialTopology(input, 0);
+  EXPECT_EQ(mmtest::MaterialPairs(output), reference.Pairs);
+  const auto& before = reference.Topology;
   const auto after = mmtest::MaterialTopology(output, 0);
   ASSERT_EQ(after.size(), before.size());
   for (const auto& [label, topology] : before)
@@ -157,7 +175,7 @@ TEST_P(RandomVolume, KeepsTheContractAndTheTopology)
       const auto input = Extract(BallVolume(28, 5, noise, seed));
       double achieved = 0;
       const auto output = Decimate(input, { method, target }, &achieved);
-      ExpectKept(input, output, achieved);
+      ExpectKept(Reference(input), output, achieved);
       EXPECT_LE(achieved, target + 0.002);
       if (noise == 0.0)
       {
@@ -189,7 +207,7 @@ TEST(Decimate, MaximumErrorBoundsTheDistanceToTheInput)
     {
       double achieved = 0;
       const auto output = Decimate(input, { method, 0.99, bound }, &achieved);
-      ExpectKept(input, output, achieved);
+      ExpectKept(Reference(input), output, achieved);
       EXPECT_LE(mmtest::SampledHausdorff(input, output), bound);
       EXPECT_GT(achieved, 0.3) << "bound " << bound; // flat parts still go
       EXPECT_LT(achieved, 0.98) << "bound " << bound;
@@ -240,7 +258,7 @@ TEST(Decimate, ZeroTargetKeepsTheMeshAndBoundsAreClamped)
   // A zero error bound allows no step that moves the surface.
   const auto bounded =
     Decimate(input, { vtkMultiMaterialDecimate::EDGE_COLLAPSE, 0.9, 0.0 }, &achieved);
-  ExpectKept(input, bounded, achieved);
+  ExpectKept(Reference(input), bounded, achieved);
   EXPECT_LT(mmtest::SampledHausdorff(input, bounded), 1e-9);
 }
 
@@ -435,7 +453,7 @@ TEST_P(DecimationBaseline, MatchesBaseline)
     "_decimated_" + (method == vtkMultiMaterialDecimate::VERTEX_REMOVAL ? "vr" : "ec") + ".vtp";
   if (mmtest::UpdatingBaselines())
   {
-    ExpectKept(input, output, achieved); // never store a broken mesh
+    ExpectKept(Reference(input), output, achieved); // never store a broken mesh
     ASSERT_FALSE(HasFailure());
     ASSERT_TRUE(mmtest::WriteBaseline(output, path)) << path;
     GTEST_SKIP() << "wrote " << path;
@@ -462,9 +480,20 @@ constexpr bool Sanitized = true;
 constexpr bool Sanitized = false;
 #endif
 
-vtkSmartPointer<vtkPolyData> AtlasSurface(const std::string& name)
+// An atlas's surface with its reference figures, computed once per test program.
+struct AtlasReference : Reference
 {
-  static std::map<std::string, vtkSmartPointer<vtkPolyData>> cache;
+  explicit AtlasReference(vtkPolyData* input)
+    : Reference(input)
+    , Materials(mmtest::CheckInvariants(input, 0, { false }).materials)
+  {
+  }
+  std::vector<m3c::MaterialMeasure> Materials;
+};
+
+const AtlasReference* Atlas(const std::string& name)
+{
+  static std::map<std::string, std::unique_ptr<AtlasReference>> cache;
   if (!cache.count(name))
   {
     const std::string path = std::string(MULTIMATERIAL_ATLAS_DIR) + "/" + name;
@@ -475,9 +504,9 @@ vtkSmartPointer<vtkPolyData> AtlasSurface(const std::string& name)
     vtkNew<vtkNIFTIImageReader> reader;
     reader->SetFileName(path.c_str());
     reader->Update();
-    cache[name] = Extract(reader->GetOutput());
+    cache[name] = std::make_unique<AtlasReference>(Extract(reader->GetOutput()));
   }
-  return cache[name];
+  return cache[name].get();
 }
 
 class AtlasDecimation : public ::testing::TestWithParam<std::tuple<std::string, double>>
@@ -491,16 +520,17 @@ TEST_P(AtlasDecimation, KeepsEveryInvariant)
   {
     GTEST_SKIP() << "sanitizer build: AAL at 50% stands for the atlas cases";
   }
-  const auto input = AtlasSurface(name);
-  ASSERT_TRUE(input) << name << " is missing: install Debian's mricron-data";
+  const AtlasReference* atlas = Atlas(name);
+  ASSERT_TRUE(atlas) << name << " is missing: install Debian's mricron-data";
+  vtkPolyData* input = atlas->Mesh;
   double achieved = 0;
   const auto output =
     Decimate(input, { vtkMultiMaterialDecimate::EDGE_COLLAPSE, target }, &achieved);
-  ExpectKept(input, output, achieved);
+  ExpectKept(*atlas, output, achieved);
   EXPECT_NEAR(achieved, target, 0.005);
   // Within two voxels of the input everywhere, and each material's volume kept.
   EXPECT_LT(mmtest::SampledHausdorff(input, output, 50000), 2.0);
-  const auto before = mmtest::CheckInvariants(input, 0, { false }).materials;
+  const auto& before = atlas->Materials;
   const auto after = mmtest::CheckInvariants(output, 0, { false }).materials;
   ASSERT_EQ(before.size(), after.size());
   std::vector<double> changes;
@@ -527,11 +557,12 @@ TEST(AtlasDecimation, VertexRemovalOnAAL)
   {
     GTEST_SKIP() << "sanitizer build: AAL at 50% stands for the atlas cases";
   }
-  const auto input = AtlasSurface("aal.nii.gz");
-  ASSERT_TRUE(input);
+  const AtlasReference* atlas = Atlas("aal.nii.gz");
+  ASSERT_TRUE(atlas);
   double achieved = 0;
-  const auto output = Decimate(input, { vtkMultiMaterialDecimate::VERTEX_REMOVAL, 0.9 }, &achieved);
-  ExpectKept(input, output, achieved);
+  const auto output =
+    Decimate(atlas->Mesh, { vtkMultiMaterialDecimate::VERTEX_REMOVAL, 0.9 }, &achieved);
+  ExpectKept(*atlas, output, achieved);
   EXPECT_NEAR(achieved, 0.9, 0.005);
 }
 }
