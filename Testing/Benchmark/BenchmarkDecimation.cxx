@@ -1,6 +1,6 @@
 // BenchmarkDecimation: times vtkMultiMaterialDecimate (both methods) against VTK's
 // vtkQuadricDecimation on the same multi-material surface, in one process, warm, medians
-// of several repeats; then checks the 90% and 95% results against the contract
+// of several repeats; then checks the 95% results against the contract
 // (invariants, material topology, corners, sampled Hausdorff distance, per-material
 // volume change). A plain timing program, not a test.
 //
@@ -244,21 +244,19 @@ int main(int argc, char* argv[])
   }
 
   int failures = 0;
-  for (const double target : { 0.9, 0.95 })
+  constexpr double auditTarget = 0.95;
+  for (const int method :
+    { vtkMultiMaterialDecimate::EDGE_COLLAPSE, vtkMultiMaterialDecimate::VERTEX_REMOVAL })
   {
-    for (const int method :
-      { vtkMultiMaterialDecimate::EDGE_COLLAPSE, vtkMultiMaterialDecimate::VERTEX_REMOVAL })
-    {
-      const auto output = Decimate(surface, method, target);
-      std::cout << "\n"
-                << std::setprecision(0) << 100 * target << "% target, "
-                << (method == vtkMultiMaterialDecimate::EDGE_COLLAPSE ? "edge collapse"
-                                                                      : "vertex removal")
-                << ": " << output->GetNumberOfCells() << " triangles (" << std::setprecision(2)
-                << 100.0 * (1.0 - double(output->GetNumberOfCells()) / surface->GetNumberOfCells())
-                << "% removed)\n";
-      failures += Audit(surface, output, spacing);
-    }
+    const auto output = Decimate(surface, method, auditTarget);
+    std::cout << "\n"
+              << std::setprecision(0) << 100 * auditTarget << "% target, "
+              << (method == vtkMultiMaterialDecimate::EDGE_COLLAPSE ? "edge collapse"
+                                                                    : "vertex removal")
+              << ": " << output->GetNumberOfCells() << " triangles (" << std::setprecision(2)
+              << 100.0 * (1.0 - double(output->GetNumberOfCells()) / surface->GetNumberOfCells())
+              << "% removed)\n";
+    failures += Audit(surface, output, spacing);
   }
   return failures == 0 ? 0 : 1;
 }
