@@ -1,11 +1,13 @@
 # The module: thin VTK filter classes over a VTK-free algorithm core (Core/).
 set(classes
+  vtkMultiMaterialDecimate
   vtkMultiMaterialMarchingCubes
   vtkMultiMaterialSmooth)
 
 set(core_sources
   Core/CellCrossings.cxx
   Core/CubeCases.cxx
+  Core/Decimation.cxx
   Core/LabelGrid.cxx
   Core/MaterialClosure.cxx
   Core/MeshMeasures.cxx
@@ -16,6 +18,7 @@ set(core_sources
 set(core_headers
   Core/CellCrossings.h
   Core/CubeCases.h
+  Core/Decimation.h
   Core/LabelGrid.h
   Core/MaterialClosure.h
   Core/MeshMeasures.h

@@ -4,11 +4,13 @@ include(GoogleTest)
 # One GoogleTest program for the C++ suite: the core (no pipeline) and the filters.
 add_executable(MultiMaterialTests
   Cxx/BaselineCompare.cxx
+  Cxx/DecimationChecks.cxx
   Cxx/MeshChecks.cxx
   Cxx/TestAtlases.cxx
   Cxx/TestBadInput.cxx
   Cxx/TestCellCrossings.cxx
   Cxx/TestCubeCases.cxx
+  Cxx/TestDecimate.cxx
   Cxx/TestExtraction.cxx
   Cxx/TestImages.cxx
   Cxx/TestMeshChecks.cxx

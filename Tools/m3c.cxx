@@ -7,6 +7,7 @@
 
 #include "NrrdHeaderCheck.h"
 #include "Screenshot.h"
+#include "vtkMultiMaterialDecimate.h"
 #include "vtkMultiMaterialMarchingCubes.h"
 #include "vtkMultiMaterialSmooth.h"
 
@@ -105,6 +106,13 @@ const char* const UsageText =
   "  --pass-band K          windowed-sinc: pass band in (0, 2) (default 0.15)\n"
   "  --smooth-constraint D  how far a node may move: a distance, 'auto' (default:\n"
   "                         half the smallest voxel spacing) or 'none'\n"
+  "  --decimate R           remove the fraction R (0 to 1) of the triangles with\n"
+  "                         vtkMultiMaterialDecimate (default 0: off); materials stay\n"
+  "                         closed, junction curves and corners stay\n"
+  "  --max-error D          with --decimate: keep the surface within distance D of the\n"
+  "                         undecimated one (world units; default no bound)\n"
+  "  --decimate-method M    with --decimate: edge-collapse (default, quadric error) or\n"
+  "                         vertex-removal (M3C's criteria; points never move)\n"
   "  --stats FILE.json      write per-material figures (triangles, area, enclosed\n"
   "                         volume, voxel count and volume, closed) as JSON\n"
   "  --screenshot FILE.png  render the surface offscreen (1200 x 900, one colour per\n"
@@ -475,6 +483,10 @@ struct Options
   double Relaxation = 0.5;
   double PassBand = 0.15;
   double SmoothConstraint = 0.0; // 0: automatic, < 0: none
+  double Decimate = 0.0;         // fraction of the triangles to remove; 0: no decimation
+  double MaxError = -1.0;        // negative: no bound
+  int DecimateMethod = vtkMultiMaterialDecimate::EDGE_COLLAPSE;
+  bool DecimateOptionsGiven = false; // --max-error or --decimate-method
   bool Quiet = false;
   InputFormat Reader = InputFormat::NIfTI;
   OutputFormat Writer = OutputFormat::XMLPolyData;
@@ -566,6 +578,9 @@ long long ParseInteger(const std::string& text, const std::string& option)
 // "a,b,c" -> labels; duplicates are dropped, keeping the first (it decides priority).
 // A finite number in (low, high), or (low, high] when the top is allowed; `range` says
 // which in the error message.
+// A `low` for ParseReal that lets 0 in (ParseReal's low bound is exclusive).
+const double ZeroAllowed = std::nextafter(0.0, -1.0);
+
 double ParseReal(const std::string& text, const std::string& option, double low, double high,
   bool highAllowed, const std::string& range)
 {
@@ -757,6 +772,34 @@ bool ParseCommandLine(int argc, char* argv[], Options& options)
         ? -1.0
         : ParseReal(value, name, 0.0, HUGE_VAL, false, "a positive distance, auto or none");
     }
+    else if (name == "--decimate")
+    {
+      options.Decimate = ParseReal(takeValue(), name, ZeroAllowed, 1.0, true, "a number in [0, 1]");
+    }
+    else if (name == "--max-error")
+    {
+      options.MaxError =
+        ParseReal(takeValue(), name, ZeroAllowed, HUGE_VAL, false, "a distance >= 0");
+      options.DecimateOptionsGiven = true;
+    }
+    else if (name == "--decimate-method")
+    {
+      const std::string method = takeValue();
+      options.DecimateOptionsGiven = true;
+      if (method == "edge-collapse")
+      {
+        options.DecimateMethod = vtkMultiMaterialDecimate::EDGE_COLLAPSE;
+      }
+      else if (method == "vertex-removal")
+      {
+        options.DecimateMethod = vtkMultiMaterialDecimate::VERTEX_REMOVAL;
+      }
+      else
+      {
+        UsageFail(
+          "--decimate-method must be edge-collapse or vertex-removal, not " + Quoted(method));
+      }
+    }
     else if (name == "--stats")
     {
       options.StatsPath = takeValue();
@@ -800,6 +843,10 @@ bool ParseCommandLine(int argc, char* argv[], Options& options)
   if (!options.StatsPath.empty() && options.StatsPath == options.Output)
   {
     UsageFail("--stats and -o name the same file " + Quoted(options.Output));
+  }
+  if (options.DecimateOptionsGiven && options.Decimate == 0.0)
+  {
+    UsageFail("--max-error and --decimate-method need --decimate R with R > 0");
   }
   if (options.Screenshot.CutAway && options.ScreenshotPath.empty())
   {
@@ -1165,6 +1212,7 @@ struct MeshResult
   int CellSize = 3; // 3 triangles, 2 segments
   std::vector<long long> CellPoints;
   std::vector<long long> BoundaryLabels;
+  double AchievedReduction = -1.0; // after --decimate
 };
 
 MeshResult Mesh(vtkImageData* image, const Options& options)
@@ -1196,6 +1244,22 @@ MeshResult Mesh(vtkImageData* image, const Options& options)
   if (options.SmoothIterations > 0)
   {
     steps = { { filter, 0.4 }, { smooth, 0.6 } };
+  }
+  vtkNew<vtkMultiMaterialDecimate> decimate;
+  if (options.Decimate > 0.0)
+  {
+    decimate->SetInputConnection(steps.back().first->GetOutputPort());
+    decimate->SetDecimationMethod(options.DecimateMethod);
+    decimate->SetTargetReduction(options.Decimate);
+    if (options.MaxError >= 0.0)
+    {
+      decimate->SetMaximumError(options.MaxError);
+    }
+    for (auto& step : steps)
+    {
+      step.second *= 0.5;
+    }
+    steps.push_back({ decimate, 0.5 });
   }
 
   vtkNew<MessageCollector> messages;
@@ -1288,6 +1352,10 @@ MeshResult Mesh(vtkImageData* image, const Options& options)
       ")");
   }
   result.BoundaryLabels = Flatten<long long>(labels);
+  if (options.Decimate > 0.0)
+  {
+    result.AchievedReduction = decimate->GetAchievedReduction();
+  }
   return result;
 }
 
@@ -1713,6 +1781,10 @@ void PrintSummary(vtkImageData* image, const MeshResult& mesh, const Analysis& a
   std::printf("  points     %s\n", WithThousands(mesh.Surface->GetNumberOfPoints()).c_str());
   std::printf("  %-10s %s\n", mesh.CellSize == 3 ? "triangles" : "segments",
     WithThousands(static_cast<long long>(numCells)).c_str());
+  if (mesh.AchievedReduction >= 0.0)
+  {
+    std::printf("  decimated  %.1f%% of the triangles removed\n", 100.0 * mesh.AchievedReduction);
+  }
   std::printf("  closed     %zu of %zu materials", analysis.ClosedCount, analysis.Materials.size());
   if (!analysis.OpenLabels.empty())
   {

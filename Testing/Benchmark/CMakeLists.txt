@@ -1,6 +1,7 @@
 # Plain timing programs (not tests, not registered with ctest), at build/bin/:
 # BenchmarkExtraction compares M3C with VTK's discrete flying edges on label images,
-# BenchmarkSmoothing the smoothing filter with VTK's windowed-sinc smoother.
+# BenchmarkSmoothing the smoothing filter with VTK's windowed-sinc smoother,
+# BenchmarkDecimation the decimation filter with vtkQuadricDecimation.
 add_library(BenchmarkCommon STATIC BenchmarkCommon.cxx)
 target_link_libraries(BenchmarkCommon
   PUBLIC
@@ -16,13 +17,16 @@ set(benchmark_modules
   VTK::CommonCore
   VTK::CommonDataModel
   VTK::CommonExecutionModel
-  VTK::FiltersCore    # vtkWindowedSincPolyDataFilter
+  VTK::FiltersCore    # vtkWindowedSincPolyDataFilter, vtkQuadricDecimation
   VTK::FiltersGeneral # vtkDiscreteFlyingEdges3D
   VTK::IOImage
   VTK::IOXML)
-foreach (benchmark IN ITEMS BenchmarkExtraction BenchmarkSmoothing)
+foreach (benchmark IN ITEMS BenchmarkExtraction BenchmarkSmoothing BenchmarkDecimation)
   add_executable(${benchmark} ${benchmark}.cxx)
   target_link_libraries(${benchmark} PRIVATE BenchmarkCommon ${benchmark_modules})
   vtk_module_autoinit(TARGETS ${benchmark} MODULES ${benchmark_modules})
   set_target_properties(${benchmark} PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")
 endforeach ()
+# BenchmarkDecimation audits its results with the test suite's mesh checks.
+target_sources(BenchmarkDecimation PRIVATE ../Cxx/DecimationChecks.cxx ../Cxx/MeshChecks.cxx)
+target_include_directories(BenchmarkDecimation PRIVATE ../Cxx)
