@@ -33,7 +33,7 @@ option(MULTIMATERIAL_BUILD_FUZZERS "Build the libFuzzer harnesses (needs clang; 
 
 find_package(VTK REQUIRED COMPONENTS
   CommonCore CommonDataModel CommonExecutionModel CommonMath
-  FiltersCore FiltersGeneral IOImage IOXML IOLegacy IOGeometry)
+  FiltersCore FiltersGeneral IOCore IOImage IOXML IOLegacy IOGeometry)
 
 vtk_module_scan(
   MODULE_FILES "${CMAKE_CURRENT_SOURCE_DIR}/Filters/vtk.module"

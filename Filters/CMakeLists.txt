@@ -1,6 +1,7 @@
 # The module: thin VTK filter classes over a VTK-free algorithm core (Core/).
 set(classes
-  vtkMultiMaterialMarchingCubes)
+  vtkMultiMaterialMarchingCubes
+  vtkMultiMaterialVolumeMeshWriter)
 
 set(core_sources
   Core/CubeCases.cxx
@@ -8,7 +9,8 @@ set(core_sources
   Core/MaterialClosure.cxx
   Core/MeshMeasures.cxx
   Core/NodeClassification.cxx
-  Core/SurfaceExtraction.cxx)
+  Core/SurfaceExtraction.cxx
+  Core/VolumeMeshExport.cxx)
 
 set(core_headers
   Core/CubeCases.h
@@ -16,7 +18,8 @@ set(core_headers
   Core/MaterialClosure.h
   Core/MeshMeasures.h
   Core/NodeClassification.h
-  Core/SurfaceExtraction.h)
+  Core/SurfaceExtraction.h
+  Core/VolumeMeshExport.h)
 
 vtk_module_add_module(MultiMaterial::FiltersMultiMaterial
   CLASSES ${classes}

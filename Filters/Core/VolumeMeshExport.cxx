@@ -1,0 +1,908 @@
+#include "VolumeMeshExport.h"
+
+#include "MaterialClosure.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <numeric>
+#include <stdexcept>
+#include <string>
+#include <tuple>
+
+namespace m3c
+{
+namespace
+{
+using Vec3 = std::array<double, 3>;
+
+Vec3 Add(const Vec3& a, const Vec3& b)
+{
+  return { a[0] + b[0], a[1] + b[1], a[2] + b[2] };
+}
+
+Vec3 Sub(const Vec3& a, const Vec3& b)
+{
+  return { a[0] - b[0], a[1] - b[1], a[2] - b[2] };
+}
+
+Vec3 Scale(const Vec3& a, double s)
+{
+  return { a[0] * s, a[1] * s, a[2] * s };
+}
+
+Vec3 Cross(const Vec3& a, const Vec3& b)
+{
+  return { a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0] };
+}
+
+double Dot(const Vec3& a, const Vec3& b)
+{
+  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
+
+double Norm(const Vec3& a)
+{
+  return std::sqrt(Dot(a, a));
+}
+
+constexpr double Infinity = std::numeric_limits<double>::infinity();
+constexpr double Pi = 3.14159265358979323846;
+
+// The triangles seen from their labels: side 2t + k is triangle t seen from its label
+// BoundaryLabels[2t + k], with its corners ordered outward of that label (as stored for
+// component 0, reversed for component 1).
+struct Sides
+{
+  const double* Points;
+  const long long* Triangles;
+  const long long* Labels;
+
+  long long LabelOf(std::size_t side) const { return this->Labels[side]; }
+
+  std::array<long long, 3> OutwardIds(std::size_t side) const
+  {
+    const long long* ids = this->Triangles + 3 * (side / 2);
+    return side % 2 == 0 ? std::array<long long, 3>{ ids[0], ids[1], ids[2] }
+                         : std::array<long long, 3>{ ids[0], ids[2], ids[1] };
+  }
+
+  Vec3 Point(long long id) const
+  {
+    const double* p = this->Points + 3 * id;
+    return { p[0], p[1], p[2] };
+  }
+
+  std::array<Vec3, 3> OutwardCorners(std::size_t side) const
+  {
+    const std::array<long long, 3> ids = this->OutwardIds(side);
+    return { this->Point(ids[0]), this->Point(ids[1]), this->Point(ids[2]) };
+  }
+
+  // Twice the area, pointing out of the side's label.
+  Vec3 OutwardAreaVector(std::size_t side) const
+  {
+    const std::array<Vec3, 3> c = this->OutwardCorners(side);
+    return Cross(Sub(c[1], c[0]), Sub(c[2], c[0]));
+  }
+};
+
+class DisjointSets
+{
+public:
+  explicit DisjointSets(std::size_t count)
+    : Parent(count)
+  {
+    std::iota(this->Parent.begin(), this->Parent.end(), std::size_t(0));
+  }
+
+  std::size_t Find(std::size_t x)
+  {
+    while (this->Parent[x] != x)
+    {
+      this->Parent[x] = this->Parent[this->Parent[x]];
+      x = this->Parent[x];
+    }
+    return x;
+  }
+
+  void Unite(std::size_t a, std::size_t b)
+  {
+    a = this->Find(a);
+    b = this->Find(b);
+    if (a != b)
+    {
+      this->Parent[std::max(a, b)] = std::min(a, b);
+    }
+  }
+
+private:
+  std::vector<std::size_t> Parent;
+};
+
+// One side's use of an edge, for grouping the sides of a label around each edge.
+struct EdgeUse
+{
+  long long Label;
+  long long Low;
+  long long High;
+  std::size_t Side;
+
+  bool operator<(const EdgeUse& other) const
+  {
+    return std::tie(this->Label, this->Low, this->High, this->Side) <
+      std::tie(other.Label, other.Low, other.High, other.Side);
+  }
+};
+
+// Joins the sides of one label around the edge (low, high) that bound the same region:
+// sorted by angle about the edge, each side whose label lies counter-clockwise of it is
+// joined with the next. The sides must alternate; when rounding makes them not (nearly
+// coincident triangles), nothing is joined and the sides are marked unsure.
+void PairAroundEdge(const Sides& sides, const EdgeUse* uses, std::size_t count,
+  DisjointSets& shells, std::vector<char>& unsure)
+{
+  if (count == 2)
+  {
+    shells.Unite(uses[0].Side, uses[1].Side);
+    return;
+  }
+  const Vec3 low = sides.Point(uses[0].Low);
+  Vec3 axis = Sub(sides.Point(uses[0].High), low);
+  const double length = Norm(axis);
+  if (!(length > 0.0))
+  {
+    for (std::size_t i = 0; i < count; ++i)
+    {
+      unsure[uses[i].Side] = 1; // coincident points: no angle to sort by
+    }
+    return;
+  }
+  axis = Scale(axis, 1.0 / length);
+  struct Spoke
+  {
+    double Angle;
+    bool LabelCounterClockwise;
+    std::size_t Side;
+  };
+  std::vector<Spoke> spokes;
+  Vec3 reference{};
+  Vec3 referenceNormal{};
+  for (std::size_t i = 0; i < count; ++i)
+  {
+    const std::size_t side = uses[i].Side;
+    const std::array<long long, 3> ids = sides.OutwardIds(side);
+    long long apex = ids[0];
+    for (const long long id : ids)
+    {
+      if (id != uses[i].Low && id != uses[i].High)
+      {
+        apex = id;
+      }
+    }
+    const Vec3 toApex = Sub(sides.Point(apex), low);
+    const Vec3 spoke = Sub(toApex, Scale(axis, Dot(toApex, axis)));
+    if (i == 0)
+    {
+      reference = spoke;
+      referenceNormal = Cross(axis, spoke);
+    }
+    // The label lies on the side opposite its outward normal.
+    const bool counterClockwise = Dot(sides.OutwardAreaVector(side), Cross(axis, spoke)) < 0.0;
+    spokes.push_back(
+      { std::atan2(Dot(spoke, referenceNormal), Dot(spoke, reference)), counterClockwise, side });
+  }
+  std::sort(spokes.begin(), spokes.end(),
+    [](const Spoke& a, const Spoke& b) { return a.Angle < b.Angle; });
+  bool alternating = true;
+  for (std::size_t i = 0; i < count; ++i)
+  {
+    alternating = alternating &&
+      spokes[i].LabelCounterClockwise != spokes[(i + 1) % count].LabelCounterClockwise;
+  }
+  for (std::size_t i = 0; i < count; ++i)
+  {
+    if (!alternating)
+    {
+      unsure[spokes[i].Side] = 1;
+    }
+    else if (spokes[i].LabelCounterClockwise)
+    {
+      shells.Unite(spokes[i].Side, spokes[(i + 1) % count].Side);
+    }
+  }
+}
+
+// A uniform grid over the triangles' bounding boxes, for the nearest hit along a ray.
+class TriangleGrid
+{
+public:
+  TriangleGrid(const Sides& sides, std::size_t numTriangles)
+    : Surface(sides)
+    , NumTriangles(numTriangles)
+  {
+    Vec3 low = { Infinity, Infinity, Infinity };
+    Vec3 high = { -Infinity, -Infinity, -Infinity };
+    for (std::size_t i = 0; i < 3 * numTriangles; ++i)
+    {
+      const Vec3 p = sides.Point(sides.Triangles[i]);
+      for (int axis = 0; axis < 3; ++axis)
+      {
+        low[axis] = std::min(low[axis], p[axis]);
+        high[axis] = std::max(high[axis], p[axis]);
+      }
+    }
+    this->Diagonal = Norm(Sub(high, low));
+    // Padding keeps points on the box faces inside the first and last cells.
+    const double pad = 1e-9 * this->Diagonal + 1e-300;
+    const double cells = static_cast<double>(std::max<std::size_t>(numTriangles, 1));
+    Vec3 extent{};
+    double volume = 1.0;
+    for (int axis = 0; axis < 3; ++axis)
+    {
+      low[axis] -= pad;
+      high[axis] += pad;
+      extent[axis] = high[axis] - low[axis];
+      volume *= extent[axis];
+    }
+    const double step = std::max(std::cbrt(volume / cells), this->Diagonal / (4.0 * cells));
+    for (int axis = 0; axis < 3; ++axis)
+    {
+      this->Dims[axis] =
+        static_cast<int>(std::clamp(std::ceil(extent[axis] / step), 1.0, 1024.0));
+      this->CellSize[axis] = extent[axis] / this->Dims[axis];
+    }
+    this->Low = low;
+    this->High = high;
+
+    std::vector<std::array<int, 6>> ranges(numTriangles);
+    std::vector<std::size_t> counts(this->CellCount() + 1, 0);
+    for (std::size_t t = 0; t < numTriangles; ++t)
+    {
+      ranges[t] = this->CellRange(t, pad);
+      this->ForCells(ranges[t], [&](std::size_t cell) { ++counts[cell + 1]; });
+    }
+    std::partial_sum(counts.begin(), counts.end(), counts.begin());
+    this->CellStart = counts;
+    this->CellTriangles.resize(counts.back());
+    for (std::size_t t = 0; t < numTriangles; ++t)
+    {
+      this->ForCells(ranges[t], [&](std::size_t cell) { this->CellTriangles[counts[cell]++] = t; });
+    }
+  }
+
+  double GetDiagonal() const { return this->Diagonal; }
+
+  /// Distance from origin along the unit direction to the nearest triangle other than
+  /// `skip`; +inf when there is none.
+  double NearestHit(const Vec3& origin, const Vec3& direction, std::size_t skip) const
+  {
+    double enter = 0.0;
+    double leave = Infinity;
+    if (!ClipToBox(origin, direction, this->Low, this->High, enter, leave))
+    {
+      return Infinity;
+    }
+    int cell[3];
+    int step[3];
+    double next[3];
+    double delta[3];
+    const Vec3 start = Add(origin, Scale(direction, enter));
+    for (int axis = 0; axis < 3; ++axis)
+    {
+      cell[axis] = std::clamp(
+        static_cast<int>((start[axis] - this->Low[axis]) / this->CellSize[axis]), 0,
+        this->Dims[axis] - 1);
+      step[axis] = direction[axis] > 0.0 ? 1 : -1;
+      if (direction[axis] == 0.0)
+      {
+        next[axis] = Infinity;
+        delta[axis] = Infinity;
+        continue;
+      }
+      const double boundary =
+        this->Low[axis] + (cell[axis] + (direction[axis] > 0.0 ? 1 : 0)) * this->CellSize[axis];
+      next[axis] = (boundary - origin[axis]) / direction[axis];
+      delta[axis] = this->CellSize[axis] / std::fabs(direction[axis]);
+    }
+    double nearest = Infinity;
+    while (true)
+    {
+      const std::size_t index = this->CellIndex(cell[0], cell[1], cell[2]);
+      for (std::size_t k = this->CellStart[index]; k < this->CellStart[index + 1]; ++k)
+      {
+        const std::size_t t = this->CellTriangles[k];
+        if (t != skip)
+        {
+          nearest = std::min(nearest, this->HitDistance(origin, direction, t));
+        }
+      }
+      const int axis = next[0] <= next[1] ? (next[0] <= next[2] ? 0 : 2) : (next[1] <= next[2] ? 1 : 2);
+      // Hits beyond this cell may still be beaten by triangles of the next cells.
+      if (nearest <= next[axis] || next[axis] > leave)
+      {
+        return nearest;
+      }
+      cell[axis] += step[axis];
+      if (cell[axis] < 0 || cell[axis] >= this->Dims[axis])
+      {
+        return nearest;
+      }
+      next[axis] += delta[axis];
+    }
+  }
+
+private:
+  static bool ClipToBox(const Vec3& origin, const Vec3& direction, const Vec3& low,
+    const Vec3& high, double& enter, double& leave)
+  {
+    for (int axis = 0; axis < 3; ++axis)
+    {
+      if (direction[axis] == 0.0)
+      {
+        if (origin[axis] < low[axis] || origin[axis] > high[axis])
+        {
+          return false;
+        }
+        continue;
+      }
+      double a = (low[axis] - origin[axis]) / direction[axis];
+      double b = (high[axis] - origin[axis]) / direction[axis];
+      if (a > b)
+      {
+        std::swap(a, b);
+      }
+      enter = std::max(enter, a);
+      leave = std::min(leave, b);
+    }
+    return enter <= leave;
+  }
+
+  // Conservative: a ray through an edge or corner counts as a hit (tolerance on the
+  // barycentric coordinates), and a triangle parallel to the ray counts as hit where the
+  // ray enters its bounding box. A hit reported too near only shortens the free segment
+  // the seed is taken from; a missed one could put the seed in another region.
+  double HitDistance(const Vec3& origin, const Vec3& direction, std::size_t t) const
+  {
+    const Vec3 a = this->Surface.Point(this->Surface.Triangles[3 * t]);
+    const Vec3 b = this->Surface.Point(this->Surface.Triangles[3 * t + 1]);
+    const Vec3 c = this->Surface.Point(this->Surface.Triangles[3 * t + 2]);
+    const Vec3 edge1 = Sub(b, a);
+    const Vec3 edge2 = Sub(c, a);
+    const Vec3 p = Cross(direction, edge2);
+    const double determinant = Dot(edge1, p);
+    constexpr double tolerance = 1e-9;
+    if (std::fabs(determinant) <= 1e-12 * Norm(edge1) * Norm(edge2))
+    {
+      Vec3 low = a;
+      Vec3 high = a;
+      for (int axis = 0; axis < 3; ++axis)
+      {
+        low[axis] = std::min({ a[axis], b[axis], c[axis] }) - tolerance * this->Diagonal;
+        high[axis] = std::max({ a[axis], b[axis], c[axis] }) + tolerance * this->Diagonal;
+      }
+      double enter = 0.0;
+      double leave = Infinity;
+      return ClipToBox(origin, direction, low, high, enter, leave) ? enter : Infinity;
+    }
+    const double inverse = 1.0 / determinant;
+    const Vec3 s = Sub(origin, a);
+    const double u = Dot(s, p) * inverse;
+    if (u < -tolerance || u > 1.0 + tolerance)
+    {
+      return Infinity;
+    }
+    const Vec3 q = Cross(s, edge1);
+    const double v = Dot(direction, q) * inverse;
+    if (v < -tolerance || u + v > 1.0 + tolerance)
+    {
+      return Infinity;
+    }
+    const double distance = Dot(edge2, q) * inverse;
+    if (distance < -tolerance * this->Diagonal)
+    {
+      return Infinity;
+    }
+    return std::max(distance, 0.0);
+  }
+
+  std::array<int, 6> CellRange(std::size_t t, double pad) const
+  {
+    std::array<int, 6> range{};
+    for (int axis = 0; axis < 3; ++axis)
+    {
+      double low = Infinity;
+      double high = -Infinity;
+      for (int k = 0; k < 3; ++k)
+      {
+        const double x = this->Surface.Points[3 * this->Surface.Triangles[3 * t + k] + axis];
+        low = std::min(low, x);
+        high = std::max(high, x);
+      }
+      auto cellOf = [&](double x)
+      {
+        return std::clamp(static_cast<int>((x - this->Low[axis]) / this->CellSize[axis]), 0,
+          this->Dims[axis] - 1);
+      };
+      range[axis] = cellOf(low - pad);
+      range[axis + 3] = cellOf(high + pad);
+    }
+    return range;
+  }
+
+  template <typename Visit>
+  void ForCells(const std::array<int, 6>& range, Visit visit) const
+  {
+    for (int k = range[2]; k <= range[5]; ++k)
+    {
+      for (int j = range[1]; j <= range[4]; ++j)
+      {
+        for (int i = range[0]; i <= range[3]; ++i)
+        {
+          visit(this->CellIndex(i, j, k));
+        }
+      }
+    }
+  }
+
+  std::size_t CellIndex(int i, int j, int k) const
+  {
+    return (static_cast<std::size_t>(k) * this->Dims[1] + j) * this->Dims[0] + i;
+  }
+
+  std::size_t CellCount() const
+  {
+    return static_cast<std::size_t>(this->Dims[0]) * this->Dims[1] * this->Dims[2];
+  }
+
+  const Sides& Surface;
+  std::size_t NumTriangles;
+  Vec3 Low{};
+  Vec3 High{};
+  Vec3 CellSize{};
+  int Dims[3] = { 1, 1, 1 };
+  double Diagonal = 0.0;
+  std::vector<std::size_t> CellStart;
+  std::vector<std::size_t> CellTriangles;
+};
+
+// Generalized winding number of the outward-oriented sides around p (solid angles of
+// van Oosterom and Strackee): an integer for a closed set of sides, whatever p's
+// distance to them, so 0.5 away from the expected value is a clear failure.
+double WindingNumber(const Sides& sides, const std::vector<std::size_t>& of, const Vec3& p)
+{
+  double total = 0.0;
+  for (const std::size_t side : of)
+  {
+    const std::array<Vec3, 3> c = sides.OutwardCorners(side);
+    const Vec3 a = Sub(c[0], p);
+    const Vec3 b = Sub(c[1], p);
+    const Vec3 d = Sub(c[2], p);
+    const double la = Norm(a);
+    const double lb = Norm(b);
+    const double ld = Norm(d);
+    const double numerator = Dot(a, Cross(b, d));
+    const double denominator = la * lb * ld + Dot(a, b) * ld + Dot(a, d) * lb + Dot(b, d) * la;
+    total += 2.0 * std::atan2(numerator, denominator);
+  }
+  return total / (4.0 * Pi);
+}
+
+// The sides of one label that bound one region from one side: a shell.
+struct Shell
+{
+  long long Label;
+  std::vector<std::size_t> Sides; // ascending
+  bool Unsure = false;            // joined without the angular pairing (see PairAroundEdge)
+};
+
+// Casts rays into the region from the shell's triangles, largest first, and returns the
+// confirmed midpoint with the most clearance from the first batch that has one.
+bool SeedShell(const Sides& sides, const TriangleGrid& grid, const Shell& shell,
+  const std::vector<std::size_t>& labelSides, double expectedLabelWinding, RegionSeed& seed)
+{
+  std::vector<std::pair<double, std::size_t>> bySize;
+  for (const std::size_t side : shell.Sides)
+  {
+    const double area = Norm(sides.OutwardAreaVector(side));
+    if (area > 0.0)
+    {
+      bySize.emplace_back(-area, side);
+    }
+  }
+  std::sort(bySize.begin(), bySize.end());
+  constexpr std::size_t batchSize = 8;
+  const double shortest = 1e-9 * grid.GetDiagonal();
+  for (std::size_t first = 0; first < bySize.size(); first += batchSize)
+  {
+    std::vector<RegionSeed> candidates;
+    for (std::size_t k = first; k < std::min(first + batchSize, bySize.size()); ++k)
+    {
+      const std::size_t side = bySize[k].second;
+      const Vec3 areaVector = sides.OutwardAreaVector(side);
+      const Vec3 inward = Scale(areaVector, -1.0 / Norm(areaVector));
+      const std::array<Vec3, 3> c = sides.OutwardCorners(side);
+      const Vec3 centroid = Scale(Add(Add(c[0], c[1]), c[2]), 1.0 / 3.0);
+      const double hit = grid.NearestHit(centroid, inward, side / 2);
+      if (std::isfinite(hit) && hit > shortest)
+      {
+        const Vec3 point = Add(centroid, Scale(inward, 0.5 * hit));
+        candidates.push_back({ shell.Label, { point[0], point[1], point[2] }, 0.5 * hit });
+      }
+    }
+    std::sort(candidates.begin(), candidates.end(),
+      [](const RegionSeed& a, const RegionSeed& b) { return a.clearance > b.clearance; });
+    for (const RegionSeed& candidate : candidates)
+    {
+      const Vec3 p = { candidate.point[0], candidate.point[1], candidate.point[2] };
+      if (std::fabs(WindingNumber(sides, labelSides, p) - expectedLabelWinding) < 0.5 &&
+        (shell.Unsure || std::fabs(WindingNumber(sides, shell.Sides, p) - 1.0) < 0.5))
+      {
+        seed = candidate;
+        return true;
+      }
+    }
+  }
+  return false;
+}
+
+void CheckInput(const double* points, std::size_t numPoints, const long long* triangles,
+  std::size_t numTriangles, const long long* boundaryLabels, long long background)
+{
+  if (numTriangles > 0 && (!points || !triangles || !boundaryLabels))
+  {
+    throw std::invalid_argument("null input array");
+  }
+  constexpr long long largestAttribute = 1LL << 53;
+  std::vector<std::array<long long, 3>> sorted(numTriangles);
+  bool haveMaterial = false;
+  for (std::size_t t = 0; t < numTriangles; ++t)
+  {
+    const long long* ids = triangles + 3 * t;
+    for (int k = 0; k < 3; ++k)
+    {
+      if (ids[k] < 0 || static_cast<std::size_t>(ids[k]) >= numPoints)
+      {
+        throw std::invalid_argument("triangle " + std::to_string(t) + " uses point " +
+          std::to_string(ids[k]) + ", outside [0, " + std::to_string(numPoints) + ")");
+      }
+    }
+    if (ids[0] == ids[1] || ids[1] == ids[2] || ids[0] == ids[2])
+    {
+      throw std::invalid_argument("triangle " + std::to_string(t) + " repeats a point");
+    }
+    const long long* pair = boundaryLabels + 2 * t;
+    if (pair[0] == pair[1])
+    {
+      throw std::invalid_argument("triangle " + std::to_string(t) +
+        " has label " + std::to_string(pair[0]) + " on both sides");
+    }
+    for (int k = 0; k < 2; ++k)
+    {
+      if (pair[k] != background && (pair[k] > largestAttribute || pair[k] < -largestAttribute))
+      {
+        throw std::invalid_argument("label " + std::to_string(pair[k]) +
+          " cannot be a TetGen region attribute exactly (|label| > 2^53)");
+      }
+      haveMaterial = haveMaterial || pair[k] != background;
+    }
+    sorted[t] = { ids[0], ids[1], ids[2] };
+    std::sort(sorted[t].begin(), sorted[t].end());
+  }
+  if (!haveMaterial)
+  {
+    throw std::invalid_argument("the surface bounds no material other than the background");
+  }
+  std::sort(sorted.begin(), sorted.end());
+  const auto twice = std::adjacent_find(sorted.begin(), sorted.end());
+  if (twice != sorted.end())
+  {
+    throw std::invalid_argument("the triangle of points " + std::to_string((*twice)[0]) + ", " +
+      std::to_string((*twice)[1]) + ", " + std::to_string((*twice)[2]) + " is listed twice");
+  }
+  for (const auto& labelAndCount :
+    CountUnmatchedEdges(triangles, 3, numTriangles, boundaryLabels, background))
+  {
+    if (labelAndCount.second != 0)
+    {
+      throw std::invalid_argument("the surface of material " + std::to_string(labelAndCount.first) +
+        " is not closed (" + std::to_string(labelAndCount.second) +
+        " unmatched edges); a volume mesh needs every material closed");
+    }
+  }
+}
+
+// The shells of every label, sorted by label and then by their first side.
+std::vector<Shell> FindShells(const Sides& sides, std::size_t numTriangles)
+{
+  const std::size_t numSides = 2 * numTriangles;
+  std::vector<EdgeUse> uses;
+  uses.reserve(3 * numSides);
+  for (std::size_t side = 0; side < numSides; ++side)
+  {
+    const std::array<long long, 3> ids = sides.OutwardIds(side);
+    for (int k = 0; k < 3; ++k)
+    {
+      const long long a = ids[k];
+      const long long b = ids[(k + 1) % 3];
+      uses.push_back({ sides.LabelOf(side), std::min(a, b), std::max(a, b), side });
+    }
+  }
+  std::sort(uses.begin(), uses.end());
+  DisjointSets shells(numSides);
+  std::vector<char> unsure(numSides, 0);
+  for (std::size_t begin = 0; begin < uses.size();)
+  {
+    std::size_t end = begin + 1;
+    while (end < uses.size() && uses[end].Label == uses[begin].Label &&
+      uses[end].Low == uses[begin].Low && uses[end].High == uses[begin].High)
+    {
+      ++end;
+    }
+    PairAroundEdge(sides, uses.data() + begin, end - begin, shells, unsure);
+    begin = end;
+  }
+  // Roots are the smallest side of each set, so shells come out in order of first side.
+  std::vector<Shell> result;
+  std::vector<std::size_t> shellOfRoot(numSides, std::numeric_limits<std::size_t>::max());
+  for (std::size_t side = 0; side < numSides; ++side)
+  {
+    const std::size_t root = shells.Find(side);
+    if (shellOfRoot[root] == std::numeric_limits<std::size_t>::max())
+    {
+      shellOfRoot[root] = result.size();
+      result.push_back({ sides.LabelOf(side), {}, false });
+    }
+    Shell& shell = result[shellOfRoot[root]];
+    shell.Sides.push_back(side);
+    shell.Unsure = shell.Unsure || unsure[side];
+  }
+  std::stable_sort(result.begin(), result.end(),
+    [](const Shell& a, const Shell& b) { return a.Label < b.Label; });
+  return result;
+}
+
+// Volume enclosed by a shell, outward of its label; positive for the outer shell of a
+// region, negative for the shell of a cavity in it.
+double EnclosedVolume(const Sides& sides, const Shell& shell, const Vec3& centre)
+{
+  double sixTimesVolume = 0.0;
+  for (const std::size_t side : shell.Sides)
+  {
+    const std::array<Vec3, 3> c = sides.OutwardCorners(side);
+    sixTimesVolume += Dot(Sub(c[0], centre), Cross(Sub(c[1], centre), Sub(c[2], centre)));
+  }
+  return sixTimesVolume / 6.0;
+}
+
+std::string Number(double value)
+{
+  char text[32];
+  std::snprintf(text, sizeof(text), "%.17g", value);
+  return text;
+}
+
+// Points and seeds with every digit a double needs, so a reader gets them back exactly.
+void WriteCoordinates(std::ostream& out, const double* p)
+{
+  out << Number(p[0]) << ' ' << Number(p[1]) << ' ' << Number(p[2]);
+}
+
+void WriteMarkerTable(const PiecewiseLinearComplex& complex, std::ostream& out)
+{
+  out << "# facet marker = material pair (BoundaryLabels component 0, component 1);"
+         " background label "
+      << complex.background << "\n";
+  for (const InterfaceMarker& pair : complex.interfaces)
+  {
+    out << "#   marker " << pair.marker << ": " << pair.label0 << ' ' << pair.label1 << "\n";
+  }
+}
+}
+
+const InterfaceMarker* PiecewiseLinearComplex::InterfaceOf(int marker) const
+{
+  if (marker < 1 || static_cast<std::size_t>(marker) > this->interfaces.size())
+  {
+    return nullptr;
+  }
+  return &this->interfaces[static_cast<std::size_t>(marker) - 1];
+}
+
+PiecewiseLinearComplex BuildPiecewiseLinearComplex(const double* points, std::size_t numPoints,
+  const long long* triangles, std::size_t numTriangles, const long long* boundaryLabels,
+  long long background)
+{
+  CheckInput(points, numPoints, triangles, numTriangles, boundaryLabels, background);
+  PiecewiseLinearComplex complex;
+  complex.background = background;
+
+  // Facets: the used points in their order, and one marker per distinct pair.
+  std::vector<long long> newId(numPoints, -1);
+  for (std::size_t i = 0; i < 3 * numTriangles; ++i)
+  {
+    newId[triangles[i]] = 0;
+  }
+  long long used = 0;
+  for (std::size_t id = 0; id < numPoints; ++id)
+  {
+    if (newId[id] == 0)
+    {
+      newId[id] = used++;
+      complex.points.insert(complex.points.end(), points + 3 * id, points + 3 * id + 3);
+    }
+  }
+  complex.triangles.resize(3 * numTriangles);
+  std::vector<std::pair<long long, long long>> pairs(numTriangles);
+  for (std::size_t t = 0; t < numTriangles; ++t)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      complex.triangles[3 * t + k] = newId[triangles[3 * t + k]];
+    }
+    pairs[t] = { boundaryLabels[2 * t], boundaryLabels[2 * t + 1] };
+  }
+  std::vector<std::pair<long long, long long>> distinct = pairs;
+  std::sort(distinct.begin(), distinct.end());
+  distinct.erase(std::unique(distinct.begin(), distinct.end()), distinct.end());
+  if (distinct.size() >= static_cast<std::size_t>(std::numeric_limits<int>::max()))
+  {
+    throw std::invalid_argument("too many material pairs for int facet markers");
+  }
+  for (std::size_t i = 0; i < distinct.size(); ++i)
+  {
+    complex.interfaces.push_back(
+      { distinct[i].first, distinct[i].second, static_cast<int>(i + 1) });
+  }
+  complex.facetMarkers.resize(numTriangles);
+  for (std::size_t t = 0; t < numTriangles; ++t)
+  {
+    complex.facetMarkers[t] =
+      static_cast<int>(std::lower_bound(distinct.begin(), distinct.end(), pairs[t]) -
+        distinct.begin() + 1);
+  }
+
+  // Seeds and holes, from the outer shells of the regions.
+  const Sides sides{ complex.points.data(), complex.triangles.data(), boundaryLabels };
+  const TriangleGrid grid(sides, numTriangles);
+  Vec3 centre = { 0.0, 0.0, 0.0 };
+  for (std::size_t i = 0; i < complex.points.size(); ++i)
+  {
+    centre[i % 3] += complex.points[i] / static_cast<double>(used);
+  }
+  const std::vector<Shell> shells = FindShells(sides, numTriangles);
+  for (std::size_t first = 0; first < shells.size();)
+  {
+    const long long label = shells[first].Label;
+    std::size_t end = first;
+    std::vector<std::size_t> labelSides;
+    for (; end < shells.size() && shells[end].Label == label; ++end)
+    {
+      labelSides.insert(labelSides.end(), shells[end].Sides.begin(), shells[end].Sides.end());
+    }
+    const bool isBackground = label == background;
+    for (std::size_t s = first; s < end; ++s)
+    {
+      const Shell& shell = shells[s];
+      if (!shell.Unsure && !(EnclosedVolume(sides, shell, centre) > 0.0))
+      {
+        continue; // the shell of a cavity, or (background) the outside of everything
+      }
+      RegionSeed seed{};
+      // The background's sides wind -1 around the materials and 0 in the background.
+      if (SeedShell(sides, grid, shell, labelSides, isBackground ? 0.0 : 1.0, seed))
+      {
+        (isBackground ? complex.holes : complex.regions).push_back(seed);
+      }
+      else if (!shell.Unsure)
+      {
+        throw std::runtime_error("no interior point found for a region of " +
+          (isBackground ? std::string("the background") : "material " + std::to_string(label)) +
+          " (does the surface intersect itself?)");
+      }
+    }
+    first = end;
+  }
+  return complex;
+}
+
+void WriteTetGenSmesh(const PiecewiseLinearComplex& complex, std::ostream& out)
+{
+  out << "# TetGen piecewise-linear complex of a multi-material surface (m3c)\n";
+  WriteMarkerTable(complex, out);
+  out << "# region attribute = material label; mesh with: tetgen -pA FILE.smesh\n";
+  out << "# part 1: nodes\n" << complex.points.size() / 3 << " 3 0 0\n";
+  for (std::size_t i = 0; i < complex.points.size() / 3; ++i)
+  {
+    out << i + 1 << ' ';
+    WriteCoordinates(out, complex.points.data() + 3 * i);
+    out << '\n';
+  }
+  out << "# part 2: facets (corners, marker)\n" << complex.facetMarkers.size() << " 1\n";
+  for (std::size_t t = 0; t < complex.facetMarkers.size(); ++t)
+  {
+    const long long* ids = complex.triangles.data() + 3 * t;
+    out << "3 " << ids[0] + 1 << ' ' << ids[1] + 1 << ' ' << ids[2] + 1 << ' '
+        << complex.facetMarkers[t] << '\n';
+  }
+  out << "# part 3: holes (background regions enclosed by materials)\n"
+      << complex.holes.size() << '\n';
+  for (std::size_t i = 0; i < complex.holes.size(); ++i)
+  {
+    out << i + 1 << ' ';
+    WriteCoordinates(out, complex.holes[i].point);
+    out << '\n';
+  }
+  out << "# part 4: regions (seed, attribute = material label)\n" << complex.regions.size() << '\n';
+  for (std::size_t i = 0; i < complex.regions.size(); ++i)
+  {
+    out << i + 1 << ' ';
+    WriteCoordinates(out, complex.regions[i].point);
+    out << ' ' << complex.regions[i].label << '\n';
+  }
+}
+
+void WriteMedit(const PiecewiseLinearComplex& complex, std::ostream& out)
+{
+  out << "MeshVersionFormatted 2\n";
+  out << "# multi-material surface (m3c); triangle reference = facet marker\n";
+  WriteMarkerTable(complex, out);
+  for (const RegionSeed& seed : complex.regions)
+  {
+    out << "# region seed of material " << seed.label << ": ";
+    WriteCoordinates(out, seed.point);
+    out << '\n';
+  }
+  for (const RegionSeed& hole : complex.holes)
+  {
+    out << "# hole (enclosed background): ";
+    WriteCoordinates(out, hole.point);
+    out << '\n';
+  }
+  out << "Dimension 3\nVertices\n" << complex.points.size() / 3 << '\n';
+  for (std::size_t i = 0; i < complex.points.size() / 3; ++i)
+  {
+    WriteCoordinates(out, complex.points.data() + 3 * i);
+    out << " 0\n";
+  }
+  out << "Triangles\n" << complex.facetMarkers.size() << '\n';
+  for (std::size_t t = 0; t < complex.facetMarkers.size(); ++t)
+  {
+    const long long* ids = complex.triangles.data() + 3 * t;
+    out << ids[0] + 1 << ' ' << ids[1] + 1 << ' ' << ids[2] + 1 << ' ' << complex.facetMarkers[t]
+        << '\n';
+  }
+  out << "End\n";
+}
+
+void WriteGmsh(const PiecewiseLinearComplex& complex, std::ostream& out)
+{
+  out << "$MeshFormat\n2.2 0 8\n$EndMeshFormat\n";
+  out << "$PhysicalNames\n" << complex.interfaces.size() << '\n';
+  for (const InterfaceMarker& pair : complex.interfaces)
+  {
+    out << "2 " << pair.marker << " \"interface " << pair.label0 << ' ' << pair.label1 << "\"\n";
+  }
+  out << "$EndPhysicalNames\n";
+  out << "$Nodes\n" << complex.points.size() / 3 << '\n';
+  for (std::size_t i = 0; i < complex.points.size() / 3; ++i)
+  {
+    out << i + 1 << ' ';
+    WriteCoordinates(out, complex.points.data() + 3 * i);
+    out << '\n';
+  }
+  out << "$EndNodes\n";
+  out << "$Elements\n" << complex.facetMarkers.size() << '\n';
+  for (std::size_t t = 0; t < complex.facetMarkers.size(); ++t)
+  {
+    const long long* ids = complex.triangles.data() + 3 * t;
+    const int marker = complex.facetMarkers[t];
+    // Element type 2 (3-node triangle), two tags: physical and elementary entity.
+    out << t + 1 << " 2 2 " << marker << ' ' << marker << ' ' << ids[0] + 1 << ' ' << ids[1] + 1
+        << ' ' << ids[2] + 1 << '\n';
+  }
+  out << "$EndElements\n";
+}
+}
