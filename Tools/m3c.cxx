@@ -10,6 +10,7 @@
 
 #include "MaterialClosure.h"
 #include "MeshMeasures.h"
+#include "VolumeMeshExport.h"
 
 #include <vtkArrayDispatch.h>
 #include <vtkCallbackCommand.h>
@@ -98,6 +99,11 @@ const char* const UsageText =
   "                         number of cores)\n"
   "  --stats FILE.json      write per-material figures (triangles, area, enclosed\n"
   "                         volume, voxel count and volume, closed) as JSON\n"
+  "  --export-tetgen F.smesh  write the surface as a TetGen piecewise-linear complex:\n"
+  "                         facet markers per material pair, a seed per material\n"
+  "                         region (attribute = label), holes; mesh: tetgen -pA F.smesh\n"
+  "  --export-medit F.mesh  the same triangles for medit/MMG (reference = marker)\n"
+  "  --export-gmsh F.msh    the same triangles for Gmsh (msh 2.2, physical tag = marker)\n"
   "  -q, --quiet            print nothing but errors\n"
   "  -h, --help             show this help and exit\n"
   "  --version              show the version and exit\n"
@@ -311,7 +317,7 @@ private:
 
 // Temporary files in flight, removed by the signal handler on Ctrl-C; fixed buffers
 // because only async-signal-safe calls are allowed there.
-constexpr int MaxTemporaryFiles = 4;
+constexpr int MaxTemporaryFiles = 8;
 constexpr std::size_t MaxTemporaryPath = 4096;
 char TemporaryPaths[MaxTemporaryFiles][MaxTemporaryPath];
 volatile std::sig_atomic_t TemporaryInUse[MaxTemporaryFiles];
@@ -446,6 +452,13 @@ enum class OutputFormat
   OBJ
 };
 
+// A volume-mesher input to write (--export-tetgen, --export-medit, --export-gmsh).
+struct VolumeMeshExport
+{
+  std::string Option;
+  std::string Path;
+};
+
 struct Options
 {
   std::string Input;
@@ -454,6 +467,7 @@ struct Options
   long long Background = 0;
   std::vector<long long> Priority;
   std::vector<long long> Labels;
+  std::vector<VolumeMeshExport> VolumeMeshExports;
   int Threads = 0;
   bool Quiet = false;
   InputFormat Reader = InputFormat::NIfTI;
@@ -694,6 +708,17 @@ bool ParseCommandLine(int argc, char* argv[], Options& options)
         UsageFail("empty --stats file name");
       }
     }
+    else if (name == "--export-tetgen" || name == "--export-medit" || name == "--export-gmsh")
+    {
+      const std::string path = takeValue();
+      const std::string extension =
+        name == "--export-tetgen" ? ".smesh" : name == "--export-medit" ? ".mesh" : ".msh";
+      if (!EndsWith(LowerCase(BaseNameOf(path)), extension))
+      {
+        UsageFail(name + " needs a file name ending in " + extension + ", not " + Quoted(path));
+      }
+      options.VolumeMeshExports.push_back({ name, path });
+    }
     else
     {
       UsageFail("unknown option " + Quoted(name));
@@ -716,6 +741,14 @@ bool ParseCommandLine(int argc, char* argv[], Options& options)
   if (!options.StatsPath.empty() && options.StatsPath == options.Output)
   {
     UsageFail("--stats and -o name the same file " + Quoted(options.Output));
+  }
+  std::set<std::string> targets = { options.Output, options.StatsPath };
+  for (const VolumeMeshExport& volumeExport : options.VolumeMeshExports)
+  {
+    if (!targets.insert(volumeExport.Path).second)
+    {
+      UsageFail(volumeExport.Option + " names a file written already: " + Quoted(volumeExport.Path));
+    }
   }
   options.Reader = InputFormatOf(options.Input);
   options.Writer = OutputFormatOf(options.Output);
@@ -1477,6 +1510,45 @@ void WriteSurface(const MeshResult& mesh, const Options& options, const std::str
   }
 }
 
+// Writes the surface as the input of a tetrahedral mesher in every format asked for; one
+// piecewise-linear complex (seeds found once) serves all of them.
+void WriteVolumeMeshInputs(const MeshResult& mesh, const Options& options,
+  const std::vector<std::unique_ptr<AtomicOutput>>& outputs, m3c::PiecewiseLinearComplex& complex)
+{
+  const std::vector<double> xyz = Flatten<double>(mesh.Surface->GetPoints()->GetData());
+  try
+  {
+    complex = m3c::BuildPiecewiseLinearComplex(xyz.data(), xyz.size() / 3, mesh.CellPoints.data(),
+      mesh.CellPoints.size() / 3, mesh.BoundaryLabels.data(), options.Background);
+  }
+  catch (const std::bad_alloc&)
+  {
+    throw;
+  }
+  catch (const std::exception& error)
+  {
+    Fail("cannot export a volume mesh input: " + std::string(error.what()));
+  }
+  for (std::size_t i = 0; i < outputs.size(); ++i)
+  {
+    const VolumeMeshExport& volumeExport = options.VolumeMeshExports[i];
+    std::ostringstream text;
+    if (volumeExport.Option == "--export-tetgen")
+    {
+      m3c::WriteTetGenSmesh(complex, text);
+    }
+    else if (volumeExport.Option == "--export-medit")
+    {
+      m3c::WriteMedit(complex, text);
+    }
+    else
+    {
+      m3c::WriteGmsh(complex, text);
+    }
+    SaveBytes(outputs[i]->TemporaryPath(), text.str(), Quoted(volumeExport.Path));
+  }
+}
+
 struct Timings
 {
   double Read = 0.0;
@@ -1623,12 +1695,23 @@ int Run(int argc, char* argv[])
       ": a 2D image gives line segments, which .ply and .stl cannot hold; use .vtp, .vtk or .obj");
   }
 
+  if (FlatAxisOf(image) >= 0 && !options.VolumeMeshExports.empty())
+  {
+    Fail(options.VolumeMeshExports.front().Option +
+      ": a 2D image gives line segments, not the closed surfaces a volume mesh needs");
+  }
+
   // Reserved before meshing so an unwritable destination fails fast.
   AtomicOutput output(options.Output, "output");
   std::unique_ptr<AtomicOutput> stats;
   if (!options.StatsPath.empty())
   {
     stats = std::make_unique<AtomicOutput>(options.StatsPath, "stats");
+  }
+  std::vector<std::unique_ptr<AtomicOutput>> volumeMeshOutputs;
+  for (const VolumeMeshExport& volumeExport : options.VolumeMeshExports)
+  {
+    volumeMeshOutputs.push_back(std::make_unique<AtomicOutput>(volumeExport.Path, "export"));
   }
 
   start = Clock::now();
@@ -1650,15 +1733,31 @@ int Run(int argc, char* argv[])
   {
     WriteStats(stats->TemporaryPath(), image, mesh, analysis, options, timings);
   }
+  m3c::PiecewiseLinearComplex complex;
+  start = Clock::now();
+  if (!volumeMeshOutputs.empty())
+  {
+    WriteVolumeMeshInputs(mesh, options, volumeMeshOutputs, complex);
+  }
+  const double exportSeconds = SecondsSince(start);
   output.Commit();
   if (stats)
   {
     stats->Commit();
   }
+  for (const auto& volumeMeshOutput : volumeMeshOutputs)
+  {
+    volumeMeshOutput->Commit();
+  }
 
   if (!options.Quiet)
   {
     PrintSummary(image, mesh, analysis, options, timings);
+    if (!volumeMeshOutputs.empty())
+    {
+      std::printf("  export     %zu material regions, %zu holes, %zu interfaces (%.2f s)\n",
+        complex.regions.size(), complex.holes.size(), complex.interfaces.size(), exportSeconds);
+    }
   }
   return 0;
 }
