@@ -10,7 +10,8 @@ add_executable(MultiMaterialTests
   Cxx/TestCubeCases.cxx
   Cxx/TestExtraction.cxx
   Cxx/TestMeshChecks.cxx
-  Cxx/TestRegression.cxx)
+  Cxx/TestRegression.cxx
+  Cxx/TestVolumeMeshExport.cxx)
 target_link_libraries(MultiMaterialTests
   PRIVATE
     MultiMaterial::FiltersMultiMaterial

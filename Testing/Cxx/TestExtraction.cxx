@@ -2,6 +2,7 @@
 // CONVENTIONS.md on random volumes and planes, thread-count independence, streaming by
 // blocks, properties, label types and errors.
 #include "BaselineCompare.h"
+#include "LabelImages.h"
 #include "MeshChecks.h"
 #include "NodeClassification.h"
 #include "vtkMultiMaterialMarchingCubes.h"
@@ -44,79 +45,9 @@
 
 namespace
 {
-struct Geometry
-{
-  double Spacing[3] = { 1, 1, 1 };
-  double Origin[3] = { 0, 0, 0 };
-  double Direction[9] = { 1, 0, 0, 0, 1, 0, 0, 0, 1 };
-};
-
-template <typename ArrayType>
-vtkSmartPointer<vtkImageData> MakeImage(
-  const int dims[3], const std::vector<long long>& labels, const Geometry& geometry = {})
-{
-  auto image = vtkSmartPointer<vtkImageData>::New();
-  image->SetDimensions(dims[0], dims[1], dims[2]);
-  image->SetSpacing(geometry.Spacing);
-  image->SetOrigin(geometry.Origin);
-  image->GetDirectionMatrix()->DeepCopy(geometry.Direction);
-  auto values = vtkSmartPointer<ArrayType>::New();
-  values->SetName("labels");
-  values->SetNumberOfValues(static_cast<vtkIdType>(labels.size()));
-  for (std::size_t i = 0; i < labels.size(); ++i)
-  {
-    values->SetValue(
-      static_cast<vtkIdType>(i), static_cast<typename ArrayType::ValueType>(labels[i]));
-  }
-  image->GetPointData()->SetScalars(values);
-  return image;
-}
-
-// Labels 0..count-1: Voronoi cells of random seeds, with a share of voxels replaced by
-// noise so that every kind of cube configuration turns up.
-std::vector<long long> RandomLabels(const int dims[3], int count, double noise, unsigned seed)
-{
-  std::mt19937 random(seed);
-  std::uniform_real_distribution<double> unit(0.0, 1.0);
-  std::uniform_int_distribution<int> anyLabel(0, count - 1);
-  struct Seed
-  {
-    double X, Y, Z;
-    int Label;
-  };
-  std::vector<Seed> seeds;
-  for (int s = 0; s < 2 * count; ++s)
-  {
-    seeds.push_back(
-      { unit(random) * dims[0], unit(random) * dims[1], unit(random) * dims[2], s % count });
-  }
-  std::vector<long long> labels(std::size_t(dims[0]) * dims[1] * dims[2]);
-  std::size_t index = 0;
-  for (int k = 0; k < dims[2]; ++k)
-  {
-    for (int j = 0; j < dims[1]; ++j)
-    {
-      for (int i = 0; i < dims[0]; ++i, ++index)
-      {
-        double best = 1e300;
-        for (const Seed& s : seeds)
-        {
-          const double d = (i - s.X) * (i - s.X) + (j - s.Y) * (j - s.Y) + (k - s.Z) * (k - s.Z);
-          if (d < best)
-          {
-            best = d;
-            labels[index] = s.Label;
-          }
-        }
-        if (unit(random) < noise)
-        {
-          labels[index] = anyLabel(random);
-        }
-      }
-    }
-  }
-  return labels;
-}
+using mmtest::Geometry;
+using mmtest::MakeImage;
+using mmtest::RandomLabels;
 
 vtkSmartPointer<vtkPolyData> Extract(
   vtkImageData* image, vtkMultiMaterialMarchingCubes* filter = nullptr)
