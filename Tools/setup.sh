@@ -8,7 +8,7 @@ source_dir=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 build_dir="${MULTIMATERIAL_BUILD_DIR:-$source_dir/build}"
 
 packages=(cmake make g++ ccache libvtk9-dev python3-vtk9 python3-numpy libgtest-dev mricron-data
-  clang libclang-rt-14-dev)
+  clang libclang-rt-14-dev tetgen)
 missing=()
 for package in "${packages[@]}"; do
   if ! dpkg-query -W -f='${Status}' "$package" 2>/dev/null | grep -q "install ok installed"; then

@@ -102,12 +102,18 @@ vtkSmartPointer<vtkImageData> ReadJhuAtlas()
 }
 
 // Noisy Voronoi labels: many small regions, regions of one label inside another, and
-// background cavities.
+// background cavities. From seed 6 on, anisotropic spacing, an offset origin and a mirror
+// (so point coordinates are not on a half-integer grid).
 vtkSmartPointer<vtkImageData> RandomVolume(unsigned seed)
 {
   const int dims[3] = { 9 + int(seed % 4) * 2, 8 + int(seed % 3) * 3, 7 + int(seed % 5) * 2 };
-  return mmtest::MakeImage<vtkTypeInt32Array>(
-    dims, mmtest::RandomLabels(dims, 2 + int(seed % 6), 0.08 + 0.04 * (seed % 3), seed));
+  mmtest::Geometry geometry;
+  if (seed >= 6)
+  {
+    geometry = { { 0.8, 1.3, 2.1 }, { -4.5, 3.25, 10.0 }, { 1, 0, 0, 0, -1, 0, 0, 0, 1 } };
+  }
+  return mmtest::MakeImage<vtkTypeInt32Array>(dims,
+    mmtest::RandomLabels(dims, 2 + int(seed % 6), 0.08 + 0.04 * (seed % 3), seed), geometry);
 }
 
 struct ImageCase
@@ -128,9 +134,8 @@ std::vector<ImageCase> ImageCases()
   };
   for (unsigned seed = 1; seed <= 8; ++seed)
   {
-    cases.push_back({ "random_" + std::to_string(seed), [seed] { return RandomVolume(seed); },
-      // Quality refinement of hundreds of voxel-sized regions is slow; -pA checks the same.
-      seed <= 2 ? "-pAq" : "-pA" });
+    cases.push_back(
+      { "random_" + std::to_string(seed), [seed] { return RandomVolume(seed); }, "-pAq" });
   }
   return cases;
 }
@@ -599,6 +604,80 @@ TEST(VolumeMeshExportRegions, UnusedPointsAreLeftOut)
   const m3c::PiecewiseLinearComplex complex = Build(arrays);
   EXPECT_EQ(complex.points.size() / 3, used);
   EXPECT_EQ(complex.points[0], arrays.Points[3]);
+}
+
+// Unit cubes of label 1 in background 0, made by hand: M3C never makes two regions of
+// one material meet along an edge, other surface sources may.
+SurfaceArrays Cubes(const std::vector<Vec3>& corners)
+{
+  SurfaceArrays arrays;
+  std::map<Vec3, long long> ids;
+  auto id = [&](const Vec3& p)
+  {
+    const auto found = ids.find(p);
+    if (found != ids.end())
+    {
+      return found->second;
+    }
+    const long long next = static_cast<long long>(ids.size());
+    ids[p] = next;
+    arrays.Points.insert(arrays.Points.end(), p.begin(), p.end());
+    return next;
+  };
+  // Outward quads of the unit cube, corners as (dx, dy, dz) bits.
+  const int quads[6][4][3] = { { { 0, 0, 0 }, { 0, 0, 1 }, { 0, 1, 1 }, { 0, 1, 0 } },
+    { { 1, 0, 0 }, { 1, 1, 0 }, { 1, 1, 1 }, { 1, 0, 1 } },
+    { { 0, 0, 0 }, { 1, 0, 0 }, { 1, 0, 1 }, { 0, 0, 1 } },
+    { { 0, 1, 0 }, { 0, 1, 1 }, { 1, 1, 1 }, { 1, 1, 0 } },
+    { { 0, 0, 0 }, { 0, 1, 0 }, { 1, 1, 0 }, { 1, 0, 0 } },
+    { { 0, 0, 1 }, { 1, 0, 1 }, { 1, 1, 1 }, { 0, 1, 1 } } };
+  for (const Vec3& corner : corners)
+  {
+    for (const auto& quad : quads)
+    {
+      long long q[4];
+      for (int k = 0; k < 4; ++k)
+      {
+        q[k] = id({ corner[0] + quad[k][0], corner[1] + quad[k][1], corner[2] + quad[k][2] });
+      }
+      arrays.Triangles.insert(arrays.Triangles.end(), { q[0], q[1], q[2], q[0], q[2], q[3] });
+      arrays.Labels.insert(arrays.Labels.end(), { 1, 0, 1, 0 });
+    }
+  }
+  return arrays;
+}
+
+TEST(VolumeMeshExportRegions, RegionsTouchingAlongAnEdgeOrAtAPointStayApart)
+{
+  // The second cube shares an edge with the first, the third a corner with the second.
+  const SurfaceArrays arrays = Cubes({ { 0, 0, 0 }, { 1, 1, 0 }, { 2, 2, 1 } });
+  const m3c::PiecewiseLinearComplex complex = Build(arrays);
+  ASSERT_EQ(complex.regions.size(), 3u);
+  EXPECT_TRUE(complex.holes.empty());
+  std::set<std::array<int, 3>> cubesSeeded;
+  for (const m3c::RegionSeed& seed : complex.regions)
+  {
+    cubesSeeded.insert({ static_cast<int>(std::floor(seed.point[0])),
+      static_cast<int>(std::floor(seed.point[1])), static_cast<int>(std::floor(seed.point[2])) });
+    EXPECT_NEAR(seed.clearance, 0.5, 1e-12); // halfway across a unit cube
+  }
+  EXPECT_EQ(cubesSeeded, (std::set<std::array<int, 3>>{ { 0, 0, 0 }, { 1, 1, 0 }, { 2, 2, 1 } }));
+
+  if (!HaveTetGen())
+  {
+    GTEST_SKIP() << "tetgen is not installed (apt-get install tetgen)";
+  }
+  const std::filesystem::path dir = FreshDirectory("cubes");
+  const std::filesystem::path smesh = dir / "cubes.smesh";
+  {
+    std::ofstream out(smesh);
+    m3c::WriteTetGenSmesh(complex, out);
+  }
+  RunTetGen("-pAQ", smesh);
+  const TetGenMesh mesh = ReadTetGenMesh(smesh);
+  ASSERT_EQ(mesh.VolumeOfAttribute.size(), 1u) << "an unseeded cube would carry attribute 0";
+  EXPECT_NEAR(mesh.VolumeOfAttribute.at(1), 3.0, 1e-12);
+  std::filesystem::remove_all(dir);
 }
 
 // ---- Bad surfaces --------------------------------------------------------------------------
