@@ -98,8 +98,8 @@ void vtkMultiMaterialVolumeMeshWriter::WriteData()
   m3c::PiecewiseLinearComplex complex;
   try
   {
-    complex = m3c::BuildPiecewiseLinearComplex(points.data(), points.size() / 3,
-      triangles.data(), triangles.size() / 3, pairs.data(), background);
+    complex = m3c::BuildPiecewiseLinearComplex(points.data(), points.size() / 3, triangles.data(),
+      triangles.size() / 3, pairs.data(), background);
   }
   catch (const std::exception& error)
   {

@@ -99,11 +99,13 @@ const char* const UsageText =
   "                         number of cores)\n"
   "  --stats FILE.json      write per-material figures (triangles, area, enclosed\n"
   "                         volume, voxel count and volume, closed) as JSON\n"
-  "  --export-tetgen F.smesh  write the surface as a TetGen piecewise-linear complex:\n"
-  "                         facet markers per material pair, a seed per material\n"
-  "                         region (attribute = label), holes; mesh: tetgen -pA F.smesh\n"
+  "  --export-tetgen F.smesh\n"
+  "                         also write a TetGen piecewise-linear complex: a facet\n"
+  "                         marker per material pair, a seed per material region\n"
+  "                         (attribute = label), a hole per enclosed background\n"
+  "                         region; mesh it with: tetgen -pA F.smesh\n"
   "  --export-medit F.mesh  the same triangles for medit/MMG (reference = marker)\n"
-  "  --export-gmsh F.msh    the same triangles for Gmsh (msh 2.2, physical tag = marker)\n"
+  "  --export-gmsh F.msh    the same triangles for Gmsh 2.2 (physical tag = marker)\n"
   "  -q, --quiet            print nothing but errors\n"
   "  -h, --help             show this help and exit\n"
   "  --version              show the version and exit\n"
@@ -452,11 +454,32 @@ enum class OutputFormat
   OBJ
 };
 
-// A volume-mesher input to write (--export-tetgen, --export-medit, --export-gmsh).
+// Volume-mesher inputs: the option that asks for each, and the extension it needs.
+enum class VolumeMeshFormat
+{
+  TetGen,
+  Medit,
+  Gmsh
+};
+
+struct VolumeMeshOption
+{
+  const char* Name;
+  const char* Extension;
+  VolumeMeshFormat Format;
+};
+
+const VolumeMeshOption VolumeMeshOptions[] = {
+  { "--export-tetgen", ".smesh", VolumeMeshFormat::TetGen },
+  { "--export-medit", ".mesh", VolumeMeshFormat::Medit },
+  { "--export-gmsh", ".msh", VolumeMeshFormat::Gmsh },
+};
+
 struct VolumeMeshExport
 {
   std::string Option;
   std::string Path;
+  VolumeMeshFormat Format;
 };
 
 struct Options
@@ -708,20 +731,22 @@ bool ParseCommandLine(int argc, char* argv[], Options& options)
         UsageFail("empty --stats file name");
       }
     }
-    else if (name == "--export-tetgen" || name == "--export-medit" || name == "--export-gmsh")
-    {
-      const std::string path = takeValue();
-      const std::string extension =
-        name == "--export-tetgen" ? ".smesh" : name == "--export-medit" ? ".mesh" : ".msh";
-      if (!EndsWith(LowerCase(BaseNameOf(path)), extension))
-      {
-        UsageFail(name + " needs a file name ending in " + extension + ", not " + Quoted(path));
-      }
-      options.VolumeMeshExports.push_back({ name, path });
-    }
     else
     {
-      UsageFail("unknown option " + Quoted(name));
+      const auto volumeMesh =
+        std::find_if(std::begin(VolumeMeshOptions), std::end(VolumeMeshOptions),
+          [&](const VolumeMeshOption& option) { return name == option.Name; });
+      if (volumeMesh == std::end(VolumeMeshOptions))
+      {
+        UsageFail("unknown option " + Quoted(name));
+      }
+      const std::string path = takeValue();
+      if (!EndsWith(LowerCase(BaseNameOf(path)), volumeMesh->Extension))
+      {
+        UsageFail(
+          name + " needs a file name ending in " + volumeMesh->Extension + ", not " + Quoted(path));
+      }
+      options.VolumeMeshExports.push_back({ name, path, volumeMesh->Format });
     }
   }
 
@@ -747,7 +772,8 @@ bool ParseCommandLine(int argc, char* argv[], Options& options)
   {
     if (!targets.insert(volumeExport.Path).second)
     {
-      UsageFail(volumeExport.Option + " names a file written already: " + Quoted(volumeExport.Path));
+      UsageFail(
+        volumeExport.Option + " names a file written already: " + Quoted(volumeExport.Path));
     }
   }
   options.Reader = InputFormatOf(options.Input);
@@ -1533,17 +1559,17 @@ void WriteVolumeMeshInputs(const MeshResult& mesh, const Options& options,
   {
     const VolumeMeshExport& volumeExport = options.VolumeMeshExports[i];
     std::ostringstream text;
-    if (volumeExport.Option == "--export-tetgen")
+    switch (volumeExport.Format)
     {
-      m3c::WriteTetGenSmesh(complex, text);
-    }
-    else if (volumeExport.Option == "--export-medit")
-    {
-      m3c::WriteMedit(complex, text);
-    }
-    else
-    {
-      m3c::WriteGmsh(complex, text);
+      case VolumeMeshFormat::TetGen:
+        m3c::WriteTetGenSmesh(complex, text);
+        break;
+      case VolumeMeshFormat::Medit:
+        m3c::WriteMedit(complex, text);
+        break;
+      case VolumeMeshFormat::Gmsh:
+        m3c::WriteGmsh(complex, text);
+        break;
     }
     SaveBytes(outputs[i]->TemporaryPath(), text.str(), Quoted(volumeExport.Path));
   }

@@ -194,8 +194,8 @@ void PairAroundEdge(const Sides& sides, const EdgeUse* uses, std::size_t count,
     spokes.push_back(
       { std::atan2(Dot(spoke, referenceNormal), Dot(spoke, reference)), counterClockwise, side });
   }
-  std::sort(spokes.begin(), spokes.end(),
-    [](const Spoke& a, const Spoke& b) { return a.Angle < b.Angle; });
+  std::sort(
+    spokes.begin(), spokes.end(), [](const Spoke& a, const Spoke& b) { return a.Angle < b.Angle; });
   bool alternating = true;
   for (std::size_t i = 0; i < count; ++i)
   {
@@ -250,8 +250,7 @@ public:
     const double step = std::max(std::cbrt(volume / cells), this->Diagonal / (4.0 * cells));
     for (int axis = 0; axis < 3; ++axis)
     {
-      this->Dims[axis] =
-        static_cast<int>(std::clamp(std::ceil(extent[axis] / step), 1.0, 1024.0));
+      this->Dims[axis] = static_cast<int>(std::clamp(std::ceil(extent[axis] / step), 1.0, 1024.0));
       this->CellSize[axis] = extent[axis] / this->Dims[axis];
     }
     this->Low = low;
@@ -292,9 +291,9 @@ public:
     const Vec3 start = Add(origin, Scale(direction, enter));
     for (int axis = 0; axis < 3; ++axis)
     {
-      cell[axis] = std::clamp(
-        static_cast<int>((start[axis] - this->Low[axis]) / this->CellSize[axis]), 0,
-        this->Dims[axis] - 1);
+      cell[axis] =
+        std::clamp(static_cast<int>((start[axis] - this->Low[axis]) / this->CellSize[axis]), 0,
+          this->Dims[axis] - 1);
       step[axis] = direction[axis] > 0.0 ? 1 : -1;
       if (direction[axis] == 0.0)
       {
@@ -319,7 +318,8 @@ public:
           nearest = std::min(nearest, this->HitDistance(origin, direction, t));
         }
       }
-      const int axis = next[0] <= next[1] ? (next[0] <= next[2] ? 0 : 2) : (next[1] <= next[2] ? 1 : 2);
+      const int axis =
+        next[0] <= next[1] ? (next[0] <= next[2] ? 0 : 2) : (next[1] <= next[2] ? 1 : 2);
       // Hits beyond this cell may still be beaten by triangles of the next cells.
       if (nearest <= next[axis] || next[axis] > leave)
       {
@@ -423,8 +423,8 @@ private:
       }
       auto cellOf = [&](double x)
       {
-        return std::clamp(static_cast<int>((x - this->Low[axis]) / this->CellSize[axis]), 0,
-          this->Dims[axis] - 1);
+        return std::clamp(
+          static_cast<int>((x - this->Low[axis]) / this->CellSize[axis]), 0, this->Dims[axis] - 1);
       };
       range[axis] = cellOf(low - pad);
       range[axis + 3] = cellOf(high + pad);
@@ -576,8 +576,8 @@ void CheckInput(const double* points, std::size_t numPoints, const long long* tr
     const long long* pair = boundaryLabels + 2 * t;
     if (pair[0] == pair[1])
     {
-      throw std::invalid_argument("triangle " + std::to_string(t) +
-        " has label " + std::to_string(pair[0]) + " on both sides");
+      throw std::invalid_argument("triangle " + std::to_string(t) + " has label " +
+        std::to_string(pair[0]) + " on both sides");
     }
     for (int k = 0; k < 2; ++k)
     {
@@ -659,8 +659,8 @@ std::vector<Shell> FindShells(const Sides& sides, std::size_t numTriangles)
     shell.Sides.push_back(side);
     shell.Unsure = shell.Unsure || unsure[side];
   }
-  std::stable_sort(result.begin(), result.end(),
-    [](const Shell& a, const Shell& b) { return a.Label < b.Label; });
+  std::stable_sort(
+    result.begin(), result.end(), [](const Shell& a, const Shell& b) { return a.Label < b.Label; });
   return result;
 }
 
@@ -759,9 +759,8 @@ PiecewiseLinearComplex BuildPiecewiseLinearComplex(const double* points, std::si
   complex.facetMarkers.resize(numTriangles);
   for (std::size_t t = 0; t < numTriangles; ++t)
   {
-    complex.facetMarkers[t] =
-      static_cast<int>(std::lower_bound(distinct.begin(), distinct.end(), pairs[t]) -
-        distinct.begin() + 1);
+    complex.facetMarkers[t] = static_cast<int>(
+      std::lower_bound(distinct.begin(), distinct.end(), pairs[t]) - distinct.begin() + 1);
   }
 
   // Seeds and holes, from the outer shells of the regions.

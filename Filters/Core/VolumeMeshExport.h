@@ -33,20 +33,20 @@ struct InterfaceMarker
 /// A point strictly inside one connected region of one label.
 struct RegionSeed
 {
-  long long label;   // the material of the region (the background for a hole)
-  double point[3];   // on the inward ray from a boundary triangle, halfway to the next hit
-  double clearance;  // distance along that ray to the nearest surface (> 0)
+  long long label;  // the material of the region (the background for a hole)
+  double point[3];  // on the inward ray from a boundary triangle, halfway to the next hit
+  double clearance; // distance along that ray to the nearest surface (> 0)
 };
 
 struct PiecewiseLinearComplex
 {
   long long background = 0;
-  std::vector<double> points;            // 3 per point: the surface points used by a facet
-  std::vector<long long> triangles;      // 3 ids into points per facet, as oriented on input
-  std::vector<int> facetMarkers;         // per facet: the marker of its material pair
+  std::vector<double> points;              // 3 per point: the surface points used by a facet
+  std::vector<long long> triangles;        // 3 ids into points per facet, as oriented on input
+  std::vector<int> facetMarkers;           // per facet: the marker of its material pair
   std::vector<InterfaceMarker> interfaces; // every pair present, by marker
-  std::vector<RegionSeed> regions;       // per material region, sorted by label
-  std::vector<RegionSeed> holes;         // per enclosed background region (cavity)
+  std::vector<RegionSeed> regions;         // per material region, sorted by label
+  std::vector<RegionSeed> holes;           // per enclosed background region (cavity)
 
   /// The pair of a marker; nullptr for a marker that is not in the table.
   const InterfaceMarker* InterfaceOf(int marker) const;
@@ -73,8 +73,8 @@ struct PiecewiseLinearComplex
 /// it). Throws std::runtime_error when no confirmed seed exists for a region (a surface
 /// that intersects itself).
 VTKFILTERSMULTIMATERIAL_EXPORT PiecewiseLinearComplex BuildPiecewiseLinearComplex(
-  const double* points, std::size_t numPoints, const long long* triangles,
-  std::size_t numTriangles, const long long* boundaryLabels, long long background);
+  const double* points, std::size_t numPoints, const long long* triangles, std::size_t numTriangles,
+  const long long* boundaryLabels, long long background);
 
 /// TetGen .smesh: nodes, facets with markers, holes, and regions whose attribute is the
 /// material label (run `tetgen -pA FILE.smesh`; -q, -a as wanted). The marker table is

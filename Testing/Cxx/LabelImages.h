@@ -43,7 +43,8 @@ vtkSmartPointer<vtkImageData> MakeImage(
 
 // Labels 0..count-1: Voronoi cells of random seeds, with a share of voxels replaced by
 // noise so that every kind of cube configuration turns up.
-inline std::vector<long long> RandomLabels(const int dims[3], int count, double noise, unsigned seed)
+inline std::vector<long long> RandomLabels(
+  const int dims[3], int count, double noise, unsigned seed)
 {
   std::mt19937 random(seed);
   std::uniform_real_distribution<double> unit(0.0, 1.0);

@@ -112,8 +112,8 @@ vtkSmartPointer<vtkImageData> RandomVolume(unsigned seed)
   {
     geometry = { { 0.8, 1.3, 2.1 }, { -4.5, 3.25, 10.0 }, { 1, 0, 0, 0, -1, 0, 0, 0, 1 } };
   }
-  return mmtest::MakeImage<vtkTypeInt32Array>(dims,
-    mmtest::RandomLabels(dims, 2 + int(seed % 6), 0.08 + 0.04 * (seed % 3), seed), geometry);
+  return mmtest::MakeImage<vtkTypeInt32Array>(
+    dims, mmtest::RandomLabels(dims, 2 + int(seed % 6), 0.08 + 0.04 * (seed % 3), seed), geometry);
 }
 
 struct ImageCase
@@ -175,8 +175,8 @@ SurfaceArrays ArraysOf(vtkPolyData* surface)
 
 m3c::PiecewiseLinearComplex Build(const SurfaceArrays& s, long long background = 0)
 {
-  return m3c::BuildPiecewiseLinearComplex(s.Points.data(), s.Points.size() / 3,
-    s.Triangles.data(), s.NumTriangles(), s.Labels.data(), background);
+  return m3c::BuildPiecewiseLinearComplex(s.Points.data(), s.Points.size() / 3, s.Triangles.data(),
+    s.NumTriangles(), s.Labels.data(), background);
 }
 
 // ---- An independent point-in-material test: ray parity ------------------------------------
@@ -213,11 +213,10 @@ int Crossings(const SurfaceArrays& s, long long label, const Vec3& p, const Vec3
     const double scale = std::fabs(side[0]) + std::fabs(side[1]) + std::fabs(side[2]);
     if ((side[0] > 0) != (side[1] > 0) || (side[1] > 0) != (side[2] > 0))
     {
-      if (std::min({ std::fabs(side[0]), std::fabs(side[1]), std::fabs(side[2]) }) <
-        1e-9 * scale)
+      if (std::min({ std::fabs(side[0]), std::fabs(side[1]), std::fabs(side[2]) }) < 1e-9 * scale)
       {
-        const bool allNonNegative = side[0] >= -1e-9 * scale && side[1] >= -1e-9 * scale &&
-          side[2] >= -1e-9 * scale;
+        const bool allNonNegative =
+          side[0] >= -1e-9 * scale && side[1] >= -1e-9 * scale && side[2] >= -1e-9 * scale;
         const bool allNonPositive =
           side[0] <= 1e-9 * scale && side[1] <= 1e-9 * scale && side[2] <= 1e-9 * scale;
         if (allNonNegative || allNonPositive)
@@ -448,8 +447,8 @@ TEST_P(VolumeMeshExport, ComplexSeedsAndTetGen)
     seeded.insert(seed.label);
     EXPECT_GT(seed.clearance, 0.0);
     EXPECT_TRUE(InsideMaterial(arrays, seed.label, seed.point))
-      << "seed of material " << seed.label << " at " << seed.point[0] << " " << seed.point[1]
-      << " " << seed.point[2];
+      << "seed of material " << seed.label << " at " << seed.point[0] << " " << seed.point[1] << " "
+      << seed.point[2];
   }
   EXPECT_EQ(seeded, materials);
   for (const m3c::RegionSeed& hole : complex.holes)
@@ -473,8 +472,7 @@ TEST_P(VolumeMeshExport, ComplexSeedsAndTetGen)
   std::string detect;
   const double detectSeconds = SecondsOf([&] { detect = RunTetGen("-d", smesh); });
   EXPECT_EQ(IntersectingPairs(detect), 0) << detect.substr(0, 2000);
-  const double meshSeconds =
-    SecondsOf([&] { RunTetGen(param.Image.TetGenSwitches + "Q", smesh); });
+  const double meshSeconds = SecondsOf([&] { RunTetGen(param.Image.TetGenSwitches + "Q", smesh); });
   const TetGenMesh mesh = ReadTetGenMesh(smesh);
   EXPECT_GT(mesh.Tetrahedra, 0u);
 
@@ -502,8 +500,8 @@ TEST_P(VolumeMeshExport, ComplexSeedsAndTetGen)
   std::printf("[ tetgen   ] %s/%s: %zu triangles, %zu regions, %zu holes; -d %.2f s; %s %.2f s, "
               "%zu tetrahedra, worst volume error %.2g\n",
     param.Surface.Name.c_str(), param.Image.Name.c_str(), arrays.NumTriangles(),
-    complex.regions.size(), complex.holes.size(), detectSeconds,
-    param.Image.TetGenSwitches.c_str(), meshSeconds, mesh.Tetrahedra, worst);
+    complex.regions.size(), complex.holes.size(), detectSeconds, param.Image.TetGenSwitches.c_str(),
+    meshSeconds, mesh.Tetrahedra, worst);
   std::filesystem::remove_all(dir);
 }
 
@@ -541,29 +539,31 @@ TEST(VolumeMeshExportRegions, OneSeedPerRegionAndOneHolePerCavity)
   // Material 1: a hollow box whose background cavity holds an island of 2, and a second,
   // separate small box of 1. Material 3: a bar inside the wall of the hollow box, so a
   // region nested in 1 that touches nothing else.
-  auto image = Image(20, [](int i, int j, int k) -> long long {
-    if (InBox(i, j, k, 8, 9))
+  auto image = Image(20,
+    [](int i, int j, int k) -> long long
     {
-      return 2;
-    }
-    if (InBox(i, j, k, 5, 12))
-    {
-      return 0; // the cavity
-    }
-    if (i == 3 && j >= 8 && j <= 9 && k >= 8 && k <= 9)
-    {
-      return 3; // in the wall
-    }
-    if (InBox(i, j, k, 2, 15))
-    {
-      return 1;
-    }
-    if (i >= 17 && i <= 18 && j >= 2 && j <= 4 && k >= 2 && k <= 4)
-    {
-      return 1;
-    }
-    return 0;
-  });
+      if (InBox(i, j, k, 8, 9))
+      {
+        return 2;
+      }
+      if (InBox(i, j, k, 5, 12))
+      {
+        return 0; // the cavity
+      }
+      if (i == 3 && j >= 8 && j <= 9 && k >= 8 && k <= 9)
+      {
+        return 3; // in the wall
+      }
+      if (InBox(i, j, k, 2, 15))
+      {
+        return 1;
+      }
+      if (i >= 17 && i <= 18 && j >= 2 && j <= 4 && k >= 2 && k <= 4)
+      {
+        return 1;
+      }
+      return 0;
+    });
   const SurfaceArrays arrays = ArraysOf(Extract(image));
   const m3c::PiecewiseLinearComplex complex = Build(arrays);
   std::map<long long, int> regions;
@@ -592,8 +592,8 @@ TEST(VolumeMeshExportRegions, OneSeedPerRegionAndOneHolePerCavity)
 
 TEST(VolumeMeshExportRegions, UnusedPointsAreLeftOut)
 {
-  SurfaceArrays arrays = ArraysOf(Extract(Image(6, [](int i, int j, int k) -> long long
-    { return InBox(i, j, k, 2, 3) ? 7 : 0; })));
+  SurfaceArrays arrays = ArraysOf(Extract(
+    Image(6, [](int i, int j, int k) -> long long { return InBox(i, j, k, 2, 3) ? 7 : 0; })));
   const std::size_t used = arrays.Points.size() / 3;
   // An extra point in front, not used by any triangle: ids shift by one.
   arrays.Points.insert(arrays.Points.begin(), { 100.0, 100.0, 100.0 });
@@ -684,8 +684,8 @@ TEST(VolumeMeshExportRegions, RegionsTouchingAlongAnEdgeOrAtAPointStayApart)
 
 SurfaceArrays SmallBox()
 {
-  return ArraysOf(Extract(Image(
-    6, [](int i, int j, int k) -> long long { return InBox(i, j, k, 2, 3) ? 4 : 0; })));
+  return ArraysOf(Extract(
+    Image(6, [](int i, int j, int k) -> long long { return InBox(i, j, k, 2, 3) ? 4 : 0; })));
 }
 
 std::string BuildError(const SurfaceArrays& arrays, long long background = 0)
@@ -710,8 +710,8 @@ TEST(VolumeMeshExportErrors, RefusesSurfacesThatMakeNoComplex)
     << BuildError(open);
 
   SurfaceArrays twice = SmallBox();
-  twice.Triangles.insert(twice.Triangles.end(), { twice.Triangles[2], twice.Triangles[0],
-                                                  twice.Triangles[1] });
+  twice.Triangles.insert(
+    twice.Triangles.end(), { twice.Triangles[2], twice.Triangles[0], twice.Triangles[1] });
   twice.Labels.insert(twice.Labels.end(), { 4, 0 });
   EXPECT_NE(BuildError(twice).find("listed twice"), std::string::npos) << BuildError(twice);
 
@@ -764,16 +764,17 @@ TEST(VolumeMeshExportFiles, FormatsCarryTheSameFacetsAndMarkers)
       data.push_back(line);
     }
   }
-  ASSERT_EQ(data.size(), 1 + numPoints + 1 + numFacets + 1 + complex.holes.size() + 1 +
-      complex.regions.size());
+  ASSERT_EQ(data.size(),
+    1 + numPoints + 1 + numFacets + 1 + complex.holes.size() + 1 + complex.regions.size());
   EXPECT_EQ(data[0], std::to_string(numPoints) + " 3 0 0");
   EXPECT_EQ(data[1 + numPoints], std::to_string(numFacets) + " 1");
   const std::vector<long long>& t = complex.triangles;
-  EXPECT_EQ(data[2 + numPoints], "3 " + std::to_string(t[0] + 1) + " " + std::to_string(t[1] + 1) +
-      " " + std::to_string(t[2] + 1) + " " + std::to_string(complex.facetMarkers[0]));
+  EXPECT_EQ(data[2 + numPoints],
+    "3 " + std::to_string(t[0] + 1) + " " + std::to_string(t[1] + 1) + " " +
+      std::to_string(t[2] + 1) + " " + std::to_string(complex.facetMarkers[0]));
   const std::string& lastRegion = data.back();
-  EXPECT_EQ(lastRegion.substr(lastRegion.rfind(' ') + 1),
-    std::to_string(complex.regions.back().label));
+  EXPECT_EQ(
+    lastRegion.substr(lastRegion.rfind(' ') + 1), std::to_string(complex.regions.back().label));
 
   std::ostringstream medit;
   m3c::WriteMedit(complex, medit);
@@ -783,8 +784,9 @@ TEST(VolumeMeshExportFiles, FormatsCarryTheSameFacetsAndMarkers)
   const auto triangles = std::find(meditLines.begin(), meditLines.end(), "Triangles");
   ASSERT_NE(triangles, meditLines.end());
   EXPECT_EQ(*(triangles + 1), std::to_string(numFacets));
-  EXPECT_EQ(*(triangles + 2), std::to_string(t[0] + 1) + " " + std::to_string(t[1] + 1) + " " +
-      std::to_string(t[2] + 1) + " " + std::to_string(complex.facetMarkers[0]));
+  EXPECT_EQ(*(triangles + 2),
+    std::to_string(t[0] + 1) + " " + std::to_string(t[1] + 1) + " " + std::to_string(t[2] + 1) +
+      " " + std::to_string(complex.facetMarkers[0]));
 
   std::ostringstream gmsh;
   m3c::WriteGmsh(complex, gmsh);
@@ -793,14 +795,15 @@ TEST(VolumeMeshExportFiles, FormatsCarryTheSameFacetsAndMarkers)
   ASSERT_NE(names, gmshLines.end());
   EXPECT_EQ(*(names + 1), std::to_string(complex.interfaces.size()));
   const m3c::InterfaceMarker& first = complex.interfaces.front();
-  EXPECT_EQ(*(names + 2), "2 1 \"interface " + std::to_string(first.label0) + " " +
-      std::to_string(first.label1) + "\"");
+  EXPECT_EQ(*(names + 2),
+    "2 1 \"interface " + std::to_string(first.label0) + " " + std::to_string(first.label1) + "\"");
   const auto elements = std::find(gmshLines.begin(), gmshLines.end(), "$Elements");
   ASSERT_NE(elements, gmshLines.end());
   EXPECT_EQ(*(elements + 1), std::to_string(numFacets));
   const std::string marker = std::to_string(complex.facetMarkers[0]);
-  EXPECT_EQ(*(elements + 2), "1 2 2 " + marker + " " + marker + " " + std::to_string(t[0] + 1) +
-      " " + std::to_string(t[1] + 1) + " " + std::to_string(t[2] + 1));
+  EXPECT_EQ(*(elements + 2),
+    "1 2 2 " + marker + " " + marker + " " + std::to_string(t[0] + 1) + " " +
+      std::to_string(t[1] + 1) + " " + std::to_string(t[2] + 1));
 }
 
 TEST(VolumeMeshExportWriter, WritesThroughTheVtkPipeline)

@@ -7,4 +7,7 @@ if (TARGET m3c)
   add_test(NAME m3c_bad_input
     COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_m3c_bad_input.py $<TARGET_FILE:m3c>)
   set_tests_properties(m3c_bad_input PROPERTIES TIMEOUT 300)
+  add_test(NAME m3c_export
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_m3c_export.py $<TARGET_FILE:m3c>)
+  set_tests_properties(m3c_export PROPERTIES TIMEOUT 600)
 endif ()
