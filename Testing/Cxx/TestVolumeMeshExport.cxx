@@ -403,6 +403,12 @@ std::vector<ExportCase> ExportCases()
   return cases;
 }
 
+// Names the case in test listings (ctest shows it) instead of dumping its bytes.
+void PrintTo(const ExportCase& exportCase, std::ostream* out)
+{
+  *out << exportCase.Surface.Name << "/" << exportCase.Image.Name;
+}
+
 class VolumeMeshExport : public ::testing::TestWithParam<ExportCase>
 {
 };
