@@ -278,11 +278,65 @@ public:
   /// `skip`; +inf when there is none.
   double NearestHit(const Vec3& origin, const Vec3& direction, std::size_t skip) const
   {
+    double nearest = Infinity;
+    this->Walk(origin, direction,
+      [&](const std::size_t* first, const std::size_t* last, double, double cellExit)
+      {
+        for (const std::size_t* t = first; t != last; ++t)
+        {
+          if (*t != skip)
+          {
+            nearest = std::min(nearest, this->HitDistance(origin, direction, *t));
+          }
+        }
+        // Hits beyond this cell may still be beaten by triangles of the next cells.
+        return nearest > cellExit;
+      });
+    return nearest;
+  }
+
+  /// Winding number of the label's surface around p, as exits minus entries of the ray
+  /// from p along the unit direction through the triangles bounding the label. Sets
+  /// `reliable` to false when the ray passes too near an edge, a corner or a triangle's
+  /// plane (or p too near the surface) for the count to be trusted.
+  int SignedCrossings(const Vec3& p, const Vec3& direction, long long label, bool& reliable) const
+  {
+    int winding = 0;
+    reliable = true;
+    this->Walk(p, direction,
+      [&](const std::size_t* first, const std::size_t* last, double cellEnter, double cellExit)
+      {
+        for (const std::size_t* t = first; t != last && reliable; ++t)
+        {
+          const long long* pair = this->Surface.Labels + 2 * *t;
+          if (pair[0] != label && pair[1] != label)
+          {
+            continue;
+          }
+          double along = 0.0;
+          const int crossing = this->Crossing(p, direction, *t, along, reliable);
+          // A triangle in several cells counts in the one that holds the crossing.
+          if (crossing != 0 && along >= cellEnter && along < cellExit)
+          {
+            winding += pair[0] == label ? crossing : -crossing;
+          }
+        }
+        return reliable;
+      });
+    return winding;
+  }
+
+private:
+  // Visits the cells the ray from origin crosses, in order, with their triangles and the
+  // ray parameters where it enters and leaves each, while visit() returns true.
+  template <typename Visit>
+  void Walk(const Vec3& origin, const Vec3& direction, Visit visit) const
+  {
     double enter = 0.0;
     double leave = Infinity;
     if (!ClipToBox(origin, direction, this->Low, this->High, enter, leave))
     {
-      return Infinity;
+      return;
     }
     int cell[3];
     int step[3];
@@ -306,35 +360,79 @@ public:
       next[axis] = (boundary - origin[axis]) / direction[axis];
       delta[axis] = this->CellSize[axis] / std::fabs(direction[axis]);
     }
-    double nearest = Infinity;
+    double cellEnter = enter;
     while (true)
     {
-      const std::size_t index = this->CellIndex(cell[0], cell[1], cell[2]);
-      for (std::size_t k = this->CellStart[index]; k < this->CellStart[index + 1]; ++k)
-      {
-        const std::size_t t = this->CellTriangles[k];
-        if (t != skip)
-        {
-          nearest = std::min(nearest, this->HitDistance(origin, direction, t));
-        }
-      }
       const int axis =
         next[0] <= next[1] ? (next[0] <= next[2] ? 0 : 2) : (next[1] <= next[2] ? 1 : 2);
-      // Hits beyond this cell may still be beaten by triangles of the next cells.
-      if (nearest <= next[axis] || next[axis] > leave)
+      const bool last = next[axis] > leave || cell[axis] + step[axis] < 0 ||
+        cell[axis] + step[axis] >= this->Dims[axis];
+      // The last cell reaches to infinity, so nothing at its far end is lost to rounding.
+      const double cellExit = last ? Infinity : next[axis];
+      const std::size_t index = this->CellIndex(cell[0], cell[1], cell[2]);
+      const std::size_t* triangles = this->CellTriangles.data();
+      if (!visit(triangles + this->CellStart[index], triangles + this->CellStart[index + 1],
+            cellEnter, cellExit) ||
+        last)
       {
-        return nearest;
+        return;
       }
+      cellEnter = cellExit;
       cell[axis] += step[axis];
-      if (cell[axis] < 0 || cell[axis] >= this->Dims[axis])
-      {
-        return nearest;
-      }
       next[axis] += delta[axis];
     }
   }
 
-private:
+  // +1 when the ray from p leaves triangle t's component-0 side through it (along the
+  // stored normal), -1 when it enters it, 0 when it misses; `along` is the distance.
+  // Clears `reliable` for a hit within a relative 1e-9 of an edge, a corner or the
+  // plane, or at p itself.
+  int Crossing(
+    const Vec3& p, const Vec3& direction, std::size_t t, double& along, bool& reliable) const
+  {
+    const Vec3 a = this->Surface.Point(this->Surface.Triangles[3 * t]);
+    const Vec3 b = this->Surface.Point(this->Surface.Triangles[3 * t + 1]);
+    const Vec3 c = this->Surface.Point(this->Surface.Triangles[3 * t + 2]);
+    const Vec3 edge1 = Sub(b, a);
+    const Vec3 edge2 = Sub(c, a);
+    const Vec3 q = Cross(direction, edge2);
+    const double determinant = Dot(edge1, q);
+    constexpr double tolerance = 1e-9;
+    if (std::fabs(determinant) <= tolerance * Norm(edge1) * Norm(edge2))
+    {
+      // Parallel: harmless unless the ray runs in the triangle's plane near it.
+      Vec3 low = a;
+      Vec3 high = a;
+      for (int axis = 0; axis < 3; ++axis)
+      {
+        low[axis] = std::min({ a[axis], b[axis], c[axis] }) - tolerance * this->Diagonal;
+        high[axis] = std::max({ a[axis], b[axis], c[axis] }) + tolerance * this->Diagonal;
+      }
+      double enter = 0.0;
+      double leave = Infinity;
+      reliable = !ClipToBox(p, direction, low, high, enter, leave);
+      return 0;
+    }
+    const double inverse = 1.0 / determinant;
+    const Vec3 s = Sub(p, a);
+    const double u = Dot(s, q) * inverse;
+    const Vec3 r = Cross(s, edge1);
+    const double v = Dot(direction, r) * inverse;
+    along = Dot(edge2, r) * inverse;
+    const double w = 1.0 - u - v;
+    if (u < -tolerance || v < -tolerance || w < -tolerance || along < -tolerance * this->Diagonal)
+    {
+      return 0; // clearly beside the triangle, or behind p
+    }
+    if (u <= tolerance || v <= tolerance || w <= tolerance || along <= tolerance * this->Diagonal)
+    {
+      reliable = false;
+      return 0;
+    }
+    // The stored normal edge1 x edge2 points along the ray when the determinant is negative.
+    return determinant < 0.0 ? 1 : -1;
+  }
+
   static bool ClipToBox(const Vec3& origin, const Vec3& direction, const Vec3& low,
     const Vec3& high, double& enter, double& leave)
   {
@@ -490,6 +588,28 @@ double WindingNumber(const Sides& sides, const std::vector<std::size_t>& of, con
   return total / (4.0 * Pi);
 }
 
+// Winding number of a label's whole surface around p: from signed crossings of rays
+// through the grid (local work, where solid angles would visit every side of the label
+// for every seed), along the first of a few skew directions that counts reliably; from
+// solid angles over all of the label's sides when none does.
+double LabelWindingNumber(const Sides& sides, const TriangleGrid& grid, long long label,
+  const std::vector<std::size_t>& labelSides, const Vec3& p)
+{
+  const Vec3 directions[] = { { 0.5773, 0.6011, 0.5529 }, { -0.3119, 0.8017, -0.5099 },
+    { 0.7071, -0.1523, -0.6906 }, { -0.9129, -0.2887, 0.2887 } };
+  for (const Vec3& direction : directions)
+  {
+    bool reliable = true;
+    const int winding =
+      grid.SignedCrossings(p, Scale(direction, 1.0 / Norm(direction)), label, reliable);
+    if (reliable)
+    {
+      return winding;
+    }
+  }
+  return WindingNumber(sides, labelSides, p);
+}
+
 // The sides of one label that bound one region from one side: a shell.
 struct Shell
 {
@@ -537,7 +657,8 @@ bool SeedShell(const Sides& sides, const TriangleGrid& grid, const Shell& shell,
     for (const RegionSeed& candidate : candidates)
     {
       const Vec3 p = { candidate.point[0], candidate.point[1], candidate.point[2] };
-      if (std::fabs(WindingNumber(sides, labelSides, p) - expectedLabelWinding) < 0.5 &&
+      if (std::fabs(LabelWindingNumber(sides, grid, shell.Label, labelSides, p) -
+            expectedLabelWinding) < 0.5 &&
         (shell.Unsure || std::fabs(WindingNumber(sides, shell.Sides, p) - 1.0) < 0.5))
       {
         seed = candidate;
