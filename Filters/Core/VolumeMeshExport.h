@@ -64,7 +64,8 @@ struct PiecewiseLinearComplex
 /// into the region along the inward normal; the nearest other triangle it hits is found
 /// with a uniform grid, and the seed is the midpoint. A seed is kept only when the
 /// winding numbers confirm it: 1 for the label's whole surface (0 for the background's,
-/// which winds -1 around the materials) and 1 for the shell.
+/// which winds -1 around the materials; counted by signed ray crossings through the grid)
+/// and 1 for the shell (solid angles).
 ///
 /// Throws std::invalid_argument when the surface cannot make a PLC: a point id out of
 /// range, a degenerate id triple, a pair with the same label twice, a triangle listed
