@@ -221,7 +221,6 @@ class TriangleGrid
 public:
   TriangleGrid(const Sides& sides, std::size_t numTriangles)
     : Surface(sides)
-    , NumTriangles(numTriangles)
   {
     Vec3 low = { Infinity, Infinity, Infinity };
     Vec3 high = { -Infinity, -Infinity, -Infinity };
@@ -383,54 +382,81 @@ private:
     }
   }
 
+  // Where the ray meets triangle t's plane (Moeller-Trumbore): barycentric u, v and the
+  // distance along the ray; Parallel when the ray runs (nearly) parallel to the plane.
+  struct PlaneHit
+  {
+    bool Parallel;
+    double Determinant; // negative when the ray runs along the stored normal
+    double U;
+    double V;
+    double Along;
+  };
+
+  PlaneHit HitPlane(const Vec3& origin, const Vec3& direction, std::size_t t) const
+  {
+    const Vec3 a = this->Surface.Point(this->Surface.Triangles[3 * t]);
+    const Vec3 edge1 = Sub(this->Surface.Point(this->Surface.Triangles[3 * t + 1]), a);
+    const Vec3 edge2 = Sub(this->Surface.Point(this->Surface.Triangles[3 * t + 2]), a);
+    const Vec3 q = Cross(direction, edge2);
+    const double determinant = Dot(edge1, q);
+    if (std::fabs(determinant) <= 1e-12 * Norm(edge1) * Norm(edge2))
+    {
+      return { true, determinant, 0.0, 0.0, 0.0 };
+    }
+    const double inverse = 1.0 / determinant;
+    const Vec3 s = Sub(origin, a);
+    const Vec3 r = Cross(s, edge1);
+    return { false, determinant, Dot(s, q) * inverse, Dot(direction, r) * inverse,
+      Dot(edge2, r) * inverse };
+  }
+
+  // Where the ray enters triangle t's bounding box grown by the tolerance; +inf if not.
+  double BoxEntry(const Vec3& origin, const Vec3& direction, std::size_t t) const
+  {
+    Vec3 low = { Infinity, Infinity, Infinity };
+    Vec3 high = { -Infinity, -Infinity, -Infinity };
+    for (int k = 0; k < 3; ++k)
+    {
+      const Vec3 corner = this->Surface.Point(this->Surface.Triangles[3 * t + k]);
+      for (int axis = 0; axis < 3; ++axis)
+      {
+        low[axis] = std::min(low[axis], corner[axis] - Tolerance * this->Diagonal);
+        high[axis] = std::max(high[axis], corner[axis] + Tolerance * this->Diagonal);
+      }
+    }
+    double enter = 0.0;
+    double leave = Infinity;
+    return ClipToBox(origin, direction, low, high, enter, leave) ? enter : Infinity;
+  }
+
   // +1 when the ray from p leaves triangle t's component-0 side through it (along the
   // stored normal), -1 when it enters it, 0 when it misses; `along` is the distance.
-  // Clears `reliable` for a hit within a relative 1e-9 of an edge, a corner or the
-  // plane, or at p itself.
+  // Clears `reliable` for a hit within the tolerance of an edge, a corner or the plane,
+  // or at p itself.
   int Crossing(
     const Vec3& p, const Vec3& direction, std::size_t t, double& along, bool& reliable) const
   {
-    const Vec3 a = this->Surface.Point(this->Surface.Triangles[3 * t]);
-    const Vec3 b = this->Surface.Point(this->Surface.Triangles[3 * t + 1]);
-    const Vec3 c = this->Surface.Point(this->Surface.Triangles[3 * t + 2]);
-    const Vec3 edge1 = Sub(b, a);
-    const Vec3 edge2 = Sub(c, a);
-    const Vec3 q = Cross(direction, edge2);
-    const double determinant = Dot(edge1, q);
-    constexpr double tolerance = 1e-9;
-    if (std::fabs(determinant) <= tolerance * Norm(edge1) * Norm(edge2))
+    const PlaneHit hit = this->HitPlane(p, direction, t);
+    if (hit.Parallel)
     {
-      // Parallel: harmless unless the ray runs in the triangle's plane near it.
-      Vec3 low = a;
-      Vec3 high = a;
-      for (int axis = 0; axis < 3; ++axis)
-      {
-        low[axis] = std::min({ a[axis], b[axis], c[axis] }) - tolerance * this->Diagonal;
-        high[axis] = std::max({ a[axis], b[axis], c[axis] }) + tolerance * this->Diagonal;
-      }
-      double enter = 0.0;
-      double leave = Infinity;
-      reliable = !ClipToBox(p, direction, low, high, enter, leave);
+      // Harmless unless the ray runs in the triangle's plane near it.
+      reliable = !std::isfinite(this->BoxEntry(p, direction, t));
       return 0;
     }
-    const double inverse = 1.0 / determinant;
-    const Vec3 s = Sub(p, a);
-    const double u = Dot(s, q) * inverse;
-    const Vec3 r = Cross(s, edge1);
-    const double v = Dot(direction, r) * inverse;
-    along = Dot(edge2, r) * inverse;
-    const double w = 1.0 - u - v;
-    if (u < -tolerance || v < -tolerance || w < -tolerance || along < -tolerance * this->Diagonal)
+    along = hit.Along;
+    const double w = 1.0 - hit.U - hit.V;
+    const double nearPlane = Tolerance * this->Diagonal;
+    if (hit.U < -Tolerance || hit.V < -Tolerance || w < -Tolerance || along < -nearPlane)
     {
       return 0; // clearly beside the triangle, or behind p
     }
-    if (u <= tolerance || v <= tolerance || w <= tolerance || along <= tolerance * this->Diagonal)
+    if (hit.U <= Tolerance || hit.V <= Tolerance || w <= Tolerance || along <= nearPlane)
     {
       reliable = false;
       return 0;
     }
-    // The stored normal edge1 x edge2 points along the ray when the determinant is negative.
-    return determinant < 0.0 ? 1 : -1;
+    return hit.Determinant < 0.0 ? 1 : -1;
   }
 
   static bool ClipToBox(const Vec3& origin, const Vec3& direction, const Vec3& low,
@@ -464,46 +490,17 @@ private:
   // the seed is taken from; a missed one could put the seed in another region.
   double HitDistance(const Vec3& origin, const Vec3& direction, std::size_t t) const
   {
-    const Vec3 a = this->Surface.Point(this->Surface.Triangles[3 * t]);
-    const Vec3 b = this->Surface.Point(this->Surface.Triangles[3 * t + 1]);
-    const Vec3 c = this->Surface.Point(this->Surface.Triangles[3 * t + 2]);
-    const Vec3 edge1 = Sub(b, a);
-    const Vec3 edge2 = Sub(c, a);
-    const Vec3 p = Cross(direction, edge2);
-    const double determinant = Dot(edge1, p);
-    constexpr double tolerance = 1e-9;
-    if (std::fabs(determinant) <= 1e-12 * Norm(edge1) * Norm(edge2))
+    const PlaneHit hit = this->HitPlane(origin, direction, t);
+    if (hit.Parallel)
     {
-      Vec3 low = a;
-      Vec3 high = a;
-      for (int axis = 0; axis < 3; ++axis)
-      {
-        low[axis] = std::min({ a[axis], b[axis], c[axis] }) - tolerance * this->Diagonal;
-        high[axis] = std::max({ a[axis], b[axis], c[axis] }) + tolerance * this->Diagonal;
-      }
-      double enter = 0.0;
-      double leave = Infinity;
-      return ClipToBox(origin, direction, low, high, enter, leave) ? enter : Infinity;
+      return this->BoxEntry(origin, direction, t);
     }
-    const double inverse = 1.0 / determinant;
-    const Vec3 s = Sub(origin, a);
-    const double u = Dot(s, p) * inverse;
-    if (u < -tolerance || u > 1.0 + tolerance)
+    if (hit.U < -Tolerance || hit.V < -Tolerance || hit.U + hit.V > 1.0 + Tolerance ||
+      hit.Along < -Tolerance * this->Diagonal)
     {
       return Infinity;
     }
-    const Vec3 q = Cross(s, edge1);
-    const double v = Dot(direction, q) * inverse;
-    if (v < -tolerance || u + v > 1.0 + tolerance)
-    {
-      return Infinity;
-    }
-    const double distance = Dot(edge2, q) * inverse;
-    if (distance < -tolerance * this->Diagonal)
-    {
-      return Infinity;
-    }
-    return std::max(distance, 0.0);
+    return std::max(hit.Along, 0.0);
   }
 
   std::array<int, 6> CellRange(std::size_t t, double pad) const
@@ -555,8 +552,10 @@ private:
     return static_cast<std::size_t>(this->Dims[0]) * this->Dims[1] * this->Dims[2];
   }
 
+  // Relative: of barycentric coordinates, and (times Diagonal) of distances.
+  static constexpr double Tolerance = 1e-9;
+
   const Sides& Surface;
-  std::size_t NumTriangles;
   Vec3 Low{};
   Vec3 High{};
   Vec3 CellSize{};
