@@ -243,8 +243,9 @@ int Crossings(const SurfaceArrays& s, long long label, const Vec3& p, const Vec3
 bool InsideMaterial(const SurfaceArrays& s, long long label, const double point[3])
 {
   const Vec3 p = { point[0], point[1], point[2] };
-  const Vec3 directions[] = { { 0.5773, 0.6011, 0.5529 }, { -0.3119, 0.8017, -0.5099 },
-    { 0.7071, -0.1523, -0.6906 }, { -0.9129, -0.2887, 0.2887 } };
+  // Not the core's directions, so that a ray both would graze is not shared.
+  const Vec3 directions[] = { { 0.2673, 0.5345, 0.8018 }, { 0.8729, -0.2182, 0.4364 },
+    { -0.4082, -0.8165, 0.4082 }, { 0.1826, -0.3651, -0.9129 } };
   for (const Vec3& d : directions)
   {
     const int count = Crossings(s, label, p, d);
