@@ -210,21 +210,23 @@ int Crossings(const SurfaceArrays& s, long long label, const Vec3& p, const Vec3
       side[k] = d[0] * (a[1] * b[2] - a[2] * b[1]) + d[1] * (a[2] * b[0] - a[0] * b[2]) +
         d[2] * (a[0] * b[1] - a[1] * b[0]);
     }
-    const double scale = std::fabs(side[0]) + std::fabs(side[1]) + std::fabs(side[2]);
-    if ((side[0] > 0) != (side[1] > 0) || (side[1] > 0) != (side[2] > 0))
+    const double tolerance = 1e-9 * (std::fabs(side[0]) + std::fabs(side[1]) + std::fabs(side[2]));
+    bool positive = false;
+    bool negative = false;
+    bool zero = false;
+    for (const double value : side)
     {
-      if (std::min({ std::fabs(side[0]), std::fabs(side[1]), std::fabs(side[2]) }) < 1e-9 * scale)
-      {
-        const bool allNonNegative =
-          side[0] >= -1e-9 * scale && side[1] >= -1e-9 * scale && side[2] >= -1e-9 * scale;
-        const bool allNonPositive =
-          side[0] <= 1e-9 * scale && side[1] <= 1e-9 * scale && side[2] <= 1e-9 * scale;
-        if (allNonNegative || allNonPositive)
-        {
-          return -1; // grazes an edge
-        }
-      }
-      continue;
+      positive = positive || value > tolerance;
+      negative = negative || value < -tolerance;
+      zero = zero || std::fabs(value) <= tolerance;
+    }
+    if (positive && negative)
+    {
+      continue; // the line misses the triangle
+    }
+    if (zero)
+    {
+      return -1; // through an edge or a corner, or in the triangle's plane
     }
     // Where along the ray: the plane's distance.
     const Vec3 e1 = { c[1][0] - c[0][0], c[1][1] - c[0][1], c[1][2] - c[0][2] };
