@@ -48,6 +48,7 @@ namespace
 using mmtest::Geometry;
 using mmtest::MakeImage;
 using mmtest::RandomLabels;
+using mmtest::Rotated;
 
 vtkSmartPointer<vtkPolyData> Extract(
   vtkImageData* image, vtkMultiMaterialMarchingCubes* filter = nullptr)
@@ -75,35 +76,6 @@ struct ErrorCounter
     object->AddObserver(vtkCommand::ErrorEvent, command);
   }
 };
-
-// A rotation about (1, 2, 3) by 0.7 rad, optionally mirrored.
-Geometry Rotated(bool mirrored)
-{
-  Geometry g;
-  const double axis[3] = { 1 / std::sqrt(14.0), 2 / std::sqrt(14.0), 3 / std::sqrt(14.0) };
-  const double c = std::cos(0.7), s = std::sin(0.7);
-  for (int r = 0; r < 3; ++r)
-  {
-    for (int col = 0; col < 3; ++col)
-    {
-      double value = (1 - c) * axis[r] * axis[col] + (r == col ? c : 0.0);
-      const int k = 3 - r - col;
-      if (r != col)
-      {
-        const double sign = ((r + 1) % 3 == col) ? -1.0 : 1.0;
-        value += sign * s * axis[k];
-      }
-      g.Direction[3 * r + col] = value * (mirrored && col == 0 ? -1.0 : 1.0);
-    }
-  }
-  g.Spacing[0] = 0.8;
-  g.Spacing[1] = 1.3;
-  g.Spacing[2] = 2.1;
-  g.Origin[0] = -4.5;
-  g.Origin[1] = 3.25;
-  g.Origin[2] = 10.0;
-  return g;
-}
 
 TEST(Extraction, RandomVolumesKeepTheContract)
 {

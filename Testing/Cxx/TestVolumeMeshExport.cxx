@@ -102,13 +102,18 @@ vtkSmartPointer<vtkImageData> ReadJhuAtlas()
 }
 
 // Noisy Voronoi labels: many small regions, regions of one label inside another, and
-// background cavities. From seed 6 on, anisotropic spacing, an offset origin and a mirror
-// (so point coordinates are not on a half-integer grid).
+// background cavities. Seeds 6 and 7: anisotropic spacing, an offset origin and a mirror
+// (points off the half-integer grid); seeds 8 and 9 also rotated (double points, no
+// axis-aligned triangle).
 vtkSmartPointer<vtkImageData> RandomVolume(unsigned seed)
 {
   const int dims[3] = { 9 + int(seed % 4) * 2, 8 + int(seed % 3) * 3, 7 + int(seed % 5) * 2 };
   mmtest::Geometry geometry;
-  if (seed >= 6)
+  if (seed >= 8)
+  {
+    geometry = mmtest::Rotated(seed % 2 == 1);
+  }
+  else if (seed >= 6)
   {
     geometry = { { 0.8, 1.3, 2.1 }, { -4.5, 3.25, 10.0 }, { 1, 0, 0, 0, -1, 0, 0, 0, 1 } };
   }
@@ -132,7 +137,7 @@ std::vector<ImageCase> ImageCases()
     // About 2 s for -pAq1.4 on the project's 2-core machines.
     { "jhu_2mm", ReadJhuAtlas, "-pAq1.4" },
   };
-  for (unsigned seed = 1; seed <= 8; ++seed)
+  for (unsigned seed = 1; seed <= 9; ++seed)
   {
     cases.push_back(
       { "random_" + std::to_string(seed), [seed] { return RandomVolume(seed); }, "-pAq" });
