@@ -475,6 +475,18 @@ const VolumeMeshOption VolumeMeshOptions[] = {
   { "--export-gmsh", ".msh", VolumeMeshFormat::Gmsh },
 };
 
+const VolumeMeshOption* FindVolumeMeshOption(const std::string& name)
+{
+  for (const VolumeMeshOption& option : VolumeMeshOptions)
+  {
+    if (name == option.Name)
+    {
+      return &option;
+    }
+  }
+  return nullptr;
+}
+
 struct VolumeMeshExport
 {
   std::string Option;
@@ -731,15 +743,8 @@ bool ParseCommandLine(int argc, char* argv[], Options& options)
         UsageFail("empty --stats file name");
       }
     }
-    else
+    else if (const VolumeMeshOption* volumeMesh = FindVolumeMeshOption(name))
     {
-      const auto volumeMesh =
-        std::find_if(std::begin(VolumeMeshOptions), std::end(VolumeMeshOptions),
-          [&](const VolumeMeshOption& option) { return name == option.Name; });
-      if (volumeMesh == std::end(VolumeMeshOptions))
-      {
-        UsageFail("unknown option " + Quoted(name));
-      }
       const std::string path = takeValue();
       if (!EndsWith(LowerCase(BaseNameOf(path)), volumeMesh->Extension))
       {
@@ -747,6 +752,10 @@ bool ParseCommandLine(int argc, char* argv[], Options& options)
           name + " needs a file name ending in " + volumeMesh->Extension + ", not " + Quoted(path));
       }
       options.VolumeMeshExports.push_back({ name, path, volumeMesh->Format });
+    }
+    else
+    {
+      UsageFail("unknown option " + Quoted(name));
     }
   }
 
