@@ -917,9 +917,13 @@ PiecewiseLinearComplex BuildPiecewiseLinearComplex(const double* points, std::si
       }
       else if (!shell.Unsure)
       {
+        const std::array<Vec3, 3> at = sides.OutwardCorners(shell.Sides.front());
         throw std::runtime_error("no interior point found for a region of " +
           (isBackground ? std::string("the background") : "material " + std::to_string(label)) +
-          " (does the surface intersect itself?)");
+          " at (" + Number(at[0][0]) + ", " + Number(at[0][1]) + ", " + Number(at[0][2]) +
+          ") enclosing " + Number(EnclosedVolume(sides, shell, centre)) + " in " +
+          std::to_string(shell.Sides.size()) +
+          " triangles (flattened to nothing, or a surface that intersects itself)");
       }
     }
     first = end;

@@ -2,9 +2,9 @@
 // CONVENTIONS.md on random volumes and planes, thread-count independence, streaming by
 // blocks, properties, label types and errors.
 #include "BaselineCompare.h"
-#include "LabelImages.h"
 #include "MeshChecks.h"
 #include "NodeClassification.h"
+#include "TestImages.h"
 #include "vtkMultiMaterialMarchingCubes.h"
 
 #include <vtkAppendPolyData.h>
