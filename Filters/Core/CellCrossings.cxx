@@ -139,9 +139,10 @@ bool SegmentTouchesTriangle(const Vector& a, const Vector& b, const Triangle& t,
 // half a turn), lies inside the closed wedge, up to an angle of about tol.
 bool InWedge(const Vector& d, const Vector& u1, const Vector& u2, const Vector& n, double tol)
 {
-  const double scale1 = tol * std::sqrt(Dot(d, d) * Dot(u1, u1));
-  const double scale2 = tol * std::sqrt(Dot(d, d) * Dot(u2, u2));
-  return Dot(Cross(u1, d), n) >= -scale1 && Dot(Cross(d, u2), n) >= -scale2;
+  // Inside a side's half-plane, or within tol of it (the square roots only when needed).
+  auto within = [&](double side, const Vector& u)
+  { return side >= 0 || side * side <= tol * tol * Dot(d, d) * Dot(u, u); };
+  return within(Dot(Cross(u1, d), n), u1) && within(Dot(Cross(d, u2), n), u2);
 }
 
 // Triangles (p, a1, a2) and (p, b1, b2), each in its own orientation with unit normals
@@ -177,12 +178,13 @@ class CrossingSearch
 {
 public:
   CrossingSearch(const double* points, const long long* cellPoints, int cellSize,
-    std::size_t numberOfCells, double tolerance)
+    std::size_t numberOfCells, double tolerance, const std::vector<char>* candidates)
     : Points(points)
     , CellPoints(cellPoints)
     , CellSize(cellSize)
     , NumberOfCells(numberOfCells)
     , Tolerance(tolerance)
+    , Candidates(candidates)
   {
   }
 
@@ -223,6 +225,12 @@ public:
 
 private:
   const double* Point(long long id) const { return this->Points + 3 * id; }
+
+  // Whether the pair of cells a and b is to be judged at all.
+  bool Wanted(std::size_t a, std::size_t b) const
+  {
+    return !this->Candidates || (*this->Candidates)[a] || (*this->Candidates)[b];
+  }
   const long long* Cell(std::size_t c) const { return this->CellPoints + c * this->CellSize; }
 
   bool Degenerate(std::size_t c) const
@@ -243,6 +251,7 @@ private:
   void BuildCellGeometry()
   {
     this->Boxes.resize(6 * this->NumberOfCells);
+    this->Sides.resize(this->NumberOfCells);
     this->Normals.resize(this->CellSize == 3 ? this->NumberOfCells : 0);
     vtkSMPTools::For(0, this->NumberOfCells,
       [&](std::size_t first, std::size_t past)
@@ -265,6 +274,7 @@ private:
               box[k + 3] = std::max(box[k + 3], p[k]);
             }
           }
+          this->Sides[c] = LongestSide(box);
           if (this->CellSize == 3)
           {
             const Vector a = Load(this->Point(ids[0]));
@@ -442,8 +452,7 @@ private:
 
   double PairTolerance(std::size_t a, std::size_t b) const
   {
-    return this->Tolerance *
-      std::max(LongestSide(this->Boxes.data() + 6 * a), LongestSide(this->Boxes.data() + 6 * b));
+    return this->Tolerance * std::max(this->Sides[a], this->Sides[b]);
   }
 
   // Pairs around `point` that share points, each judged at its smallest shared point.
@@ -454,6 +463,10 @@ private:
       for (std::size_t j = i + 1; j < this->AroundStart[point + 1]; ++j)
       {
         const std::size_t a = this->AroundCells[i], b = this->AroundCells[j];
+        if (!this->Wanted(a, b))
+        {
+          continue;
+        }
         long long smallest;
         const int shared = this->Shared(a, b, smallest);
         if (smallest == point && this->Touch(a, b, shared, this->PairTolerance(a, b)))
@@ -479,6 +492,10 @@ private:
       for (std::size_t j = i + 1; j < this->BinStart[bin + 1]; ++j)
       {
         const std::size_t b = this->BinCells[j];
+        if (!this->Wanted(a, b))
+        {
+          continue;
+        }
         const double* boxB = this->Boxes.data() + 6 * b;
         const double slack = this->PairTolerance(a, b);
         bool overlap = true;
@@ -600,8 +617,10 @@ private:
   int CellSize;
   std::size_t NumberOfCells;
   double Tolerance;
-  std::vector<double> Boxes;   // per cell: min xyz, max xyz
-  std::vector<Vector> Normals; // per triangle, unit
+  const std::vector<char>* Candidates; // null: every cell
+  std::vector<double> Boxes;           // per cell: min xyz, max xyz
+  std::vector<double> Sides;           // per cell: its box's longest side
+  std::vector<Vector> Normals;         // per triangle, unit
   std::vector<std::size_t> AroundStart, AroundCells;
   double Low[3], High[3], BinSize = 1;
   long long Dims[3] = { 1, 1, 1 };
@@ -611,12 +630,12 @@ private:
 }
 
 std::vector<std::size_t> FindCrossingCells(const double* points, const long long* cellPoints,
-  int cellSize, std::size_t numberOfCells, double tolerance)
+  int cellSize, std::size_t numberOfCells, double tolerance, const std::vector<char>* candidates)
 {
   if (numberOfCells == 0 || (cellSize != 2 && cellSize != 3))
   {
     return {};
   }
-  return CrossingSearch(points, cellPoints, cellSize, numberOfCells, tolerance).Run();
+  return CrossingSearch(points, cellPoints, cellSize, numberOfCells, tolerance, candidates).Run();
 }
 }

@@ -324,7 +324,13 @@ private:
             x[3 * p + 2] - start[2] };
           const double length =
             std::sqrt(move[0] * move[0] + move[1] * move[1] + move[2] * move[2]);
-          const double scale = length > limit ? limit / length : 1.0;
+          // Rounding to float moves a point by less than one unit in the last place of
+          // its largest coordinate: keep that margin so the bound holds after rounding.
+          const double margin = round
+            ? 2.4e-7 * std::max({ std::fabs(start[0]), std::fabs(start[1]), std::fabs(start[2]) })
+            : 0.0;
+          const double bound = std::max(limit - margin, 0.0);
+          const double scale = length > bound ? bound / length : 1.0;
           for (int k = 0; k < 3; ++k)
           {
             const double value = start[k] + scale * move[k];
@@ -513,11 +519,14 @@ private:
   std::size_t UndoCrossings()
   {
     std::size_t restored = 0;
+    // The first search covers the whole surface; later ones only the cells around the
+    // points just restored, as nothing else changed.
+    std::vector<char> changed;
     for (;;)
     {
       std::vector<long long> crossing;
-      for (const std::size_t c :
-        FindCrossingCells(this->Points, this->CellPoints, this->CellSize, this->NumberOfCells))
+      for (const std::size_t c : FindCrossingCells(this->Points, this->CellPoints, this->CellSize,
+             this->NumberOfCells, 1e-8, changed.empty() ? nullptr : &changed))
       {
         crossing.push_back(static_cast<long long>(c));
       }
@@ -525,10 +534,15 @@ private:
       {
         return restored;
       }
+      changed.assign(this->NumberOfCells, 0);
       while (!crossing.empty())
       {
         const std::vector<long long> touched =
           this->Reset(this->Points, this->Start.data(), crossing, restored);
+        for (const long long c : touched)
+        {
+          changed[c] = 1;
+        }
         crossing = this->FlippedAmong(this->Points, &touched);
       }
     }
