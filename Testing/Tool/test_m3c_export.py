@@ -29,10 +29,13 @@ from test_m3c import JHU_ATLAS, ToolTestCase, two_spheres, write_vti
 
 DATA_DIR = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "Data")
 
-# Surface pipelines as m3c options: one line each for the smoothed and decimated
-# surfaces once the tool has their options.
+# Surface pipelines: name, m3c options, extra TetGen switches. -Y keeps the smoothed
+# boundary as given: TetGen 1.5's boundary refinement under -q does not end at the small
+# angles smoothing makes along junction curves. The decimated surface is one more line
+# once the tool has its option.
 PIPELINES = [
-    ("raw", []),
+    ("raw", [], ""),
+    ("smoothed", ["--smooth-iterations", "20"], "Y"),
 ]
 
 
@@ -206,19 +209,19 @@ class TetGenMeshing(ToolTestCase):
 
     def test_phantoms(self):
         spheres = os.path.join(self.inputs, "spheres.vti")
-        for pipeline, options in PIPELINES:
+        for pipeline, options, switches in PIPELINES:
             for source in (spheres, os.path.join(DATA_DIR, "nested_spheres.vti"),
                            os.path.join(DATA_DIR, "four_junction.vti")):
                 name = pipeline + "-" + os.path.basename(source).split(".")[0]
                 with self.subTest(pipeline=pipeline, image=source):
-                    self.export_and_mesh(source, name, options, "-pAq")
+                    self.export_and_mesh(source, name, options, "-pAq" + switches)
 
     @unittest.skipUnless(os.path.exists(JHU_ATLAS), "mricron atlases not installed")
     def test_jhu_atlas(self):
-        for pipeline, options in PIPELINES:
+        for pipeline, options, switches in PIPELINES:
             with self.subTest(pipeline=pipeline):
                 # -q1.4: about 2 s on the project's 2-core machines.
-                self.export_and_mesh(JHU_ATLAS, pipeline + "-jhu", options, "-pAq1.4")
+                self.export_and_mesh(JHU_ATLAS, pipeline + "-jhu", options, "-pAq1.4" + switches)
 
     @unittest.skipUnless(os.path.exists(JHU_ATLAS), "mricron atlases not installed")
     def test_per_label_flying_edges_intersect_where_m3c_does_not(self):
