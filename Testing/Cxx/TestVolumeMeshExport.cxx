@@ -428,23 +428,7 @@ TEST_P(VolumeMeshExport, ComplexSeedsAndTetGen)
   vtkSmartPointer<vtkPolyData> surface = param.Surface.Surface(image);
   const SurfaceArrays arrays = ArraysOf(surface);
   ASSERT_GT(arrays.NumTriangles(), 0u);
-  m3c::PiecewiseLinearComplex complex;
-  try
-  {
-    complex = Build(arrays);
-  }
-  catch (const std::runtime_error& error)
-  {
-    if (param.Surface.Name == "smoothed" &&
-      (param.Image.Name == "random_6" || param.Image.Name == "random_7"))
-    {
-      // vtkMultiMaterialSmooth (main, 3841061) flattens one-voxel background cavities
-      // of these 0.8-spacing images into a doubly covered sheet 2e-8 thick: its motion
-      // bound (half the smallest spacing) lets the two opposite nodes meet.
-      GTEST_SKIP() << "known defect of the smoothed surface: " << error.what();
-    }
-    throw;
-  }
+  const m3c::PiecewiseLinearComplex complex = Build(arrays);
 
   // Every triangle once, in order, with the marker of its own pair; points kept exactly.
   ASSERT_EQ(complex.facetMarkers.size(), arrays.NumTriangles());
