@@ -24,7 +24,8 @@ from vtkmodules.vtkIOXML import vtkXMLImageDataWriter, vtkXMLPolyDataReader
 
 from mesh_checks import (boundary_labels, label_convention_violations, open_edges_by_material,
                          points_of, triangles_of)
-from multimaterial import vtkMultiMaterialMarchingCubes, vtkMultiMaterialSmooth
+from multimaterial import (vtkMultiMaterialMarchingCubes, vtkMultiMaterialSmooth,
+                           vtkMultiMaterialVolumeMeshWriter)
 
 # An m3c path as first argument (unittest's own options start with "-").
 M3C = sys.argv.pop(1) if len(sys.argv) > 1 and not sys.argv[1].startswith("-") else None
@@ -150,6 +151,31 @@ class PythonPackageTest(unittest.TestCase):
         np.testing.assert_array_equal(boundary_labels(surface), boundary_labels(tool_surface))
         np.testing.assert_allclose(points_of(surface),
                                    points_of(tool_surface))
+
+    @unittest.skipUnless(M3C, "no m3c given (the plugin tree builds none)")
+    def test_volume_mesh_writer_writes_what_the_tool_exports(self):
+        labels = junction_phantom()
+        m3c, surface = mesh(to_image(labels), BackgroundLabel=5)
+        with tempfile.TemporaryDirectory() as folder:
+            image_path = os.path.join(folder, "phantom.vti")
+            image_writer = vtkXMLImageDataWriter()
+            image_writer.SetFileName(image_path)
+            image_writer.SetInputData(to_image(labels))
+            self.assertEqual(image_writer.Write(), 1)
+            ours = os.path.join(folder, "python.smesh")
+            writer = vtkMultiMaterialVolumeMeshWriter()
+            writer.SetInputConnection(m3c.GetOutputPort())  # background 5 from field data
+            writer.SetFileName(ours)
+            writer.SetFileFormatToTetGen()
+            self.assertEqual(writer.Write(), 1)
+            tool = os.path.join(folder, "tool.smesh")
+            subprocess.run([M3C, image_path, "-o", os.path.join(folder, "tool.vtp"),
+                            "--background", "5", "--quiet", "--export-tetgen", tool], check=True)
+            with open(ours, encoding="ascii") as a, open(tool, encoding="ascii") as b:
+                self.assertEqual(a.read(), b.read())
+        pairs = {tuple(pair) for pair in boundary_labels(surface)}
+        self.assertEqual(writer.GetNumberOfInterfaces(), len(pairs))
+        self.assertGreaterEqual(writer.GetNumberOfRegions(), 4)  # materials 1, 2, 7, 9
 
     def test_label_array_selection_and_subset(self):
         image = to_image(junction_phantom(), name="tissue")
