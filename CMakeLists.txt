@@ -63,7 +63,7 @@ endif ()
 
 set(multimaterial_vtk_components
   CommonCore CommonDataModel CommonExecutionModel CommonMath
-  FiltersCore FiltersGeneral IOImage IOXML IOLegacy IOGeometry)
+  FiltersCore FiltersGeneral IOCore IOImage IOXML IOLegacy IOGeometry)
 if (MULTIMATERIAL_WRAP_PYTHON)
   list(APPEND multimaterial_vtk_components Python WrappingPythonCore)
 endif ()

@@ -2,7 +2,8 @@
 set(classes
   vtkMultiMaterialDecimate
   vtkMultiMaterialMarchingCubes
-  vtkMultiMaterialSmooth)
+  vtkMultiMaterialSmooth
+  vtkMultiMaterialVolumeMeshWriter)
 
 set(core_sources
   Core/CellCrossings.cxx
@@ -13,7 +14,8 @@ set(core_sources
   Core/MeshMeasures.cxx
   Core/NodeClassification.cxx
   Core/SurfaceExtraction.cxx
-  Core/SurfaceSmoothing.cxx)
+  Core/SurfaceSmoothing.cxx
+  Core/VolumeMeshExport.cxx)
 
 set(core_headers
   Core/CellCrossings.h
@@ -24,7 +26,8 @@ set(core_headers
   Core/MeshMeasures.h
   Core/NodeClassification.h
   Core/SurfaceExtraction.h
-  Core/SurfaceSmoothing.h)
+  Core/SurfaceSmoothing.h
+  Core/VolumeMeshExport.h)
 
 # VTK-side helpers shared by the surface filters.
 set(private_sources

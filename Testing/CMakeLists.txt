@@ -15,7 +15,8 @@ add_executable(MultiMaterialTests
   Cxx/TestImages.cxx
   Cxx/TestMeshChecks.cxx
   Cxx/TestRegression.cxx
-  Cxx/TestSmoothing.cxx)
+  Cxx/TestSmoothing.cxx
+  Cxx/TestVolumeMeshExport.cxx)
 target_link_libraries(MultiMaterialTests
   PRIVATE
     MultiMaterial::FiltersMultiMaterial

@@ -13,6 +13,7 @@
 
 #include "MaterialClosure.h"
 #include "MeshMeasures.h"
+#include "VolumeMeshExport.h"
 
 #include <vtkArrayDispatch.h>
 #include <vtkCallbackCommand.h>
@@ -115,6 +116,13 @@ const char* const UsageText =
   "                         vertex-removal (M3C's criteria; points never move)\n"
   "  --stats FILE.json      write per-material figures (triangles, area, enclosed\n"
   "                         volume, voxel count and volume, closed) as JSON\n"
+  "  --export-tetgen F.smesh\n"
+  "                         also write a TetGen piecewise-linear complex: a facet\n"
+  "                         marker per material pair, a seed per material region\n"
+  "                         (attribute = label), a hole per enclosed background\n"
+  "                         region; mesh it with: tetgen -pA F.smesh\n"
+  "  --export-medit F.mesh  the same triangles for medit/MMG (reference = marker)\n"
+  "  --export-gmsh F.msh    the same triangles for Gmsh 2.2 (physical tag = marker)\n"
   "  --screenshot FILE.png  render the surface offscreen (1200 x 900, one colour per\n"
   "                         material; needs an X display, e.g. xvfb-run)\n"
   "  --cut-away             with --screenshot: leave out the half beyond the middle\n"
@@ -332,7 +340,7 @@ private:
 
 // Temporary files in flight, removed by the signal handler on Ctrl-C; fixed buffers
 // because only async-signal-safe calls are allowed there.
-constexpr int MaxTemporaryFiles = 4;
+constexpr int MaxTemporaryFiles = 8;
 constexpr std::size_t MaxTemporaryPath = 4096;
 char TemporaryPaths[MaxTemporaryFiles][MaxTemporaryPath];
 volatile std::sig_atomic_t TemporaryInUse[MaxTemporaryFiles];
@@ -467,6 +475,46 @@ enum class OutputFormat
   OBJ
 };
 
+// Volume-mesher inputs: the option that asks for each, and the extension it needs.
+enum class VolumeMeshFormat
+{
+  TetGen,
+  Medit,
+  Gmsh
+};
+
+struct VolumeMeshOption
+{
+  const char* Name;
+  const char* Extension;
+  VolumeMeshFormat Format;
+};
+
+const VolumeMeshOption VolumeMeshOptions[] = {
+  { "--export-tetgen", ".smesh", VolumeMeshFormat::TetGen },
+  { "--export-medit", ".mesh", VolumeMeshFormat::Medit },
+  { "--export-gmsh", ".msh", VolumeMeshFormat::Gmsh },
+};
+
+const VolumeMeshOption* FindVolumeMeshOption(const std::string& name)
+{
+  for (const VolumeMeshOption& option : VolumeMeshOptions)
+  {
+    if (name == option.Name)
+    {
+      return &option;
+    }
+  }
+  return nullptr;
+}
+
+struct VolumeMeshExport
+{
+  std::string Option;
+  std::string Path;
+  VolumeMeshFormat Format;
+};
+
 struct Options
 {
   std::string Input;
@@ -477,6 +525,7 @@ struct Options
   long long Background = 0;
   std::vector<long long> Priority;
   std::vector<long long> Labels;
+  std::vector<VolumeMeshExport> VolumeMeshExports;
   int Threads = 0;
   int SmoothIterations = 0;
   int SmoothMethod = vtkMultiMaterialSmooth::WINDOWED_SINC;
@@ -808,6 +857,16 @@ bool ParseCommandLine(int argc, char* argv[], Options& options)
         UsageFail("empty --stats file name");
       }
     }
+    else if (const VolumeMeshOption* volumeMesh = FindVolumeMeshOption(name))
+    {
+      const std::string path = takeValue();
+      if (!EndsWith(LowerCase(BaseNameOf(path)), volumeMesh->Extension))
+      {
+        UsageFail(
+          name + " needs a file name ending in " + volumeMesh->Extension + ", not " + Quoted(path));
+      }
+      options.VolumeMeshExports.push_back({ name, path, volumeMesh->Format });
+    }
     else if (name == "--screenshot")
     {
       options.ScreenshotPath = takeValue();
@@ -847,6 +906,15 @@ bool ParseCommandLine(int argc, char* argv[], Options& options)
   if (options.DecimateOptionsGiven && options.Decimate == 0.0)
   {
     UsageFail("--max-error and --decimate-method need --decimate R with R > 0");
+  }
+  std::set<std::string> targets = { options.Output, options.StatsPath, options.ScreenshotPath };
+  for (const VolumeMeshExport& volumeExport : options.VolumeMeshExports)
+  {
+    if (!targets.insert(volumeExport.Path).second)
+    {
+      UsageFail(
+        volumeExport.Option + " names a file written already: " + Quoted(volumeExport.Path));
+    }
   }
   if (options.Screenshot.CutAway && options.ScreenshotPath.empty())
   {
@@ -1676,6 +1744,45 @@ void WriteSurface(const MeshResult& mesh, const Options& options, const std::str
   }
 }
 
+// Writes the surface as the input of a tetrahedral mesher in every format asked for; one
+// piecewise-linear complex (seeds found once) serves all of them.
+void WriteVolumeMeshInputs(const MeshResult& mesh, const Options& options,
+  const std::vector<std::unique_ptr<AtomicOutput>>& outputs, m3c::PiecewiseLinearComplex& complex)
+{
+  const std::vector<double> xyz = Flatten<double>(mesh.Surface->GetPoints()->GetData());
+  try
+  {
+    complex = m3c::BuildPiecewiseLinearComplex(xyz.data(), xyz.size() / 3, mesh.CellPoints.data(),
+      mesh.CellPoints.size() / 3, mesh.BoundaryLabels.data(), options.Background);
+  }
+  catch (const std::bad_alloc&)
+  {
+    throw;
+  }
+  catch (const std::exception& error)
+  {
+    Fail("cannot export a volume mesh input: " + std::string(error.what()));
+  }
+  for (std::size_t i = 0; i < outputs.size(); ++i)
+  {
+    const VolumeMeshExport& volumeExport = options.VolumeMeshExports[i];
+    std::ostringstream text;
+    switch (volumeExport.Format)
+    {
+      case VolumeMeshFormat::TetGen:
+        m3c::WriteTetGenSmesh(complex, text);
+        break;
+      case VolumeMeshFormat::Medit:
+        m3c::WriteMedit(complex, text);
+        break;
+      case VolumeMeshFormat::Gmsh:
+        m3c::WriteGmsh(complex, text);
+        break;
+    }
+    SaveBytes(outputs[i]->TemporaryPath(), text.str(), Quoted(volumeExport.Path));
+  }
+}
+
 struct Timings
 {
   double Read = 0.0;
@@ -1838,12 +1945,23 @@ int Run(int argc, char* argv[])
       ": a 2D image gives line segments, which .ply and .stl cannot hold; use .vtp, .vtk or .obj");
   }
 
+  if (FlatAxisOf(image) >= 0 && !options.VolumeMeshExports.empty())
+  {
+    Fail(options.VolumeMeshExports.front().Option +
+      ": a 2D image gives line segments, not the closed surfaces a volume mesh needs");
+  }
+
   // Reserved before meshing so an unwritable destination fails fast.
   AtomicOutput output(options.Output, "output");
   std::unique_ptr<AtomicOutput> stats;
   if (!options.StatsPath.empty())
   {
     stats = std::make_unique<AtomicOutput>(options.StatsPath, "stats");
+  }
+  std::vector<std::unique_ptr<AtomicOutput>> volumeMeshOutputs;
+  for (const VolumeMeshExport& volumeExport : options.VolumeMeshExports)
+  {
+    volumeMeshOutputs.push_back(std::make_unique<AtomicOutput>(volumeExport.Path, "export"));
   }
   std::unique_ptr<AtomicOutput> screenshot;
   if (!options.ScreenshotPath.empty())
@@ -1870,6 +1988,13 @@ int Run(int argc, char* argv[])
   {
     WriteStats(stats->TemporaryPath(), image, mesh, analysis, options, timings);
   }
+  m3c::PiecewiseLinearComplex complex;
+  start = Clock::now();
+  if (!volumeMeshOutputs.empty())
+  {
+    WriteVolumeMeshInputs(mesh, options, volumeMeshOutputs, complex);
+  }
+  const double exportSeconds = SecondsSince(start);
   if (screenshot)
   {
     SaveScreenshotOf(mesh, options, screenshot->TemporaryPath());
@@ -1879,6 +2004,10 @@ int Run(int argc, char* argv[])
   {
     stats->Commit();
   }
+  for (const auto& volumeMeshOutput : volumeMeshOutputs)
+  {
+    volumeMeshOutput->Commit();
+  }
   if (screenshot)
   {
     screenshot->Commit();
@@ -1887,6 +2016,11 @@ int Run(int argc, char* argv[])
   if (!options.Quiet)
   {
     PrintSummary(image, mesh, analysis, options, timings);
+    if (!volumeMeshOutputs.empty())
+    {
+      std::printf("  export     %zu material regions, %zu holes, %zu interfaces (%.2f s)\n",
+        complex.regions.size(), complex.holes.size(), complex.interfaces.size(), exportSeconds);
+    }
   }
   return 0;
 }

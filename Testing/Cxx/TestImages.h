@@ -45,6 +45,10 @@ vtkSmartPointer<vtkImageData> MakeImage(
 /// replaced by random labels so that every kind of cube configuration turns up.
 std::vector<long long> RandomLabels(const int dims[3], int count, double noise, unsigned seed);
 
+/// Spacing 0.8 x 1.3 x 2.1, an offset origin and a rotation about (1, 2, 3) by 0.7 rad,
+/// optionally mirrored.
+Geometry Rotated(bool mirrored);
+
 /// The atlas `name` of Debian's mricron-data, or null when it is not installed.
 vtkSmartPointer<vtkImageData> ReadAtlas(const std::string& name);
 
