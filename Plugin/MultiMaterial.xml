@@ -281,5 +281,85 @@
       </Hints>
     </SourceProxy>
 
+    <SourceProxy name="MultiMaterialDecimate"
+                 class="vtkMultiMaterialDecimate"
+                 label="Multi-Material Decimate">
+      <Documentation
+        short_help="Simplify a multi-material surface, keeping every material closed."
+        long_help="Decimation of a Multi-Material Marching Cubes surface under M3C's constraints.">
+        Removes triangles while every material stays closed with its topology, every
+        interface stays shared, junction curves keep their corner nodes and no
+        triangle flips or crosses another. BoundaryLabels is carried, NodeType
+        recomputed.
+      </Documentation>
+
+      <InputProperty name="Input" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData"/>
+        </DataTypeDomain>
+        <InputArrayDomain name="input_array" attribute_type="cell" number_of_components="2"/>
+        <Documentation>
+          A surface with the cell array BoundaryLabels, from Multi-Material Marching
+          Cubes or Multi-Material Smooth.
+        </Documentation>
+      </InputProperty>
+
+      <IntVectorProperty name="DecimationMethod"
+                         label="Decimation Method"
+                         command="SetDecimationMethod"
+                         number_of_elements="1"
+                         default_values="1">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Vertex Removal"/>
+          <Entry value="1" text="Edge Collapse"/>
+        </EnumerationDomain>
+        <Documentation>
+          Edge Collapse (default): quadric error with M3C's junction constraints.
+          Vertex Removal: the paper's distance criteria; points never move.
+        </Documentation>
+      </IntVectorProperty>
+
+      <DoubleVectorProperty name="TargetReduction"
+                            label="Target Reduction"
+                            command="SetTargetReduction"
+                            number_of_elements="1"
+                            default_values="0.9">
+        <DoubleRangeDomain name="range" min="0" max="1"/>
+        <Documentation>
+          Fraction of the triangles to remove; decimation stops earlier when no step
+          keeps the constraints or the maximum error.
+        </Documentation>
+      </DoubleVectorProperty>
+
+      <DoubleVectorProperty name="MaximumError"
+                            label="Maximum Error"
+                            command="SetMaximumError"
+                            number_of_elements="1"
+                            default_values="1e+299">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>
+          Bound on the distance between input and output surfaces in world units
+          (default: no bound); whichever of it and the target stops first wins.
+        </Documentation>
+      </DoubleVectorProperty>
+
+      <DoubleVectorProperty name="AchievedReduction"
+                            command="GetAchievedReduction"
+                            information_only="1">
+        <SimpleDoubleInformationHelper/>
+        <Documentation>
+          Fraction of the triangles removed by the last run.
+        </Documentation>
+      </DoubleVectorProperty>
+
+      <Hints>
+        <ShowInMenu category="Multi-Material"/>
+      </Hints>
+    </SourceProxy>
+
   </ProxyGroup>
 </ServerManagerConfiguration>

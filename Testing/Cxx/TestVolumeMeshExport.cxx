@@ -7,6 +7,7 @@
 #include "TestImages.h"
 #include "VolumeMeshExport.h"
 #include "vtkMultiMaterialMarchingCubes.h"
+#include "vtkMultiMaterialDecimate.h"
 #include "vtkMultiMaterialSmooth.h"
 #include "vtkMultiMaterialVolumeMeshWriter.h"
 
@@ -65,8 +66,20 @@ vtkSmartPointer<vtkPolyData> ExtractAndSmooth(vtkImageData* image)
   return surface;
 }
 
-// The surfaces exported: the extractor's, the smoothed one (default settings), and (one
-// line, once it exists) the decimated one. Each may add TetGen switches: -Y keeps the
+vtkSmartPointer<vtkPolyData> ExtractSmoothAndDecimate(vtkImageData* image)
+{
+  vtkNew<vtkMultiMaterialDecimate> decimate;
+  decimate->SetInputData(ExtractAndSmooth(image));
+  decimate->SetTargetReduction(0.5);
+  decimate->Update();
+  auto surface = vtkSmartPointer<vtkPolyData>::New();
+  surface->DeepCopy(decimate->GetOutput());
+  return surface;
+}
+
+// The surfaces exported: the extractor's, the smoothed one (default settings) and that
+// one decimated by half (at 90% the decimation flattens a one-voxel background cavity of
+// random volume 6 to 6e-7 of volume, which the export then refuses: issue 4's note). Each may add TetGen switches: -Y keeps the
 // smoothed boundary as given, where TetGen 1.5's boundary refinement under -q does not end
 // at the small angles smoothing makes along junction curves.
 struct Pipeline
@@ -81,6 +94,7 @@ const std::vector<Pipeline>& Pipelines()
   static const std::vector<Pipeline> pipelines = {
     { "raw", Extract, "" },
     { "smoothed", ExtractAndSmooth, "Y" },
+    { "decimated", ExtractSmoothAndDecimate, "Y" },
   };
   return pipelines;
 }

@@ -1,4 +1,4 @@
-"""pvbatch: the plugin's filters on a NIfTI atlas read by ParaView.
+"""pvbatch: the plugin's three filters in a pipeline on a NIfTI atlas read by ParaView.
 
 Usage: pvbatch test_plugin_serial.py PLUGIN PARAVIEW_PLUGINS_DIR ATLAS COUNTS WORK_DIR
 
@@ -88,6 +88,20 @@ assert not any(open_edges_by_material(smoothed).values())
 moved = np.linalg.norm(numpy_support.vtk_to_numpy(smoothed.GetPoints().GetData()).astype(float)
                        - numpy_support.vtk_to_numpy(surface.GetPoints().GetData()), axis=1)
 assert moved.max() <= 0.5 and np.count_nonzero(moved > 1e-6) > len(moved) // 2, moved.max()
+
+# Multi-Material Decimate after it: defaults, the reduction reached, the same materials,
+# every material still closed, the labels' conventions.
+decimate = simple.MultiMaterialDecimate(Input=smooth)
+assert decimate.DecimationMethod == "Edge Collapse" and abs(decimate.TargetReduction - 0.9) < 1e-12
+decimated = servermanager.Fetch(decimate)
+decimate.UpdatePropertyInformation()
+reached = decimate.GetProperty("AchievedReduction").GetElement(0)
+assert 0.85 <= reached <= 0.9 + 1e-9, reached
+assert abs(decimated.GetNumberOfCells() - (1 - reached) * surface.GetNumberOfCells()) <= 1
+decimated_pairs = boundary_labels(decimated)
+assert label_convention_violations(decimated_pairs, 0) == 0
+assert set(np.unique(decimated_pairs).tolist()) == set(np.unique(pairs).tolist())
+assert not any(open_edges_by_material(decimated).values())
 
 view = simple.CreateRenderView(ViewSize=[640, 480], OrientationAxesVisibility=0)
 display = simple.Show(m3c, view)

@@ -36,6 +36,7 @@ DATA_DIR = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", 
 PIPELINES = [
     ("raw", [], ""),
     ("smoothed", ["--smooth-iterations", "20"], "Y"),
+    ("decimated", ["--smooth-iterations", "20", "--decimate", "0.5"], "Y"),
 ]
 
 
