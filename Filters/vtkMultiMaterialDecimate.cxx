@@ -2,6 +2,7 @@
 
 #include "Decimation.h"
 #include "NodeClassification.h"
+#include "SurfaceInput.h"
 
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
@@ -75,48 +76,19 @@ int vtkMultiMaterialDecimate::RequestData(
   }
   const vtkIdType numberOfPoints = input->GetNumberOfPoints();
   const vtkIdType triangles = input->GetNumberOfPolys();
-  const vtkIdType lines = input->GetNumberOfLines();
   if (numberOfPoints == 0 && input->GetNumberOfCells() == 0)
   {
     return 1; // an empty surface (for example a failed filter upstream) stays empty
   }
-  if (input->GetNumberOfVerts() > 0 || input->GetNumberOfStrips() > 0 ||
-    (triangles > 0 && lines > 0))
+  m3c::SurfaceArrays read;
+  const std::string problem = m3c::ReadSurface(input, read);
+  if (!problem.empty())
   {
-    vtkErrorMacro("Needs triangles only (3D) or line segments only (2D); the input has "
-      << input->GetNumberOfVerts() << " vertex cells, " << lines << " lines, " << triangles
-      << " polygons and " << input->GetNumberOfStrips() << " strips.");
-    return 0;
-  }
-  vtkCellArray* cells = triangles > 0 ? input->GetPolys() : input->GetLines();
-  const int cellSize = triangles > 0 ? 3 : 2;
-  if (cells->GetNumberOfConnectivityIds() != cellSize * cells->GetNumberOfCells())
-  {
-    vtkErrorMacro("Needs " << (cellSize == 3 ? "triangles" : "two-point line segments")
-                           << " only; some cells have another number of points.");
+    vtkErrorMacro("Cannot decimate this input: " << problem << ".");
     return 0;
   }
   vtkDataArray* labels = input->GetCellData()->GetArray("BoundaryLabels");
-  if (!labels || labels->GetNumberOfComponents() != 2 ||
-    labels->GetNumberOfTuples() != input->GetNumberOfCells())
-  {
-    vtkErrorMacro("Needs cell data 'BoundaryLabels' with 2 components per cell (the output "
-                  "of vtkMultiMaterialMarchingCubes or vtkMultiMaterialSmooth).");
-    return 0;
-  }
-  std::vector<double> points(3 * static_cast<std::size_t>(numberOfPoints));
-  for (vtkIdType p = 0; p < numberOfPoints; ++p)
-  {
-    input->GetPoint(p, &points[3 * p]);
-    if (!std::isfinite(points[3 * p]) || !std::isfinite(points[3 * p + 1]) ||
-      !std::isfinite(points[3 * p + 2]))
-    {
-      vtkErrorMacro("Point " << p << " has a coordinate that is not finite.");
-      return 0;
-    }
-  }
-
-  if (cellSize == 2)
+  if (read.CellSize == 2)
   {
     // 2D contours are passed through: the filter's rules are those of surfaces.
     output->ShallowCopy(input);
@@ -135,25 +107,13 @@ int vtkMultiMaterialDecimate::RequestData(
   settings.Progress = [this](double done) { this->UpdateProgress(0.05 + 0.9 * done); };
   settings.AbortRequested = [this]() { return this->GetAbortExecute() != 0; };
 
-  std::vector<long long> connectivity(3 * static_cast<std::size_t>(triangles));
-  std::vector<long long> materials(2 * static_cast<std::size_t>(triangles));
-  vtkDataArray* ids = cells->GetConnectivityArray();
-  for (vtkIdType c = 0; c < triangles; ++c)
-  {
-    for (int k = 0; k < 3; ++k)
-    {
-      connectivity[3 * c + k] = static_cast<long long>(ids->GetComponent(3 * c + k, 0));
-    }
-    materials[2 * c] = static_cast<long long>(labels->GetComponent(c, 0));
-    materials[2 * c + 1] = static_cast<long long>(labels->GetComponent(c, 1));
-  }
   this->UpdateProgress(0.05);
 
   m3c::DecimatedSurface surface;
   try
   {
-    surface = m3c::DecimateSurface(points.data(), static_cast<std::size_t>(numberOfPoints),
-      connectivity.data(), static_cast<std::size_t>(triangles), materials.data(), settings);
+    surface = m3c::DecimateSurface(read.Points.data(), static_cast<std::size_t>(numberOfPoints),
+      read.CellPoints.data(), static_cast<std::size_t>(triangles), read.Pairs.data(), settings);
   }
   catch (const std::exception& e)
   {

@@ -1,8 +1,9 @@
 // The bad-input matrix of vtkMultiMaterialMarchingCubes and of the surface filters
-// (vtkMultiMaterialSmooth): every degenerate, extreme or malformed input either gives an
-// output that keeps the contract of CONVENTIONS.md or a clear error (an ErrorEvent,
+// (vtkMultiMaterialSmooth, vtkMultiMaterialDecimate): every degenerate, extreme or malformed input
+// either gives an output that keeps the contract of CONVENTIONS.md or a clear error (an ErrorEvent,
 // RequestData failing, an empty output), never a crash or hang.
 #include "MeshChecks.h"
+#include "vtkMultiMaterialDecimate.h"
 #include "vtkMultiMaterialMarchingCubes.h"
 #include "vtkMultiMaterialSmooth.h"
 
@@ -768,15 +769,22 @@ TEST_F(BadInput, ShiftedExtent)
 
 // ---- Surface filters -----------------------------------------------------------------
 
-// A surface filter with the given settings; the decimation filter joins this list.
+// A surface filter with its default settings.
 struct SurfaceFilter
 {
   std::string Name;
   std::function<vtkSmartPointer<vtkPolyDataAlgorithm>()> Make;
 };
 
+// Names the filter in test listings instead of dumping its bytes.
+void PrintTo(const SurfaceFilter& filter, std::ostream* out)
+{
+  *out << filter.Name;
+}
+
 const std::vector<SurfaceFilter> SurfaceFilters{
   { "Smooth", [] { return vtkSmartPointer<vtkMultiMaterialSmooth>::New(); } },
+  { "Decimate", [] { return vtkSmartPointer<vtkMultiMaterialDecimate>::New(); } },
 };
 
 class SurfaceBadInput

@@ -68,7 +68,7 @@ def mesh(image, **settings):
 
 
 class PythonPackageTest(unittest.TestCase):
-    def test_smoothing_pipeline_keeps_the_surface_integral(self):
+    def test_smoothing_and_decimation_keep_the_surface_integral(self):
         labels = junction_phantom()
         m3c = vtkMultiMaterialMarchingCubes()
         m3c.SetInputData(to_image(labels, spacing=(0.8, 1.0, 1.2)))
@@ -87,6 +87,19 @@ class PythonPackageTest(unittest.TestCase):
         self.assertGreater(np.count_nonzero(moved > 1e-6), len(moved) // 2)
         node_types = numpy_support.vtk_to_numpy(smoothed.GetPointData().GetArray("NodeType"))
         self.assertTrue(np.all(moved[node_types == 2] == 0), "corner nodes stay")
+
+        # Decimation after it: the same materials, all still closed, fewer triangles.
+        decimate = vtkMultiMaterialDecimate()
+        decimate.SetInputConnection(smooth.GetOutputPort())
+        decimate.SetTargetReduction(0.5)
+        decimate.Update()
+        decimated = decimate.GetOutput()
+        self.assertGreater(decimate.GetAchievedReduction(), 0.3)
+        self.assertLess(decimated.GetNumberOfCells(), raw.GetNumberOfCells())
+        self.assertEqual(set(np.unique(boundary_labels(decimated))),
+                         set(np.unique(boundary_labels(raw))))
+        self.assertEqual(label_convention_violations(boundary_labels(decimated), 5), 0)
+        self.assertFalse(any(open_edges_by_material(decimated).values()))
 
     def test_single_voxel_gives_an_outward_octahedron(self):
         # One point of label 3 inside background 0: each of its 8 cubes cuts off that
