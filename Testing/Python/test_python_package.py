@@ -24,8 +24,8 @@ from vtkmodules.vtkIOXML import vtkXMLImageDataWriter, vtkXMLPolyDataReader
 
 from mesh_checks import (boundary_labels, label_convention_violations, open_edges_by_material,
                          points_of, triangles_of)
-from multimaterial import (vtkMultiMaterialMarchingCubes, vtkMultiMaterialSmooth,
-                           vtkMultiMaterialVolumeMeshWriter)
+from multimaterial import (vtkMultiMaterialDecimate, vtkMultiMaterialMarchingCubes,
+                           vtkMultiMaterialSmooth, vtkMultiMaterialVolumeMeshWriter)
 
 # An m3c path as first argument (unittest's own options start with "-").
 M3C = sys.argv.pop(1) if len(sys.argv) > 1 and not sys.argv[1].startswith("-") else None
