@@ -475,11 +475,10 @@ private:
     return flipped;
   }
 
-  // Moves the points of `cells` in `x` towards `to`, keeping the fraction `keep` of their
-  // offset from it (0: all the way back); returns the cells around the points that
-  // changed (sorted, unique) and counts those points in `changed`.
-  std::vector<long long> Reset(double* x, const double* to, const std::vector<long long>& cells,
-    std::size_t& changed, double keep = 0.0) const
+  // Sets the points of `cells` in `x` back to `to`; returns the cells around the points
+  // that changed (sorted, unique) and counts them in `changed`.
+  std::vector<long long> Reset(
+    double* x, const double* to, const std::vector<long long>& cells, std::size_t& changed) const
   {
     std::vector<long long> touched;
     for (const long long c : cells)
@@ -491,12 +490,7 @@ private:
         {
           continue;
         }
-        for (int i = 3 * p; i < 3 * p + 3; ++i)
-        {
-          const double value = to[i] + keep * (x[i] - to[i]);
-          x[i] =
-            this->Settings.RoundToFloat ? static_cast<double>(static_cast<float>(value)) : value;
-        }
+        std::copy(to + 3 * p, to + 3 * p + 3, x + 3 * p);
         ++changed;
         touched.insert(touched.end(), this->Around.Items.begin() + this->Around.Start[p],
           this->Around.Items.begin() + this->Around.Start[p + 1]);
@@ -507,18 +501,17 @@ private:
     return touched;
   }
 
-  // Points of cells flipped in x move back towards their `fallback` positions: halfway,
-  // a few times (a point stepping back a little leaves no dent), then all the way, until
-  // no cell is flipped (the fallback state has none, so this ends). Returns the number of
-  // point moves cut back.
+  // Points of cells flipped in x take their `fallback` positions, until no cell is
+  // flipped (the fallback state has none, so this ends). Returns the points reset.
+  // (Stepping back only part of the way, tried too, leaves nearly touching cells that
+  // volume meshers such as TetGen, with their own tolerances, take for contacts.)
   std::size_t Refuse(double* x, const double* fallback) const
   {
     std::size_t refused = 0;
     std::vector<long long> flipped = this->FlippedAmong(x, nullptr);
-    for (int round = 0; !flipped.empty(); ++round)
+    while (!flipped.empty())
     {
-      const std::vector<long long> touched =
-        this->Reset(x, fallback, flipped, refused, round < 4 ? 0.5 : 0.0);
+      const std::vector<long long> touched = this->Reset(x, fallback, flipped, refused);
       flipped = this->FlippedAmong(x, &touched);
     }
     return refused;
