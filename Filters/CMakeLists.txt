@@ -27,6 +27,7 @@ set(core_headers
   Core/NodeClassification.h
   Core/SurfaceExtraction.h
   Core/SurfaceSmoothing.h
+  Core/Vector3.h
   Core/VolumeMeshExport.h)
 
 # VTK-side helpers shared by the surface filters.

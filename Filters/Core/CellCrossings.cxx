@@ -1,5 +1,7 @@
 #include "CellCrossings.h"
 
+#include "Vector3.h"
+
 #include <vtkSMPThreadLocal.h>
 #include <vtkSMPTools.h>
 
@@ -12,78 +14,11 @@ namespace m3c
 {
 namespace
 {
-using Vector = std::array<double, 3>;
+using Vector = Vector3;
 
 Vector Load(const double* p)
 {
   return { p[0], p[1], p[2] };
-}
-Vector operator-(const Vector& a, const Vector& b)
-{
-  return { a[0] - b[0], a[1] - b[1], a[2] - b[2] };
-}
-Vector operator+(const Vector& a, const Vector& b)
-{
-  return { a[0] + b[0], a[1] + b[1], a[2] + b[2] };
-}
-Vector operator*(double s, const Vector& a)
-{
-  return { s * a[0], s * a[1], s * a[2] };
-}
-double Dot(const Vector& a, const Vector& b)
-{
-  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
-}
-Vector Cross(const Vector& a, const Vector& b)
-{
-  return { a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0] };
-}
-Vector Unit(const Vector& a)
-{
-  const double length = std::sqrt(Dot(a, a));
-  return length > 0 ? (1.0 / length) * a : a;
-}
-
-// Distance between segments pq and rs.
-double SegmentDistance(const Vector& p, const Vector& q, const Vector& r, const Vector& s)
-{
-  const Vector d1 = q - p, d2 = s - r, w = p - r;
-  const double a = Dot(d1, d1), e = Dot(d2, d2), f = Dot(d2, w);
-  double u = 0, v = 0;
-  if (a <= 0 && e <= 0)
-  {
-    return std::sqrt(Dot(w, w));
-  }
-  if (a <= 0)
-  {
-    v = std::clamp(f / e, 0.0, 1.0);
-  }
-  else
-  {
-    const double c = Dot(d1, w);
-    if (e <= 0)
-    {
-      u = std::clamp(-c / a, 0.0, 1.0);
-    }
-    else
-    {
-      const double b = Dot(d1, d2), denominator = a * e - b * b;
-      u = denominator > 0 ? std::clamp((b * f - c * e) / denominator, 0.0, 1.0) : 0.0;
-      v = (b * u + f) / e;
-      if (v < 0)
-      {
-        v = 0;
-        u = std::clamp(-c / a, 0.0, 1.0);
-      }
-      else if (v > 1)
-      {
-        v = 1;
-        u = std::clamp((b - c) / a, 0.0, 1.0);
-      }
-    }
-  }
-  const Vector gap = (p + u * d1) - (r + v * d2);
-  return std::sqrt(Dot(gap, gap));
 }
 
 struct Triangle

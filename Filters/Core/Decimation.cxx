@@ -1,6 +1,7 @@
 #include "Decimation.h"
 
 #include "NodeClassification.h"
+#include "Vector3.h"
 
 #include <vtkSMPThreadLocal.h>
 #include <vtkSMPTools.h>
@@ -19,48 +20,13 @@ namespace
 using Id = std::int32_t;
 constexpr double Infinity = std::numeric_limits<double>::infinity();
 
-struct V3
-{
-  double x, y, z;
-};
-V3 operator+(V3 a, V3 b)
-{
-  return { a.x + b.x, a.y + b.y, a.z + b.z };
-}
-V3 operator-(V3 a, V3 b)
-{
-  return { a.x - b.x, a.y - b.y, a.z - b.z };
-}
-V3 operator*(double s, V3 a)
-{
-  return { s * a.x, s * a.y, s * a.z };
-}
-double Dot(V3 a, V3 b)
-{
-  return a.x * b.x + a.y * b.y + a.z * b.z;
-}
-V3 Cross(V3 a, V3 b)
-{
-  return { a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x };
-}
-double Norm(V3 a)
-{
-  return std::sqrt(Dot(a, a));
-}
+using V3 = Vector3;
 
 double Quality(V3 a, V3 b, V3 c)
 {
   // 1 for an equilateral triangle, 0 for a degenerate one.
   const double squares = Dot(b - a, b - a) + Dot(c - b, c - b) + Dot(a - c, a - c);
   return squares > 0 ? 2.0 * std::sqrt(3.0) * Norm(Cross(b - a, c - a)) / squares : 0.0;
-}
-
-double SegmentDistance(V3 p, V3 a, V3 b)
-{
-  const V3 d = b - a;
-  const double length2 = Dot(d, d);
-  const double t = length2 > 0 ? std::clamp(Dot(p - a, d) / length2, 0.0, 1.0) : 0.0;
-  return Norm(p - (a + t * d));
 }
 
 // Closest point on a triangle (Ericson, Real-Time Collision Detection, 5.1.5).
@@ -101,47 +67,6 @@ double TriangleDistance(V3 p, V3 a, V3 b, V3 c)
   }
   const double denominator = 1.0 / (va + vb + vc);
   return Norm(p - (a + (vb * denominator) * ab + (vc * denominator) * ac));
-}
-
-// Distance between segments pq and rs (Ericson 5.1.9).
-double SegmentsDistance(V3 p, V3 q, V3 r, V3 s)
-{
-  const V3 d1 = q - p, d2 = s - r, w = p - r;
-  const double a = Dot(d1, d1), e = Dot(d2, d2), f = Dot(d2, w);
-  double t1 = 0, t2 = 0;
-  if (a <= 0 && e <= 0)
-  {
-    return Norm(w);
-  }
-  if (a <= 0)
-  {
-    t2 = std::clamp(f / e, 0.0, 1.0);
-  }
-  else
-  {
-    const double c = Dot(d1, w);
-    if (e <= 0)
-    {
-      t1 = std::clamp(-c / a, 0.0, 1.0);
-    }
-    else
-    {
-      const double b = Dot(d1, d2), denominator = a * e - b * b;
-      t1 = denominator > 0 ? std::clamp((b * f - c * e) / denominator, 0.0, 1.0) : 0.0;
-      t2 = (b * t1 + f) / e;
-      if (t2 < 0)
-      {
-        t2 = 0;
-        t1 = std::clamp(-c / a, 0.0, 1.0);
-      }
-      else if (t2 > 1)
-      {
-        t2 = 1;
-        t1 = std::clamp((b - c) / a, 0.0, 1.0);
-      }
-    }
-  }
-  return Norm((p + t1 * d1) - (r + t2 * d2));
 }
 
 bool HasId(const int ids[3], int id)
@@ -202,7 +127,7 @@ bool SegmentTouchesTriangle(
     }
     for (int i = 0; i < 3; ++i)
     {
-      if (SegmentsDistance(p, q, t[i], t[(i + 1) % 3]) <= tolerance)
+      if (SegmentDistance(p, q, t[i], t[(i + 1) % 3]) <= tolerance)
       {
         return true;
       }
@@ -335,15 +260,15 @@ struct Quadric
 
   void AddPlane(V3 n, double d, double weight)
   {
-    A[0] += weight * n.x * n.x;
-    A[1] += weight * n.x * n.y;
-    A[2] += weight * n.x * n.z;
-    A[3] += weight * n.y * n.y;
-    A[4] += weight * n.y * n.z;
-    A[5] += weight * n.z * n.z;
-    B[0] += weight * d * n.x;
-    B[1] += weight * d * n.y;
-    B[2] += weight * d * n.z;
+    A[0] += weight * n[0] * n[0];
+    A[1] += weight * n[0] * n[1];
+    A[2] += weight * n[0] * n[2];
+    A[3] += weight * n[1] * n[1];
+    A[4] += weight * n[1] * n[2];
+    A[5] += weight * n[2] * n[2];
+    B[0] += weight * d * n[0];
+    B[1] += weight * d * n[1];
+    B[2] += weight * d * n[2];
     C += weight * d * d;
   }
   Quadric& operator+=(const Quadric& o)
@@ -361,19 +286,19 @@ struct Quadric
   }
   V3 Times(V3 p) const
   {
-    return { A[0] * p.x + A[1] * p.y + A[2] * p.z, A[1] * p.x + A[3] * p.y + A[4] * p.z,
-      A[2] * p.x + A[4] * p.y + A[5] * p.z };
+    return { A[0] * p[0] + A[1] * p[1] + A[2] * p[2], A[1] * p[0] + A[3] * p[1] + A[4] * p[2],
+      A[2] * p[0] + A[4] * p[1] + A[5] * p[2] };
   }
   double Value(V3 p) const
   {
-    return std::max(0.0, Dot(p, Times(p)) + 2.0 * (B[0] * p.x + B[1] * p.y + B[2] * p.z) + C);
+    return std::max(0.0, Dot(p, Times(p)) + 2.0 * (B[0] * p[0] + B[1] * p[1] + B[2] * p[2]) + C);
   }
   // The best point of segment [a, b].
   V3 SegmentMinimum(V3 a, V3 b) const
   {
     const V3 d = b - a;
     const double curvature = Dot(d, Times(d));
-    const double slope = Dot(d, Times(a)) + B[0] * d.x + B[1] * d.y + B[2] * d.z;
+    const double slope = Dot(d, Times(a)) + B[0] * d[0] + B[1] * d[1] + B[2] * d[2];
     const double t = curvature > 0 ? std::clamp(-slope / curvature, 0.0, 1.0) : 0.5;
     return a + t * d;
   }
@@ -392,9 +317,9 @@ struct Quadric
       A[0] * A[3] - A[1] * A[1] };
     const V3 b{ -B[0], -B[1], -B[2] };
     p = (1.0 / determinant) *
-      V3{ inverse[0] * b.x + inverse[1] * b.y + inverse[2] * b.z,
-        inverse[1] * b.x + inverse[3] * b.y + inverse[4] * b.z,
-        inverse[2] * b.x + inverse[4] * b.y + inverse[5] * b.z };
+      V3{ inverse[0] * b[0] + inverse[1] * b[1] + inverse[2] * b[2],
+        inverse[1] * b[0] + inverse[3] * b[1] + inverse[4] * b[2],
+        inverse[2] * b[0] + inverse[4] * b[1] + inverse[5] * b[2] };
     return true;
   }
 };
@@ -553,8 +478,8 @@ public:
     for (std::size_t p = 0; p < numberOfPoints; ++p)
     {
       this->X[p] = { points[3 * p], points[3 * p + 1], points[3 * p + 2] };
-      if (!std::isfinite(this->X[p].x) || !std::isfinite(this->X[p].y) ||
-        !std::isfinite(this->X[p].z))
+      if (!std::isfinite(this->X[p][0]) || !std::isfinite(this->X[p][1]) ||
+        !std::isfinite(this->X[p][2]))
       {
         throw std::invalid_argument("point " + std::to_string(p) + " is not finite");
       }
@@ -642,12 +567,12 @@ private:
     const V3& a = this->X[this->Tri[t][0]];
     const V3& b = this->X[this->Tri[t][1]];
     const V3& c = this->X[this->Tri[t][2]];
-    box[0] = std::min({ a.x, b.x, c.x });
-    box[1] = std::max({ a.x, b.x, c.x });
-    box[2] = std::min({ a.y, b.y, c.y });
-    box[3] = std::max({ a.y, b.y, c.y });
-    box[4] = std::min({ a.z, b.z, c.z });
-    box[5] = std::max({ a.z, b.z, c.z });
+    box[0] = std::min({ a[0], b[0], c[0] });
+    box[1] = std::max({ a[0], b[0], c[0] });
+    box[2] = std::min({ a[1], b[1], c[1] });
+    box[3] = std::max({ a[1], b[1], c[1] });
+    box[4] = std::min({ a[2], b[2], c[2] });
+    box[5] = std::max({ a[2], b[2], c[2] });
   }
 
   // The sorted distinct pairs of the triangles around u (all of them, or with `through`
@@ -711,7 +636,7 @@ private:
     {
       return p;
     }
-    return { static_cast<float>(p.x), static_cast<float>(p.y), static_cast<float>(p.z) };
+    return { static_cast<float>(p[0]), static_cast<float>(p[1]), static_cast<float>(p[2]) };
   }
 
   // The ways to remove u, best first (ties by target id).
@@ -820,7 +745,7 @@ private:
     {
       return Infinity;
     }
-    return SegmentDistance(x, this->X[s.Neighbours[0]], this->X[s.Neighbours[1]]);
+    return PointSegmentDistance(x, this->X[s.Neighbours[0]], this->X[s.Neighbours[1]]);
   }
 
   // The triangles that change when u goes by `option`, with their new corners.
@@ -1106,12 +1031,12 @@ private:
 
   static void BoxOf(const NewTriangle& n, double margin, double box[6])
   {
-    box[0] = std::min({ n.Corners[0].x, n.Corners[1].x, n.Corners[2].x }) - margin;
-    box[1] = std::max({ n.Corners[0].x, n.Corners[1].x, n.Corners[2].x }) + margin;
-    box[2] = std::min({ n.Corners[0].y, n.Corners[1].y, n.Corners[2].y }) - margin;
-    box[3] = std::max({ n.Corners[0].y, n.Corners[1].y, n.Corners[2].y }) + margin;
-    box[4] = std::min({ n.Corners[0].z, n.Corners[1].z, n.Corners[2].z }) - margin;
-    box[5] = std::max({ n.Corners[0].z, n.Corners[1].z, n.Corners[2].z }) + margin;
+    box[0] = std::min({ n.Corners[0][0], n.Corners[1][0], n.Corners[2][0] }) - margin;
+    box[1] = std::max({ n.Corners[0][0], n.Corners[1][0], n.Corners[2][0] }) + margin;
+    box[2] = std::min({ n.Corners[0][1], n.Corners[1][1], n.Corners[2][1] }) - margin;
+    box[3] = std::max({ n.Corners[0][1], n.Corners[1][1], n.Corners[2][1] }) + margin;
+    box[4] = std::min({ n.Corners[0][2], n.Corners[1][2], n.Corners[2][2] }) - margin;
+    box[5] = std::max({ n.Corners[0][2], n.Corners[1][2], n.Corners[2][2] }) + margin;
   }
 
   // True when no new triangle touches another new one or a current triangle near it
@@ -1450,7 +1375,7 @@ DecimatedSurface Decimator::Run()
     double edges = 0;
     for (std::size_t p = 0; p < numberOfPoints; ++p)
     {
-      const double c[3] = { this->X[p].x, this->X[p].y, this->X[p].z };
+      const double c[3] = { this->X[p][0], this->X[p][1], this->X[p][2] };
       for (int k = 0; k < 3; ++k)
       {
         bounds[2 * k] = std::min(bounds[2 * k], c[k]);
@@ -1657,7 +1582,7 @@ DecimatedSurface Decimator::Run()
     {
       newId[p] = static_cast<long long>(result.KeptPoints.size());
       result.KeptPoints.push_back(static_cast<long long>(p));
-      result.Points.insert(result.Points.end(), { this->X[p].x, this->X[p].y, this->X[p].z });
+      result.Points.insert(result.Points.end(), { this->X[p][0], this->X[p][1], this->X[p][2] });
     }
   }
   for (std::size_t t = 0; t < numberOfTriangles; ++t)

@@ -1,5 +1,7 @@
 #include "MeshMeasures.h"
 
+#include "Vector3.h"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -10,27 +12,7 @@ namespace m3c
 {
 namespace
 {
-using Vec3 = std::array<double, 3>;
-
-Vec3 Sub(const Vec3& a, const Vec3& b)
-{
-  return { a[0] - b[0], a[1] - b[1], a[2] - b[2] };
-}
-
-Vec3 Cross(const Vec3& a, const Vec3& b)
-{
-  return { a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0] };
-}
-
-double Dot(const Vec3& a, const Vec3& b)
-{
-  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
-}
-
-double Norm(const Vec3& a)
-{
-  return std::sqrt(Dot(a, a));
-}
+using Vec3 = Vector3;
 
 struct Accumulator
 {
@@ -101,17 +83,17 @@ std::vector<MaterialMeasure> MeasureMaterials(const double* points, std::size_t 
     double scaledVolume = 0.0; // outward of comp0
     if (cellSize == 3)
     {
-      const Vec3 a = Sub(pointAt(ids[0]), centre);
-      const Vec3 b = Sub(pointAt(ids[1]), centre);
-      const Vec3 c = Sub(pointAt(ids[2]), centre);
-      size = 0.5 * Norm(Cross(Sub(b, a), Sub(c, a)));
+      const Vec3 a = pointAt(ids[0]) - centre;
+      const Vec3 b = pointAt(ids[1]) - centre;
+      const Vec3 c = pointAt(ids[2]) - centre;
+      size = 0.5 * Norm(Cross(b - a, c - a));
       scaledVolume = Dot(a, Cross(b, c));
     }
     else
     {
-      const Vec3 a = Sub(pointAt(ids[0]), centre);
-      const Vec3 b = Sub(pointAt(ids[1]), centre);
-      size = Norm(Sub(b, a));
+      const Vec3 a = pointAt(ids[0]) - centre;
+      const Vec3 b = pointAt(ids[1]) - centre;
+      size = Norm(b - a);
       // Outward of comp0 means comp0's boundary runs counter-clockwise seen from the
       // normal, which is where the shoelace term is positive.
       scaledVolume = Dot(Cross(a, b), unitNormal);

@@ -1,6 +1,7 @@
 #include "VolumeMeshExport.h"
 
 #include "MaterialClosure.h"
+#include "Vector3.h"
 
 #include <algorithm>
 #include <array>
@@ -16,37 +17,7 @@ namespace m3c
 {
 namespace
 {
-using Vec3 = std::array<double, 3>;
-
-Vec3 Add(const Vec3& a, const Vec3& b)
-{
-  return { a[0] + b[0], a[1] + b[1], a[2] + b[2] };
-}
-
-Vec3 Sub(const Vec3& a, const Vec3& b)
-{
-  return { a[0] - b[0], a[1] - b[1], a[2] - b[2] };
-}
-
-Vec3 Scale(const Vec3& a, double s)
-{
-  return { a[0] * s, a[1] * s, a[2] * s };
-}
-
-Vec3 Cross(const Vec3& a, const Vec3& b)
-{
-  return { a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0] };
-}
-
-double Dot(const Vec3& a, const Vec3& b)
-{
-  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
-}
-
-double Norm(const Vec3& a)
-{
-  return std::sqrt(Dot(a, a));
-}
+using Vec3 = Vector3;
 
 constexpr double Infinity = std::numeric_limits<double>::infinity();
 constexpr double Pi = 3.14159265358979323846;
@@ -85,7 +56,7 @@ struct Sides
   Vec3 OutwardAreaVector(std::size_t side) const
   {
     const std::array<Vec3, 3> c = this->OutwardCorners(side);
-    return Cross(Sub(c[1], c[0]), Sub(c[2], c[0]));
+    return Cross(c[1] - c[0], c[2] - c[0]);
   }
 };
 
@@ -150,7 +121,7 @@ void PairAroundEdge(const Sides& sides, const EdgeUse* uses, std::size_t count,
     return;
   }
   const Vec3 low = sides.Point(uses[0].Low);
-  Vec3 axis = Sub(sides.Point(uses[0].High), low);
+  Vec3 axis = sides.Point(uses[0].High) - low;
   const double length = Norm(axis);
   if (!(length > 0.0))
   {
@@ -160,7 +131,7 @@ void PairAroundEdge(const Sides& sides, const EdgeUse* uses, std::size_t count,
     }
     return;
   }
-  axis = Scale(axis, 1.0 / length);
+  axis = (1.0 / length) * axis;
   struct Spoke
   {
     double Angle;
@@ -182,8 +153,8 @@ void PairAroundEdge(const Sides& sides, const EdgeUse* uses, std::size_t count,
         apex = id;
       }
     }
-    const Vec3 toApex = Sub(sides.Point(apex), low);
-    const Vec3 spoke = Sub(toApex, Scale(axis, Dot(toApex, axis)));
+    const Vec3 toApex = sides.Point(apex) - low;
+    const Vec3 spoke = toApex - Dot(toApex, axis) * axis;
     if (i == 0)
     {
       reference = spoke;
@@ -233,7 +204,7 @@ public:
         high[axis] = std::max(high[axis], p[axis]);
       }
     }
-    this->Diagonal = Norm(Sub(high, low));
+    this->Diagonal = Norm(high - low);
     // Padding keeps points on the box faces inside the first and last cells.
     const double pad = 1e-9 * this->Diagonal + 1e-300;
     const double cells = static_cast<double>(std::max<std::size_t>(numTriangles, 1));
@@ -341,7 +312,7 @@ private:
     int step[3];
     double next[3];
     double delta[3];
-    const Vec3 start = Add(origin, Scale(direction, enter));
+    const Vec3 start = origin + enter * direction;
     for (int axis = 0; axis < 3; ++axis)
     {
       cell[axis] =
@@ -396,8 +367,8 @@ private:
   PlaneHit HitPlane(const Vec3& origin, const Vec3& direction, std::size_t t) const
   {
     const Vec3 a = this->Surface.Point(this->Surface.Triangles[3 * t]);
-    const Vec3 edge1 = Sub(this->Surface.Point(this->Surface.Triangles[3 * t + 1]), a);
-    const Vec3 edge2 = Sub(this->Surface.Point(this->Surface.Triangles[3 * t + 2]), a);
+    const Vec3 edge1 = this->Surface.Point(this->Surface.Triangles[3 * t + 1]) - a;
+    const Vec3 edge2 = this->Surface.Point(this->Surface.Triangles[3 * t + 2]) - a;
     const Vec3 q = Cross(direction, edge2);
     const double determinant = Dot(edge1, q);
     if (std::fabs(determinant) <= 1e-12 * Norm(edge1) * Norm(edge2))
@@ -405,7 +376,7 @@ private:
       return { true, determinant, 0.0, 0.0, 0.0 };
     }
     const double inverse = 1.0 / determinant;
-    const Vec3 s = Sub(origin, a);
+    const Vec3 s = origin - a;
     const Vec3 r = Cross(s, edge1);
     return { false, determinant, Dot(s, q) * inverse, Dot(direction, r) * inverse,
       Dot(edge2, r) * inverse };
@@ -574,9 +545,9 @@ double WindingNumber(const Sides& sides, const std::vector<std::size_t>& of, con
   for (const std::size_t side : of)
   {
     const std::array<Vec3, 3> c = sides.OutwardCorners(side);
-    const Vec3 a = Sub(c[0], p);
-    const Vec3 b = Sub(c[1], p);
-    const Vec3 d = Sub(c[2], p);
+    const Vec3 a = c[0] - p;
+    const Vec3 b = c[1] - p;
+    const Vec3 d = c[2] - p;
     const double la = Norm(a);
     const double lb = Norm(b);
     const double ld = Norm(d);
@@ -600,7 +571,7 @@ double LabelWindingNumber(const Sides& sides, const TriangleGrid& grid, long lon
   {
     bool reliable = true;
     const int winding =
-      grid.SignedCrossings(p, Scale(direction, 1.0 / Norm(direction)), label, reliable);
+      grid.SignedCrossings(p, (1.0 / Norm(direction)) * direction, label, reliable);
     if (reliable)
     {
       return winding;
@@ -641,13 +612,13 @@ bool SeedShell(const Sides& sides, const TriangleGrid& grid, const Shell& shell,
     {
       const std::size_t side = bySize[k].second;
       const Vec3 areaVector = sides.OutwardAreaVector(side);
-      const Vec3 inward = Scale(areaVector, -1.0 / Norm(areaVector));
+      const Vec3 inward = (-1.0 / Norm(areaVector)) * areaVector;
       const std::array<Vec3, 3> c = sides.OutwardCorners(side);
-      const Vec3 centroid = Scale(Add(Add(c[0], c[1]), c[2]), 1.0 / 3.0);
+      const Vec3 centroid = (1.0 / 3.0) * (c[0] + c[1] + c[2]);
       const double hit = grid.NearestHit(centroid, inward, side / 2);
       if (std::isfinite(hit) && hit > shortest)
       {
-        const Vec3 point = Add(centroid, Scale(inward, 0.5 * hit));
+        const Vec3 point = centroid + (0.5 * hit) * inward;
         candidates.push_back({ shell.Label, { point[0], point[1], point[2] }, 0.5 * hit });
       }
     }
@@ -792,7 +763,7 @@ double EnclosedVolume(const Sides& sides, const Shell& shell, const Vec3& centre
   for (const std::size_t side : shell.Sides)
   {
     const std::array<Vec3, 3> c = sides.OutwardCorners(side);
-    sixTimesVolume += Dot(Sub(c[0], centre), Cross(Sub(c[1], centre), Sub(c[2], centre)));
+    sixTimesVolume += Dot(c[0] - centre, Cross(c[1] - centre, c[2] - centre));
   }
   return sixTimesVolume / 6.0;
 }

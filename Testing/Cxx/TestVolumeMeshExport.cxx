@@ -6,8 +6,8 @@
 #include "MeshChecks.h"
 #include "TestImages.h"
 #include "VolumeMeshExport.h"
-#include "vtkMultiMaterialMarchingCubes.h"
 #include "vtkMultiMaterialDecimate.h"
+#include "vtkMultiMaterialMarchingCubes.h"
 #include "vtkMultiMaterialSmooth.h"
 #include "vtkMultiMaterialVolumeMeshWriter.h"
 
@@ -79,9 +79,9 @@ vtkSmartPointer<vtkPolyData> ExtractSmoothAndDecimate(vtkImageData* image)
 
 // The surfaces exported: the extractor's, the smoothed one (default settings) and that
 // one decimated by half (at 90% the decimation flattens a one-voxel background cavity of
-// random volume 6 to 6e-7 of volume, which the export then refuses: issue 4's note). Each may add TetGen switches: -Y keeps the
-// smoothed boundary as given, where TetGen 1.5's boundary refinement under -q does not end
-// at the small angles smoothing makes along junction curves.
+// random volume 6 to 6e-7 of volume, which the export then refuses: issue 4's note). Each may add
+// TetGen switches: -Y keeps the smoothed boundary as given, where TetGen 1.5's boundary refinement
+// under -q does not end at the small angles smoothing makes along junction curves.
 struct Pipeline
 {
   std::string Name;
