@@ -8,7 +8,9 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
 #include <limits>
+#include <utility>
 
 namespace m3c
 {
@@ -109,6 +111,42 @@ bool WedgesMeet(const Vector& p, const Vector& a1, const Vector& a2, const Vecto
     InWedge(u1, v1, v2, na, angleTol) || InWedge(u2, v1, v2, na, angleTol);
 }
 
+// A cell's bounding box in single precision, rounded outwards and widened by its reach
+// for near-contacts, with its first grid bin along each axis: what the pair loops read.
+struct BoxEntry
+{
+  float Low[3], High[3];
+  std::int32_t FirstBin[3];
+};
+
+// Evaluated without branches: in the pair loops the outcome is hard to predict.
+bool Overlap(const BoxEntry& a, const BoxEntry& b)
+{
+  return (a.Low[0] <= b.High[0]) & (b.Low[0] <= a.High[0]) & (a.Low[1] <= b.High[1]) &
+    (b.Low[1] <= a.High[1]) & (a.Low[2] <= b.High[2]) & (b.Low[2] <= a.High[2]);
+}
+
+// The largest float not above x, and the smallest not below it (a libm call per
+// coordinate would cost more than the rest of the box).
+float FloatBelow(double x)
+{
+  const float f = static_cast<float>(x);
+  return static_cast<double>(f) <= x ? f : std::nextafter(f, -std::numeric_limits<float>::infinity());
+}
+float FloatAbove(double x)
+{
+  const float f = static_cast<float>(x);
+  return static_cast<double>(f) >= x ? f : std::nextafter(f, std::numeric_limits<float>::infinity());
+}
+
+// A cell as the pair loop of one bin reads it.
+struct BinMember
+{
+  BoxEntry Box;
+  long long Ids[3]; // a segment's third id repeats its first
+  std::size_t Cell;
+};
+
 class CrossingSearch
 {
 public:
@@ -127,9 +165,8 @@ public:
   {
     this->BuildCellGeometry();
     this->BuildIncidence();
-    this->BuildGrid();
     vtkSMPThreadLocal<std::vector<std::size_t>> found;
-    // Pairs sharing points, around each point; pairs sharing none, within each bin.
+    // Pairs sharing points, around each point.
     vtkSMPTools::For(0, static_cast<long long>(this->AroundStart.size() - 1),
       [&](long long first, long long past)
       {
@@ -139,15 +176,35 @@ public:
           this->SearchAround(point, local);
         }
       });
-    vtkSMPTools::For(0, static_cast<long long>(this->BinStart.size() - 1),
-      [&](long long first, long long past)
-      {
-        std::vector<std::size_t>& local = found.Local();
-        for (long long bin = first; bin < past; ++bin)
+    // Pairs sharing none: the grid holds every cell and each bin judges its own pairs, or,
+    // after a local change, it holds the candidates only and every cell looks them up.
+    this->BuildGrid();
+    if (!this->Candidates)
+    {
+      vtkSMPThreadLocal<std::vector<BinMember>> scratch;
+      vtkSMPTools::For(0, static_cast<long long>(this->BinStart.size() - 1),
+        [&](long long first, long long past)
         {
-          this->SearchBin(bin, local);
-        }
-      });
+          std::vector<std::size_t>& local = found.Local();
+          std::vector<BinMember>& members = scratch.Local();
+          for (long long bin = first; bin < past; ++bin)
+          {
+            this->SearchBin(bin, members, local);
+          }
+        });
+    }
+    else
+    {
+      vtkSMPTools::For(0, this->NumberOfCells,
+        [&](std::size_t first, std::size_t past)
+        {
+          std::vector<std::size_t>& local = found.Local();
+          for (std::size_t c = first; c < past; ++c)
+          {
+            this->LookUpCandidates(c, local);
+          }
+        });
+    }
     std::vector<std::size_t> crossing;
     for (const auto& local : found)
     {
@@ -174,18 +231,18 @@ private:
     return ids[0] == ids[1] || (this->CellSize == 3 && (ids[1] == ids[2] || ids[0] == ids[2]));
   }
 
-  static double LongestSide(const double* box)
+  // In the grid: every cell, or the candidates only.
+  bool Gridded(std::size_t c) const
   {
-    return std::max({ box[3] - box[0], box[4] - box[1], box[5] - box[2] });
+    return !this->Degenerate(c) && (!this->Candidates || (*this->Candidates)[c]);
   }
 
-  // How far near-contacts reach from a cell's box.
-  double Slack(const double* box) const { return this->Tolerance * LongestSide(box); }
-
-  // Bounding boxes and (triangles) unit normals.
+  // Boxes, longest sides and (triangles) unit normals. A box reaches as far as the
+  // cell's near-contacts: the pair tolerance is the larger cell's, and widening each box
+  // by its own reach covers it.
   void BuildCellGeometry()
   {
-    this->Boxes.resize(6 * this->NumberOfCells);
+    this->Boxes.resize(this->NumberOfCells);
     this->Sides.resize(this->NumberOfCells);
     this->Normals.resize(this->CellSize == 3 ? this->NumberOfCells : 0);
     vtkSMPTools::For(0, this->NumberOfCells,
@@ -193,23 +250,29 @@ private:
       {
         for (std::size_t c = first; c < past; ++c)
         {
-          double* box = this->Boxes.data() + 6 * c;
-          for (int k = 0; k < 3; ++k)
-          {
-            box[k] = std::numeric_limits<double>::infinity();
-            box[k + 3] = -box[k];
-          }
+          double low[3], high[3];
           const long long* ids = this->Cell(c);
-          for (int v = 0; v < this->CellSize; ++v)
+          std::copy(this->Point(ids[0]), this->Point(ids[0]) + 3, low);
+          std::copy(low, low + 3, high);
+          for (int v = 1; v < this->CellSize; ++v)
           {
             const double* p = this->Point(ids[v]);
             for (int k = 0; k < 3; ++k)
             {
-              box[k] = std::min(box[k], p[k]);
-              box[k + 3] = std::max(box[k + 3], p[k]);
+              low[k] = std::min(low[k], p[k]);
+              high[k] = std::max(high[k], p[k]);
             }
           }
-          this->Sides[c] = LongestSide(box);
+          const double side =
+            std::max({ high[0] - low[0], high[1] - low[1], high[2] - low[2] });
+          this->Sides[c] = side;
+          const double reach = this->Tolerance * side;
+          BoxEntry& box = this->Boxes[c];
+          for (int k = 0; k < 3; ++k)
+          {
+            box.Low[k] = FloatBelow(low[k] - reach);
+            box.High[k] = FloatAbove(high[k] + reach);
+          }
           if (this->CellSize == 3)
           {
             const Vector a = Load(this->Point(ids[0]));
@@ -257,9 +320,13 @@ private:
     }
   }
 
+  // A uniform grid over the gridded cells' boxes, bins of about their mean size: at most
+  // a few bins per gridded cell, or, for a few candidates spread over a large surface, a
+  // few per two cells of the surface (most bins then stay empty and cost one lookup).
   void BuildGrid()
   {
     double sumSize = 0;
+    std::size_t gridded = 0;
     for (int k = 0; k < 3; ++k)
     {
       this->Low[k] = std::numeric_limits<double>::infinity();
@@ -267,16 +334,26 @@ private:
     }
     for (std::size_t c = 0; c < this->NumberOfCells; ++c)
     {
-      const double* box = this->Boxes.data() + 6 * c;
+      if (!this->Gridded(c))
+      {
+        continue;
+      }
+      const BoxEntry& box = this->Boxes[c];
       for (int k = 0; k < 3; ++k)
       {
-        this->Low[k] = std::min(this->Low[k], box[k]);
-        this->High[k] = std::max(this->High[k], box[k + 3]);
+        this->Low[k] = std::min(this->Low[k], static_cast<double>(box.Low[k]));
+        this->High[k] = std::max(this->High[k], static_cast<double>(box.High[k]));
       }
-      sumSize += LongestSide(box);
+      sumSize += this->Sides[c];
+      ++gridded;
     }
-    // Bins of about the mean cell size, at most a few per cell.
-    const double cells = static_cast<double>(std::max<std::size_t>(this->NumberOfCells, 1));
+    if (gridded == 0)
+    {
+      this->BinStart.assign(1, 0);
+      return;
+    }
+    const double cells = static_cast<double>(gridded);
+    const double binLimit = 4 * std::max(cells, this->Candidates ? 0.5 * this->NumberOfCells : 0.0);
     double binSize = std::max(sumSize / cells, 1e-300);
     double binCount = 0;
     for (;;)
@@ -284,9 +361,9 @@ private:
       binCount = 1;
       for (int k = 0; k < 3; ++k)
       {
-        binCount *= std::max(1.0, std::ceil((this->High[k] - this->Low[k]) / binSize));
+        binCount *= std::floor((this->High[k] - this->Low[k]) / binSize) + 1;
       }
-      if (binCount <= 4 * cells + 1)
+      if (binCount <= binLimit + 1)
       {
         break;
       }
@@ -295,42 +372,28 @@ private:
     this->BinSize = binSize;
     for (int k = 0; k < 3; ++k)
     {
-      const double extent = this->NumberOfCells ? this->High[k] - this->Low[k] : 0.0;
-      this->Dims[k] = std::max(1LL, static_cast<long long>(std::ceil(extent / binSize)));
+      this->Dims[k] =
+        static_cast<long long>(std::floor((this->High[k] - this->Low[k]) / binSize)) + 1;
     }
-    this->LowBin.resize(3 * this->NumberOfCells);
     vtkSMPTools::For(0, this->NumberOfCells,
       [&](std::size_t first, std::size_t past)
       {
         for (std::size_t c = first; c < past; ++c)
         {
-          long long range[6];
-          this->BinRange(this->Boxes.data() + 6 * c, range);
-          std::copy(range, range + 3, &this->LowBin[3 * c]);
+          BoxEntry& box = this->Boxes[c];
+          for (int k = 0; k < 3; ++k)
+          {
+            box.FirstBin[k] = static_cast<std::int32_t>(this->BinOf(k, box.Low[k]));
+          }
         }
       });
     // Counting sort of (bin, cell) entries: each bin lists its cells in increasing order.
     this->BinStart.assign(static_cast<std::size_t>(binCount) + 1, 0);
-    auto forEachBin = [&](std::size_t c, auto&& visit)
-    {
-      long long range[6];
-      this->BinRange(this->Boxes.data() + 6 * c, range);
-      for (long long z = range[2]; z <= range[5]; ++z)
-      {
-        for (long long y = range[1]; y <= range[4]; ++y)
-        {
-          for (long long x = range[0]; x <= range[3]; ++x)
-          {
-            visit(static_cast<std::size_t>(x + this->Dims[0] * (y + this->Dims[1] * z)));
-          }
-        }
-      }
-    };
     for (std::size_t c = 0; c < this->NumberOfCells; ++c)
     {
-      if (!this->Degenerate(c))
+      if (this->Gridded(c))
       {
-        forEachBin(c, [&](std::size_t bin) { ++this->BinStart[bin + 1]; });
+        this->ForEachBin(this->Boxes[c], [&](std::size_t bin) { ++this->BinStart[bin + 1]; });
       }
     }
     for (std::size_t b = 1; b < this->BinStart.size(); ++b)
@@ -341,9 +404,9 @@ private:
     std::vector<std::size_t> fill(this->BinStart.begin(), this->BinStart.end() - 1);
     for (std::size_t c = 0; c < this->NumberOfCells; ++c)
     {
-      if (!this->Degenerate(c))
+      if (this->Gridded(c))
       {
-        forEachBin(c, [&](std::size_t bin) { this->BinCells[fill[bin]++] = c; });
+        this->ForEachBin(this->Boxes[c], [&](std::size_t bin) { this->BinCells[fill[bin]++] = c; });
       }
     }
   }
@@ -355,12 +418,24 @@ private:
     return std::clamp(bin, 0LL, this->Dims[axis] - 1);
   }
 
-  void BinRange(const double* box, long long range[6]) const
+  // Calls visit(bin) for every bin the box covers.
+  template <typename Visit>
+  void ForEachBin(const BoxEntry& box, Visit&& visit) const
   {
+    long long high[3];
     for (int k = 0; k < 3; ++k)
     {
-      range[k] = this->BinOf(k, box[k] - this->Slack(box));
-      range[k + 3] = this->BinOf(k, box[k + 3] + this->Slack(box));
+      high[k] = this->BinOf(k, box.High[k]);
+    }
+    for (long long z = box.FirstBin[2]; z <= high[2]; ++z)
+    {
+      for (long long y = box.FirstBin[1]; y <= high[1]; ++y)
+      {
+        for (long long x = box.FirstBin[0]; x <= high[0]; ++x)
+        {
+          visit(static_cast<std::size_t>(x + this->Dims[0] * (y + this->Dims[1] * z)));
+        }
+      }
     }
   }
 
@@ -393,9 +468,20 @@ private:
   // Pairs around `point` that share points, each judged at its smallest shared point.
   void SearchAround(long long point, std::vector<std::size_t>& found) const
   {
-    for (std::size_t i = this->AroundStart[point]; i < this->AroundStart[point + 1]; ++i)
+    const std::size_t first = this->AroundStart[point], past = this->AroundStart[point + 1];
+    if (this->Candidates &&
+      std::none_of(this->AroundCells.begin() + first, this->AroundCells.begin() + past,
+        [this](std::size_t c) { return (*this->Candidates)[c] != 0; }))
     {
-      for (std::size_t j = i + 1; j < this->AroundStart[point + 1]; ++j)
+      return;
+    }
+    if (this->EmbeddedFan(point))
+    {
+      return;
+    }
+    for (std::size_t i = first; i < past; ++i)
+    {
+      for (std::size_t j = i + 1; j < past; ++j)
       {
         const std::size_t a = this->AroundCells[i], b = this->AroundCells[j];
         if (!this->Wanted(a, b))
@@ -413,41 +499,190 @@ private:
     }
   }
 
-  // Pairs in `bin` that share no point, each judged once: in the first bin both cover.
-  void SearchBin(long long bin, std::vector<std::size_t>& found) const
+  // A certificate that spares the pair tests around `point`: its triangles form one
+  // consistently oriented fan, each triangle is positively oriented, with some margin,
+  // seen along the fan's summed normal n, and their corners at `point`, seen along n,
+  // turn once around it. The fan is then the graph of a function over the plane normal
+  // to n, so no two of its triangles meet beyond the points and edges they share.
+  bool EmbeddedFan(long long point) const
   {
-    const long long binX = bin % this->Dims[0];
-    const long long binY = (bin / this->Dims[0]) % this->Dims[1];
-    const long long binZ = bin / (this->Dims[0] * this->Dims[1]);
-    for (std::size_t i = this->BinStart[bin]; i < this->BinStart[bin + 1]; ++i)
+    constexpr std::size_t largestFan = 24;
+    const std::size_t first = this->AroundStart[point];
+    const std::size_t count = this->AroundStart[point + 1] - first;
+    if (this->CellSize != 3 || count < 3 || count > largestFan)
     {
-      const std::size_t a = this->BinCells[i];
-      const double* boxA = this->Boxes.data() + 6 * a;
-      const long long* lowA = this->LowBin.data() + 3 * a;
-      for (std::size_t j = i + 1; j < this->BinStart[bin + 1]; ++j)
+      return false;
+    }
+    // Each triangle's corner at `point` spans from one rim point to the next.
+    long long from[largestFan], to[largestFan];
+    for (std::size_t i = 0; i < count; ++i)
+    {
+      const long long* ids = this->Cell(this->AroundCells[first + i]);
+      const int at = ids[0] == point ? 0 : ids[1] == point ? 1 : 2;
+      from[i] = ids[(at + 1) % 3];
+      to[i] = ids[(at + 2) % 3];
+    }
+    // One cycle through all of them, each rim point starting exactly one corner.
+    std::size_t order[largestFan];
+    order[0] = 0;
+    for (std::size_t step = 1; step <= count; ++step)
+    {
+      const long long next = to[order[step - 1]];
+      std::size_t match = count;
+      for (std::size_t i = 0; i < count; ++i)
       {
-        const std::size_t b = this->BinCells[j];
-        if (!this->Wanted(a, b))
+        if (from[i] == next)
         {
-          continue;
-        }
-        const double* boxB = this->Boxes.data() + 6 * b;
-        const double slack = this->PairTolerance(a, b);
-        bool overlap = true;
-        for (int k = 0; k < 3 && overlap; ++k)
-        {
-          overlap = boxA[k] <= boxB[k + 3] + slack && boxB[k] <= boxA[k + 3] + slack;
-        }
-        const long long* lowB = this->LowBin.data() + 3 * b;
-        long long smallest;
-        if (overlap && std::max(lowA[0], lowB[0]) == binX && std::max(lowA[1], lowB[1]) == binY &&
-          std::max(lowA[2], lowB[2]) == binZ && this->Shared(a, b, smallest) == 0 &&
-          this->Touch(a, b, 0, slack))
-        {
-          found.push_back(a);
-          found.push_back(b);
+          if (match != count)
+          {
+            return false;
+          }
+          match = i;
         }
       }
+      if (match == count || (step < count && match == 0) || (step == count && match != 0))
+      {
+        return false;
+      }
+      if (step < count)
+      {
+        order[step] = match;
+      }
+    }
+    const Vector p = Load(this->Point(point));
+    Vector u[largestFan], v[largestFan], n{ 0, 0, 0 };
+    for (std::size_t i = 0; i < count; ++i)
+    {
+      u[i] = Load(this->Point(from[order[i]])) - p;
+      v[i] = Load(this->Point(to[order[i]])) - p;
+      n = n + Cross(u[i], v[i]);
+    }
+    // Every corner's sine, seen along n, is above the margin, which keeps every wedge well
+    // away from the tolerance of the pair tests.
+    constexpr double margin = 1e-3;
+    const double scale = margin * margin * Dot(n, n);
+    for (std::size_t i = 0; i < count; ++i)
+    {
+      const double along = Dot(n, Cross(u[i], v[i]));
+      if (!(along > 0 && along * along > scale * Dot(u[i], u[i]) * Dot(v[i], v[i])))
+      {
+        return false;
+      }
+    }
+    // The wedges turn k times around the point; the bisector of the first lies in k of
+    // them. It must lie in no other (nor on its border).
+    const Vector ray = Unit(u[0]) + Unit(v[0]);
+    for (std::size_t i = 1; i < count; ++i)
+    {
+      if (Dot(n, Cross(u[i], ray)) >= 0 && Dot(n, Cross(ray, v[i])) >= 0)
+      {
+        return false;
+      }
+    }
+    return true;
+  }
+
+  // Pairs in `bin` that share no point, each judged once: in the first bin both cover.
+  // The bin's cells are gathered first so that the pair loop reads them in order.
+  void SearchBin(
+    long long bin, std::vector<BinMember>& members, std::vector<std::size_t>& found) const
+  {
+    const std::size_t begin = this->BinStart[bin], end = this->BinStart[bin + 1];
+    if (end - begin < 2)
+    {
+      return;
+    }
+    const std::array<std::int32_t, 3> position = this->BinPosition(bin);
+    members.resize(end - begin);
+    for (std::size_t i = begin; i < end; ++i)
+    {
+      BinMember& member = members[i - begin];
+      member.Cell = this->BinCells[i];
+      member.Box = this->Boxes[member.Cell];
+      const long long* ids = this->Cell(member.Cell);
+      member.Ids[0] = ids[0];
+      member.Ids[1] = ids[1];
+      member.Ids[2] = ids[this->CellSize - 1];
+    }
+    for (std::size_t i = 0; i < members.size(); ++i)
+    {
+      const BinMember& a = members[i];
+      for (std::size_t j = i + 1; j < members.size(); ++j)
+      {
+        const BinMember& b = members[j];
+        if (FirstCommonBin(a.Box, b.Box, position) && !ShareAPoint(a.Ids, b.Ids) &&
+          this->Touch(a.Cell, b.Cell, 0, this->PairTolerance(a.Cell, b.Cell)))
+        {
+          found.push_back(a.Cell);
+          found.push_back(b.Cell);
+        }
+      }
+    }
+  }
+
+  static bool ShareAPoint(const long long a[3], const long long b[3])
+  {
+    bool shared = false;
+    for (int i = 0; i < 3; ++i)
+    {
+      shared |= (a[i] == b[0]) | (a[i] == b[1]) | (a[i] == b[2]);
+    }
+    return shared;
+  }
+
+  // Cell c against the candidates whose boxes overlap its own, each pair judged once.
+  void LookUpCandidates(std::size_t c, std::vector<std::size_t>& found) const
+  {
+    const BoxEntry& box = this->Boxes[c];
+    if (this->Degenerate(c) || this->BinStart.back() == 0 || box.High[0] < this->Low[0] ||
+      box.High[1] < this->Low[1] || box.High[2] < this->Low[2] || box.Low[0] > this->High[0] ||
+      box.Low[1] > this->High[1] || box.Low[2] > this->High[2])
+    {
+      return;
+    }
+    const bool candidate = (*this->Candidates)[c] != 0;
+    this->ForEachBin(box,
+      [&](std::size_t bin)
+      {
+        const std::array<std::int32_t, 3> position = this->BinPosition(bin);
+        for (std::size_t i = this->BinStart[bin]; i < this->BinStart[bin + 1]; ++i)
+        {
+          const std::size_t other = this->BinCells[i];
+          if ((!candidate || other > c) && FirstCommonBin(box, this->Boxes[other], position))
+          {
+            this->JudgeUnshared(c, other, found);
+          }
+        }
+      });
+  }
+
+  // A bin's position along each axis.
+  std::array<std::int32_t, 3> BinPosition(std::size_t bin) const
+  {
+    const long long b = static_cast<long long>(bin);
+    return { static_cast<std::int32_t>(b % this->Dims[0]),
+      static_cast<std::int32_t>((b / this->Dims[0]) % this->Dims[1]),
+      static_cast<std::int32_t>(b / (this->Dims[0] * this->Dims[1])) };
+  }
+
+  // Whether two boxes overlap and the bin at `position` is the first bin both cover
+  // (each pair of cells is judged in that bin only).
+  static bool FirstCommonBin(
+    const BoxEntry& a, const BoxEntry& b, const std::array<std::int32_t, 3>& position)
+  {
+    return Overlap(a, b) & (std::max(a.FirstBin[0], b.FirstBin[0]) == position[0]) &
+      (std::max(a.FirstBin[1], b.FirstBin[1]) == position[1]) &
+      (std::max(a.FirstBin[2], b.FirstBin[2]) == position[2]);
+  }
+
+  // Cells a and b, whose boxes overlap, if they share no point.
+  void JudgeUnshared(std::size_t a, std::size_t b, std::vector<std::size_t>& found) const
+  {
+    long long smallest;
+    if (this->Shared(a, b, smallest) == 0 && this->Touch(a, b, 0, this->PairTolerance(a, b)))
+    {
+      found.push_back(a);
+      found.push_back(b);
     }
   }
 
@@ -553,14 +788,13 @@ private:
   std::size_t NumberOfCells;
   double Tolerance;
   const std::vector<char>* Candidates; // null: every cell
-  std::vector<double> Boxes;           // per cell: min xyz, max xyz
-  std::vector<double> Sides;           // per cell: its box's longest side
+  std::vector<BoxEntry> Boxes;         // per cell
+  std::vector<double> Sides;           // per cell: its exact box's longest side
   std::vector<Vector> Normals;         // per triangle, unit
   std::vector<std::size_t> AroundStart, AroundCells;
   double Low[3], High[3], BinSize = 1;
   long long Dims[3] = { 1, 1, 1 };
   std::vector<std::size_t> BinStart, BinCells;
-  std::vector<long long> LowBin; // per cell: the first bin of its range along each axis
 };
 }
 

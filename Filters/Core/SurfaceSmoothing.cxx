@@ -267,11 +267,13 @@ private:
     }
   }
 
-  // out = W y, the constrained averaging operator: every point with a stencil moves to
-  // its stencil's mean, as far as its planes allow; the others keep their value. W is
-  // linear, so polynomials in it (the windowed sinc filter) keep every constraint:
-  // fixed points stay and plane points keep their offset across their planes.
-  void Average(const double* y, double* out) const
+  // Applies W, the constrained averaging operator, to y and hands each point's (W y)_p to
+  // emit(p, value): every point with a stencil moves to its stencil's mean, as far as its
+  // planes allow; the others keep their value. W is linear, so polynomials in it (the
+  // windowed sinc filter) keep every constraint: fixed points stay and plane points keep
+  // their offset across their planes.
+  template <typename Emit>
+  void Average(const double* y, Emit&& emit) const
   {
     vtkSMPTools::For(0, this->NumberOfPoints,
       [&](std::size_t first, std::size_t past)
@@ -282,7 +284,7 @@ private:
           const double* own = y + 3 * p;
           if (begin == end)
           {
-            std::copy(own, own + 3, out + 3 * p);
+            emit(p, own);
             continue;
           }
           double mean[3] = { 0, 0, 0 };
@@ -299,11 +301,12 @@ private:
           {
             move[k] = mean[k] * weight - own[k];
           }
-          this->AlongPlanes(p, move);
-          for (int k = 0; k < 3; ++k)
+          if (this->PlaneCount[p] != 0)
           {
-            out[3 * p + k] = own[k] + move[k];
+            this->AlongPlanes(p, move);
           }
+          const double value[3] = { own[0] + move[0], own[1] + move[1], own[2] + move[2] };
+          emit(p, value);
         }
       });
   }
@@ -357,13 +360,13 @@ private:
     std::vector<double> averaged(3 * this->NumberOfPoints);
     for (int pass = 0; pass < passes; ++pass)
     {
-      this->Average(this->Points, averaged.data());
-      vtkSMPTools::For(0, averaged.size(),
-        [&](std::size_t first, std::size_t past)
+      this->Average(this->Points,
+        [&](std::size_t p, const double* mean)
         {
-          for (std::size_t i = first; i < past; ++i)
+          for (int k = 0; k < 3; ++k)
           {
-            averaged[i] = this->Points[i] + lambda * (averaged[i] - this->Points[i]);
+            const double x = this->Points[3 * p + k];
+            averaged[3 * p + k] = x + lambda * (mean[k] - x);
           }
         });
       this->Settle(averaged.data());
@@ -398,27 +401,31 @@ private:
       coefficient[j] = c * window;
       sum += coefficient[j];
     }
+    // The recurrence T_j+1 = 2 W T_j - T_j-1 and the running sum in one sweep per term.
     const std::size_t size = 3 * this->NumberOfPoints;
     std::vector<double> previous(this->Start), current(size), next(size), result(size);
-    this->Average(previous.data(), current.data());
-    for (std::size_t i = 0; i < size; ++i)
-    {
-      result[i] = coefficient[0] * previous[i] + coefficient[1] * current[i];
-    }
+    this->Average(previous.data(),
+      [&](std::size_t p, const double* value)
+      {
+        for (std::size_t i = 3 * p; i < 3 * p + 3; ++i)
+        {
+          current[i] = value[i - 3 * p];
+          result[i] = coefficient[0] * previous[i] + coefficient[1] * current[i];
+        }
+      });
     if (!this->Progress(1, degree))
     {
       return false;
     }
     for (int j = 2; j <= degree; ++j)
     {
-      this->Average(current.data(), next.data());
       const double cj = coefficient[j];
-      vtkSMPTools::For(0, size,
-        [&](std::size_t first, std::size_t past)
+      this->Average(current.data(),
+        [&](std::size_t p, const double* value)
         {
-          for (std::size_t i = first; i < past; ++i)
+          for (std::size_t i = 3 * p; i < 3 * p + 3; ++i)
           {
-            next[i] = 2.0 * next[i] - previous[i];
+            next[i] = 2.0 * value[i - 3 * p] - previous[i];
             result[i] += cj * next[i];
           }
         });

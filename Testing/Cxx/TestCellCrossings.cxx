@@ -1,10 +1,21 @@
 // m3c::FindCrossingCells, the smoothing filter's crossing guard, against hand-made pairs
-// and against the independent pair test of MeshChecks on random triangle sets.
+// and against the independent pair test of MeshChecks on random triangle sets and on
+// jittered extractor surfaces (whose closed fans take the search's certificate path).
 #include "CellCrossings.h"
 #include "MeshChecks.h"
+#include "TestImages.h"
+#include "vtkMultiMaterialMarchingCubes.h"
+
+#include <vtkCellArray.h>
+#include <vtkDataArrayRange.h>
+#include <vtkImageData.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkUnsignedCharArray.h>
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <random>
 #include <set>
 #include <vector>
@@ -72,6 +83,109 @@ TEST(CellCrossings, CandidatesLimitThePairsJudged)
   EXPECT_TRUE(m3c::FindCrossingCells(points.data(), cells.data(), 3, 3, 1e-8, &third).empty());
   EXPECT_EQ(m3c::FindCrossingCells(points.data(), cells.data(), 3, 3, 1e-8, &first),
     (std::vector<std::size_t>{ 0, 1 }));
+}
+
+// Cells of the pairs the brute-force pair test of MeshChecks calls improper (among the
+// pairs with a flagged cell, when flags are given).
+std::set<std::size_t> BruteForceCrossings(const std::vector<double>& points,
+  const std::vector<long long>& cells, const std::vector<char>* candidates = nullptr)
+{
+  std::set<std::size_t> crossing;
+  const std::size_t count = cells.size() / 3;
+  for (std::size_t i = 0; i < count; ++i)
+  {
+    for (std::size_t j = i + 1; j < count; ++j)
+    {
+      if (candidates && !(*candidates)[i] && !(*candidates)[j])
+      {
+        continue;
+      }
+      double a[3][3], b[3][3];
+      for (int v = 0; v < 3; ++v)
+      {
+        for (int k = 0; k < 3; ++k)
+        {
+          a[v][k] = points[3 * cells[3 * i + v] + k];
+          b[v][k] = points[3 * cells[3 * j + v] + k];
+        }
+      }
+      if (mmtest::TrianglesIntersectImproperly(a, &cells[3 * i], b, &cells[3 * j]))
+      {
+        crossing.insert(i);
+        crossing.insert(j);
+      }
+    }
+  }
+  return crossing;
+}
+
+// A fan whose six corners turn twice around its centre, each seen positively along the
+// z axis: a height field around every rim edge, yet two of its triangles cross. The
+// search must not take it for an embedded fan.
+TEST(CellCrossings, FanTurningTwiceIsNotCertified)
+{
+  const double pi = 3.14159265358979323846;
+  const double heights[6] = { 0, 0.6, 0.45, 0.3, 0.15, 0.3 };
+  std::vector<double> points{ 0, 0, 0 };
+  std::vector<long long> cells;
+  for (int i = 0; i < 6; ++i)
+  {
+    const double angle = 2 * pi * i / 3;
+    points.insert(points.end(), { std::cos(angle), std::sin(angle), heights[i] });
+    cells.insert(cells.end(), { 0, 1 + i, 1 + (i + 1) % 6 });
+  }
+  const std::set<std::size_t> expected = BruteForceCrossings(points, cells);
+  EXPECT_TRUE(expected.count(0) && expected.count(3));
+  const std::vector<std::size_t> found = Crossing(points, cells);
+  EXPECT_EQ(std::set<std::size_t>(found.begin(), found.end()), expected);
+}
+
+// Closed multi-material surfaces with every point jittered: most fans stay embedded (the
+// search certifies them instead of testing their pairs), some fold or cross. The search
+// must still find exactly the cells of the improper pairs, with and without candidates.
+TEST(CellCrossings, AgreesWithBruteForceOnJitteredSurfaces)
+{
+  const int dims[3] = { 9, 8, 7 };
+  std::mt19937 random(11);
+  int crossingSurfaces = 0, cleanSurfaces = 0;
+  for (const double jitter : { 0.02, 0.1, 0.25, 0.45 })
+  {
+    for (unsigned seed = 1; seed <= 3; ++seed)
+    {
+      vtkNew<vtkMultiMaterialMarchingCubes> extractor;
+      extractor->SetInputData(
+        mmtest::MakeImage<vtkUnsignedCharArray>(dims, mmtest::RandomLabels(dims, 4, 0.1, seed)));
+      extractor->Update();
+      vtkPolyData* surface = extractor->GetOutput();
+      const auto coordinates = vtk::DataArrayValueRange<3>(surface->GetPoints()->GetData());
+      std::vector<double> points(coordinates.begin(), coordinates.end());
+      const auto ids = vtk::DataArrayValueRange<1>(surface->GetPolys()->GetConnectivityArray());
+      const std::vector<long long> cells(ids.begin(), ids.end());
+      std::uniform_real_distribution<double> offset(-jitter, jitter);
+      for (double& x : points)
+      {
+        x += offset(random);
+      }
+      const std::set<std::size_t> expected = BruteForceCrossings(points, cells);
+      const std::vector<std::size_t> found = Crossing(points, cells);
+      EXPECT_EQ(std::set<std::size_t>(found.begin(), found.end()), expected)
+        << "jitter " << jitter << ", seed " << seed;
+      // Candidates: every third cell; pairs with neither flagged are not judged.
+      std::vector<char> candidates(cells.size() / 3, 0);
+      for (std::size_t c = 0; c < candidates.size(); c += 3)
+      {
+        candidates[c] = 1;
+      }
+      const std::vector<std::size_t> foundAmongCandidates = m3c::FindCrossingCells(
+        points.data(), cells.data(), 3, cells.size() / 3, 1e-8, &candidates);
+      EXPECT_EQ(std::set<std::size_t>(foundAmongCandidates.begin(), foundAmongCandidates.end()),
+        BruteForceCrossings(points, cells, &candidates))
+        << "candidates, jitter " << jitter << ", seed " << seed;
+      (expected.empty() ? cleanSurfaces : crossingSurfaces) += 1;
+    }
+  }
+  EXPECT_GT(crossingSurfaces, 2);
+  EXPECT_GT(cleanSurfaces, 2);
 }
 
 // Random triangles over a few shared points: the grid search finds exactly the cells of
