@@ -163,7 +163,6 @@ public:
 
   std::vector<std::size_t> Run()
   {
-    this->BuildCellGeometry();
     this->BuildIncidence();
     vtkSMPThreadLocal<std::vector<std::size_t>> found;
     // Pairs sharing points, around each point.
@@ -178,6 +177,7 @@ public:
       });
     // Pairs sharing none: the grid holds every cell and each bin judges its own pairs, or,
     // after a local change, it holds the candidates only and every cell looks them up.
+    this->BuildBoxes();
     this->BuildGrid();
     if (!this->Candidates)
     {
@@ -237,53 +237,75 @@ private:
     return !this->Degenerate(c) && (!this->Candidates || (*this->Candidates)[c]);
   }
 
-  // Boxes, longest sides and (triangles) unit normals. A box reaches as far as the
-  // cell's near-contacts: the pair tolerance is the larger cell's, and widening each box
-  // by its own reach covers it.
-  void BuildCellGeometry()
+  // The corners' lowest and highest coordinates.
+  void Extent(std::size_t c, double low[3], double high[3]) const
+  {
+    const long long* ids = this->Cell(c);
+    std::copy(this->Point(ids[0]), this->Point(ids[0]) + 3, low);
+    std::copy(low, low + 3, high);
+    for (int v = 1; v < this->CellSize; ++v)
+    {
+      const double* p = this->Point(ids[v]);
+      for (int k = 0; k < 3; ++k)
+      {
+        low[k] = std::min(low[k], p[k]);
+        high[k] = std::max(high[k], p[k]);
+      }
+    }
+  }
+
+  // The longest side of the cell's bounding box: near-contacts reach this times the
+  // tolerance.
+  double Side(std::size_t c) const
+  {
+    double low[3], high[3];
+    this->Extent(c, low, high);
+    return std::max({ high[0] - low[0], high[1] - low[1], high[2] - low[2] });
+  }
+
+  // The cell's box, widened by its reach: the pair tolerance is the larger cell's, and
+  // widening each box by its own reach covers it. FirstBin is left unset.
+  BoxEntry Box(std::size_t c) const
+  {
+    double low[3], high[3];
+    this->Extent(c, low, high);
+    const double reach =
+      this->Tolerance * std::max({ high[0] - low[0], high[1] - low[1], high[2] - low[2] });
+    BoxEntry box;
+    for (int k = 0; k < 3; ++k)
+    {
+      box.Low[k] = FloatBelow(low[k] - reach);
+      box.High[k] = FloatAbove(high[k] + reach);
+    }
+    return box;
+  }
+
+  Vector Normal(std::size_t c) const
+  {
+    const long long* ids = this->Cell(c);
+    const Vector a = Load(this->Point(ids[0]));
+    return Unit(Cross(Load(this->Point(ids[1])) - a, Load(this->Point(ids[2])) - a));
+  }
+
+  // The boxes of the cells that go into the grid.
+  void BuildBoxes()
   {
     this->Boxes.resize(this->NumberOfCells);
-    this->Sides.resize(this->NumberOfCells);
-    this->Normals.resize(this->CellSize == 3 ? this->NumberOfCells : 0);
     vtkSMPTools::For(0, this->NumberOfCells,
       [&](std::size_t first, std::size_t past)
       {
         for (std::size_t c = first; c < past; ++c)
         {
-          double low[3], high[3];
-          const long long* ids = this->Cell(c);
-          std::copy(this->Point(ids[0]), this->Point(ids[0]) + 3, low);
-          std::copy(low, low + 3, high);
-          for (int v = 1; v < this->CellSize; ++v)
+          if (this->Gridded(c))
           {
-            const double* p = this->Point(ids[v]);
-            for (int k = 0; k < 3; ++k)
-            {
-              low[k] = std::min(low[k], p[k]);
-              high[k] = std::max(high[k], p[k]);
-            }
-          }
-          const double side =
-            std::max({ high[0] - low[0], high[1] - low[1], high[2] - low[2] });
-          this->Sides[c] = side;
-          const double reach = this->Tolerance * side;
-          BoxEntry& box = this->Boxes[c];
-          for (int k = 0; k < 3; ++k)
-          {
-            box.Low[k] = FloatBelow(low[k] - reach);
-            box.High[k] = FloatAbove(high[k] + reach);
-          }
-          if (this->CellSize == 3)
-          {
-            const Vector a = Load(this->Point(ids[0]));
-            this->Normals[c] =
-              Unit(Cross(Load(this->Point(ids[1])) - a, Load(this->Point(ids[2])) - a));
+            this->Boxes[c] = this->Box(c);
           }
         }
       });
   }
 
-  // The cells around each point (a counting sort, so each list is in increasing order).
+  // The cells around each point (a counting sort, so each list is in increasing order);
+  // with candidates, around the points of candidates only.
   void BuildIncidence()
   {
     long long points = 0;
@@ -291,38 +313,48 @@ private:
     {
       points = std::max(points, this->CellPoints[i] + 1);
     }
-    this->AroundStart.assign(points + 1, 0);
-    for (std::size_t c = 0; c < this->NumberOfCells; ++c)
+    std::vector<char> listed(this->Candidates ? points : 0, 0);
+    for (std::size_t c = 0; c < this->NumberOfCells && this->Candidates; ++c)
     {
-      if (!this->Degenerate(c))
+      if (this->Gridded(c))
       {
         for (int v = 0; v < this->CellSize; ++v)
         {
-          ++this->AroundStart[this->Cell(c)[v] + 1];
+          listed[this->Cell(c)[v]] = 1;
         }
       }
     }
+    auto forEachEntry = [&](auto&& visit)
+    {
+      for (std::size_t c = 0; c < this->NumberOfCells; ++c)
+      {
+        if (!this->Degenerate(c))
+        {
+          for (int v = 0; v < this->CellSize; ++v)
+          {
+            const long long point = this->Cell(c)[v];
+            if (!this->Candidates || listed[point])
+            {
+              visit(point, c);
+            }
+          }
+        }
+      }
+    };
+    this->AroundStart.assign(points + 1, 0);
+    forEachEntry([&](long long point, std::size_t) { ++this->AroundStart[point + 1]; });
     for (long long p = 0; p < points; ++p)
     {
       this->AroundStart[p + 1] += this->AroundStart[p];
     }
     this->AroundCells.resize(this->AroundStart.back());
     std::vector<std::size_t> fill(this->AroundStart.begin(), this->AroundStart.end() - 1);
-    for (std::size_t c = 0; c < this->NumberOfCells; ++c)
-    {
-      if (!this->Degenerate(c))
-      {
-        for (int v = 0; v < this->CellSize; ++v)
-        {
-          this->AroundCells[fill[this->Cell(c)[v]]++] = c;
-        }
-      }
-    }
+    forEachEntry([&](long long point, std::size_t c) { this->AroundCells[fill[point]++] = c; });
   }
 
   // A uniform grid over the gridded cells' boxes, bins of about their mean size: at most
-  // a few bins per gridded cell, or, for a few candidates spread over a large surface, a
-  // few per two cells of the surface (most bins then stay empty and cost one lookup).
+  // a few bins per gridded cell, or, for a few candidates spread over a large surface, one
+  // per two cells of the surface (most bins then stay empty and cost one lookup).
   void BuildGrid()
   {
     double sumSize = 0;
@@ -344,7 +376,7 @@ private:
         this->Low[k] = std::min(this->Low[k], static_cast<double>(box.Low[k]));
         this->High[k] = std::max(this->High[k], static_cast<double>(box.High[k]));
       }
-      sumSize += this->Sides[c];
+      sumSize += this->Side(c);
       ++gridded;
     }
     if (gridded == 0)
@@ -353,7 +385,8 @@ private:
       return;
     }
     const double cells = static_cast<double>(gridded);
-    const double binLimit = 4 * std::max(cells, this->Candidates ? 0.5 * this->NumberOfCells : 0.0);
+    const double binLimit =
+      4 * std::max(cells, this->Candidates ? 0.125 * this->NumberOfCells : 0.0);
     double binSize = std::max(sumSize / cells, 1e-300);
     double binCount = 0;
     for (;;)
@@ -380,10 +413,9 @@ private:
       {
         for (std::size_t c = first; c < past; ++c)
         {
-          BoxEntry& box = this->Boxes[c];
-          for (int k = 0; k < 3; ++k)
+          if (this->Gridded(c))
           {
-            box.FirstBin[k] = static_cast<std::int32_t>(this->BinOf(k, box.Low[k]));
+            this->SetFirstBin(this->Boxes[c]);
           }
         }
       });
@@ -408,6 +440,14 @@ private:
       {
         this->ForEachBin(this->Boxes[c], [&](std::size_t bin) { this->BinCells[fill[bin]++] = c; });
       }
+    }
+  }
+
+  void SetFirstBin(BoxEntry& box) const
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      box.FirstBin[k] = static_cast<std::int32_t>(this->BinOf(k, box.Low[k]));
     }
   }
 
@@ -462,7 +502,7 @@ private:
 
   double PairTolerance(std::size_t a, std::size_t b) const
   {
-    return this->Tolerance * std::max(this->Sides[a], this->Sides[b]);
+    return this->Tolerance * std::max(this->Side(a), this->Side(b));
   }
 
   // Pairs around `point` that share points, each judged at its smallest shared point.
@@ -633,13 +673,17 @@ private:
   // Cell c against the candidates whose boxes overlap its own, each pair judged once.
   void LookUpCandidates(std::size_t c, std::vector<std::size_t>& found) const
   {
-    const BoxEntry& box = this->Boxes[c];
-    if (this->Degenerate(c) || this->BinStart.back() == 0 || box.High[0] < this->Low[0] ||
-      box.High[1] < this->Low[1] || box.High[2] < this->Low[2] || box.Low[0] > this->High[0] ||
+    if (this->Degenerate(c) || this->BinStart.back() == 0)
+    {
+      return;
+    }
+    BoxEntry box = this->Box(c);
+    if (box.High[0] < this->Low[0] || box.High[1] < this->Low[1] || box.High[2] < this->Low[2] || box.Low[0] > this->High[0] ||
       box.Low[1] > this->High[1] || box.Low[2] > this->High[2])
     {
       return;
     }
+    this->SetFirstBin(box);
     const bool candidate = (*this->Candidates)[c] != 0;
     this->ForEachBin(box,
       [&](std::size_t bin)
@@ -702,8 +746,8 @@ private:
     }
     // Turned, not reflected, so that the shared point comes first.
     return WedgesMeet(Load(this->Point(idsA[i])), Load(this->Point(idsA[(i + 1) % 3])),
-      Load(this->Point(idsA[(i + 2) % 3])), this->Normals[a], Load(this->Point(idsB[(j + 1) % 3])),
-      Load(this->Point(idsB[(j + 2) % 3])), this->Normals[b], this->Tolerance);
+      Load(this->Point(idsA[(i + 2) % 3])), this->Normal(a), Load(this->Point(idsB[(j + 1) % 3])),
+      Load(this->Point(idsB[(j + 2) % 3])), this->Normal(b), this->Tolerance);
   }
 
   // Whether cells a and b, sharing `shared` point ids, touch anywhere else (within tol).
@@ -748,8 +792,8 @@ private:
       }
       return SegmentDistance(pa[0], pa[1], pb[0], pb[1]) <= tol;
     }
-    const Triangle ta{ { pa[0], pa[1], pa[2] }, this->Normals[a] };
-    const Triangle tb{ { pb[0], pb[1], pb[2] }, this->Normals[b] };
+    const Triangle ta{ { pa[0], pa[1], pa[2] }, this->Normal(a) };
+    const Triangle tb{ { pb[0], pb[1], pb[2] }, this->Normal(b) };
     if (shared == 2) // folded onto each other across the shared edge
     {
       const Vector edge = pa[1] - pa[0];
@@ -788,9 +832,7 @@ private:
   std::size_t NumberOfCells;
   double Tolerance;
   const std::vector<char>* Candidates; // null: every cell
-  std::vector<BoxEntry> Boxes;         // per cell
-  std::vector<double> Sides;           // per cell: its exact box's longest side
-  std::vector<Vector> Normals;         // per triangle, unit
+  std::vector<BoxEntry> Boxes;         // per cell in the grid
   std::vector<std::size_t> AroundStart, AroundCells;
   double Low[3], High[3], BinSize = 1;
   long long Dims[3] = { 1, 1, 1 };

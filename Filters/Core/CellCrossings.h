@@ -17,11 +17,15 @@
 namespace m3c
 {
 /// points: 3 coordinates per point; cellPoints: cellSize (2 or 3) ids per cell. Returns the
-/// ids of every cell that takes part in an improper contact, sorted, each once. Cells in
-/// the same cell of a uniform grid are compared, so the cost grows linearly with the
-/// number of cells for meshes of even cell size. Degenerate cells (repeated ids) are
+/// ids of every cell that takes part in an improper contact, sorted, each once. Pairs
+/// sharing points are judged around each point, except where the triangles around a
+/// point form one fan that is a height field over their summed normal and turns once
+/// around it (then none of them meet beyond what they share); pairs sharing none are
+/// judged where their boxes overlap, in a uniform grid, so the cost grows linearly with
+/// the number of cells for meshes of even cell size. Degenerate cells (repeated ids) are
 /// ignored. With `candidates` (one flag per cell) only pairs with a flagged cell are
-/// judged: after a local change, only the cells around it need a second look.
+/// judged, and only the flagged cells are gridded: after a local change, only the cells
+/// around it need a second look.
 VTKFILTERSMULTIMATERIAL_EXPORT std::vector<std::size_t> FindCrossingCells(const double* points,
   const long long* cellPoints, int cellSize, std::size_t numberOfCells, double tolerance = 1e-8,
   const std::vector<char>* candidates = nullptr);
