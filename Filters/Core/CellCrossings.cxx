@@ -147,25 +147,27 @@ struct BinMember
   std::size_t Cell;
 };
 
-class CrossingSearch
+}
+
+class CrossingSearch::Internals
 {
 public:
-  CrossingSearch(const double* points, const long long* cellPoints, int cellSize,
-    std::size_t numberOfCells, double tolerance, const std::vector<char>* candidates)
+  Internals(const double* points, const long long* cellPoints, int cellSize,
+    std::size_t numberOfCells, double tolerance)
     : Points(points)
     , CellPoints(cellPoints)
     , CellSize(cellSize)
     , NumberOfCells(numberOfCells)
     , Tolerance(tolerance)
-    , Candidates(candidates)
   {
   }
 
-  std::vector<std::size_t> Run()
+  std::vector<std::size_t> FindAll()
   {
-    this->BuildIncidence();
+    this->Candidates = nullptr;
+    this->Build();
     vtkSMPThreadLocal<std::vector<std::size_t>> found;
-    // Pairs sharing points, around each point.
+    // Pairs sharing points, around each point; pairs sharing none, in each bin.
     vtkSMPTools::For(0, static_cast<long long>(this->AroundStart.size() - 1),
       [&](long long first, long long past)
       {
@@ -175,36 +177,75 @@ public:
           this->SearchAround(point, local);
         }
       });
-    // Pairs sharing none: the grid holds every cell and each bin judges its own pairs, or,
-    // after a local change, it holds the candidates only and every cell looks them up.
-    this->BuildBoxes();
-    this->BuildGrid();
-    if (!this->Candidates)
-    {
-      vtkSMPThreadLocal<std::vector<BinMember>> scratch;
-      vtkSMPTools::For(0, static_cast<long long>(this->BinStart.size() - 1),
-        [&](long long first, long long past)
+    vtkSMPThreadLocal<std::vector<BinMember>> scratch;
+    vtkSMPTools::For(0, static_cast<long long>(this->BinStart.size() - 1),
+      [&](long long first, long long past)
+      {
+        std::vector<std::size_t>& local = found.Local();
+        std::vector<BinMember>& members = scratch.Local();
+        for (long long bin = first; bin < past; ++bin)
         {
-          std::vector<std::size_t>& local = found.Local();
-          std::vector<BinMember>& members = scratch.Local();
-          for (long long bin = first; bin < past; ++bin)
-          {
-            this->SearchBin(bin, members, local);
-          }
-        });
-    }
-    else
+          this->SearchBin(bin, members, local);
+        }
+      });
+    return Gather(found);
+  }
+
+  std::vector<std::size_t> FindAmong(const std::vector<char>& flagged)
+  {
+    if (this->BinStart.empty())
     {
-      vtkSMPTools::For(0, this->NumberOfCells,
-        [&](std::size_t first, std::size_t past)
-        {
-          std::vector<std::size_t>& local = found.Local();
-          for (std::size_t c = first; c < past; ++c)
-          {
-            this->LookUpCandidates(c, local);
-          }
-        });
+      this->Build();
     }
+    this->Candidates = &flagged;
+    // The flagged cells' boxes move; the grid still lists them where they were, so the
+    // grid answers only for the cells never flagged, and the flagged ones, now or before,
+    // meet each other in a sweep.
+    std::vector<long long> points;
+    std::vector<std::size_t> flaggedCells;
+    for (std::size_t c = 0; c < this->NumberOfCells; ++c)
+    {
+      if (flagged[c] && !this->Degenerate(c))
+      {
+        flaggedCells.push_back(c);
+        points.insert(points.end(), this->Cell(c), this->Cell(c) + this->CellSize);
+        this->Boxes[c] = this->Box(c);
+        this->SetFirstBin(this->Boxes[c]);
+        if (!this->Moved[c])
+        {
+          this->Moved[c] = 1;
+          this->MovedCells.push_back(c);
+        }
+      }
+    }
+    std::sort(points.begin(), points.end());
+    points.erase(std::unique(points.begin(), points.end()), points.end());
+    vtkSMPThreadLocal<std::vector<std::size_t>> found;
+    vtkSMPTools::For(0, points.size(),
+      [&](std::size_t first, std::size_t past)
+      {
+        std::vector<std::size_t>& local = found.Local();
+        for (std::size_t i = first; i < past; ++i)
+        {
+          this->SearchAround(points[i], local);
+        }
+      });
+    vtkSMPTools::For(0, flaggedCells.size(),
+      [&](std::size_t first, std::size_t past)
+      {
+        std::vector<std::size_t>& local = found.Local();
+        for (std::size_t i = first; i < past; ++i)
+        {
+          this->LookUpInGrid(flaggedCells[i], local);
+        }
+      });
+    this->SweepMoved(found.Local());
+    return Gather(found);
+  }
+
+private:
+  static std::vector<std::size_t> Gather(vtkSMPThreadLocal<std::vector<std::size_t>>& found)
+  {
     std::vector<std::size_t> crossing;
     for (const auto& local : found)
     {
@@ -215,7 +256,15 @@ public:
     return crossing;
   }
 
-private:
+  void Build()
+  {
+    this->BuildIncidence();
+    this->BuildBoxes();
+    this->BuildGrid();
+    this->Moved.assign(this->NumberOfCells, 0);
+    this->MovedCells.clear();
+  }
+
   const double* Point(long long id) const { return this->Points + 3 * id; }
 
   // Whether the pair of cells a and b is to be judged at all.
@@ -229,12 +278,6 @@ private:
   {
     const long long* ids = this->Cell(c);
     return ids[0] == ids[1] || (this->CellSize == 3 && (ids[1] == ids[2] || ids[0] == ids[2]));
-  }
-
-  // In the grid: every cell, or the candidates only.
-  bool Gridded(std::size_t c) const
-  {
-    return !this->Degenerate(c) && (!this->Candidates || (*this->Candidates)[c]);
   }
 
   // The corners' lowest and highest coordinates.
@@ -287,7 +330,7 @@ private:
     return Unit(Cross(Load(this->Point(ids[1])) - a, Load(this->Point(ids[2])) - a));
   }
 
-  // The boxes of the cells that go into the grid.
+  // The boxes of the cells (degenerate ones stay out of the grid).
   void BuildBoxes()
   {
     this->Boxes.resize(this->NumberOfCells);
@@ -296,7 +339,7 @@ private:
       {
         for (std::size_t c = first; c < past; ++c)
         {
-          if (this->Gridded(c))
+          if (!this->Degenerate(c))
           {
             this->Boxes[c] = this->Box(c);
           }
@@ -304,25 +347,13 @@ private:
       });
   }
 
-  // The cells around each point (a counting sort, so each list is in increasing order);
-  // with candidates, around the points of candidates only.
+  // The cells around each point (a counting sort, so each list is in increasing order).
   void BuildIncidence()
   {
     long long points = 0;
     for (std::size_t i = 0; i < this->NumberOfCells * this->CellSize; ++i)
     {
       points = std::max(points, this->CellPoints[i] + 1);
-    }
-    std::vector<char> listed(this->Candidates ? points : 0, 0);
-    for (std::size_t c = 0; c < this->NumberOfCells && this->Candidates; ++c)
-    {
-      if (this->Gridded(c))
-      {
-        for (int v = 0; v < this->CellSize; ++v)
-        {
-          listed[this->Cell(c)[v]] = 1;
-        }
-      }
     }
     auto forEachEntry = [&](auto&& visit)
     {
@@ -332,11 +363,7 @@ private:
         {
           for (int v = 0; v < this->CellSize; ++v)
           {
-            const long long point = this->Cell(c)[v];
-            if (!this->Candidates || listed[point])
-            {
-              visit(point, c);
-            }
+            visit(this->Cell(c)[v], c);
           }
         }
       }
@@ -352,9 +379,8 @@ private:
     forEachEntry([&](long long point, std::size_t c) { this->AroundCells[fill[point]++] = c; });
   }
 
-  // A uniform grid over the gridded cells' boxes, bins of about their mean size: at most
-  // a few bins per gridded cell, or, for a few candidates spread over a large surface, one
-  // per two cells of the surface (most bins then stay empty and cost one lookup).
+  // A uniform grid over the cells' boxes, bins of about their mean size, at most a few
+  // bins per cell.
   void BuildGrid()
   {
     double sumSize = 0;
@@ -366,7 +392,7 @@ private:
     }
     for (std::size_t c = 0; c < this->NumberOfCells; ++c)
     {
-      if (!this->Gridded(c))
+      if (!!this->Degenerate(c))
       {
         continue;
       }
@@ -385,8 +411,7 @@ private:
       return;
     }
     const double cells = static_cast<double>(gridded);
-    const double binLimit =
-      4 * std::max(cells, this->Candidates ? 0.125 * this->NumberOfCells : 0.0);
+    const double binLimit = 4 * cells;
     double binSize = std::max(sumSize / cells, 1e-300);
     double binCount = 0;
     for (;;)
@@ -413,7 +438,7 @@ private:
       {
         for (std::size_t c = first; c < past; ++c)
         {
-          if (this->Gridded(c))
+          if (!this->Degenerate(c))
           {
             this->SetFirstBin(this->Boxes[c]);
           }
@@ -423,7 +448,7 @@ private:
     this->BinStart.assign(static_cast<std::size_t>(binCount) + 1, 0);
     for (std::size_t c = 0; c < this->NumberOfCells; ++c)
     {
-      if (this->Gridded(c))
+      if (!this->Degenerate(c))
       {
         this->ForEachBin(this->Boxes[c], [&](std::size_t bin) { ++this->BinStart[bin + 1]; });
       }
@@ -436,7 +461,7 @@ private:
     std::vector<std::size_t> fill(this->BinStart.begin(), this->BinStart.end() - 1);
     for (std::size_t c = 0; c < this->NumberOfCells; ++c)
     {
-      if (this->Gridded(c))
+      if (!this->Degenerate(c))
       {
         this->ForEachBin(this->Boxes[c], [&](std::size_t bin) { this->BinCells[fill[bin]++] = c; });
       }
@@ -670,21 +695,11 @@ private:
     return shared;
   }
 
-  // Cell c against the candidates whose boxes overlap its own, each pair judged once.
-  void LookUpCandidates(std::size_t c, std::vector<std::size_t>& found) const
+  // Flagged cell c against the never moved cells whose boxes overlap its own, each pair
+  // judged in their first common bin.
+  void LookUpInGrid(std::size_t c, std::vector<std::size_t>& found) const
   {
-    if (this->Degenerate(c) || this->BinStart.back() == 0)
-    {
-      return;
-    }
-    BoxEntry box = this->Box(c);
-    if (box.High[0] < this->Low[0] || box.High[1] < this->Low[1] || box.High[2] < this->Low[2] || box.Low[0] > this->High[0] ||
-      box.Low[1] > this->High[1] || box.Low[2] > this->High[2])
-    {
-      return;
-    }
-    this->SetFirstBin(box);
-    const bool candidate = (*this->Candidates)[c] != 0;
+    const BoxEntry& box = this->Boxes[c];
     this->ForEachBin(box,
       [&](std::size_t bin)
       {
@@ -692,12 +707,33 @@ private:
         for (std::size_t i = this->BinStart[bin]; i < this->BinStart[bin + 1]; ++i)
         {
           const std::size_t other = this->BinCells[i];
-          if ((!candidate || other > c) && FirstCommonBin(box, this->Boxes[other], position))
+          if (!this->Moved[other] && FirstCommonBin(box, this->Boxes[other], position))
           {
             this->JudgeUnshared(c, other, found);
           }
         }
       });
+  }
+
+  // The moved cells among themselves, pairs with a flagged cell: a sweep along x.
+  void SweepMoved(std::vector<std::size_t>& found)
+  {
+    std::vector<std::size_t>& moved = this->MovedCells;
+    std::sort(moved.begin(), moved.end(), [this](std::size_t a, std::size_t b)
+      { return this->Boxes[a].Low[0] < this->Boxes[b].Low[0] ||
+          (this->Boxes[a].Low[0] == this->Boxes[b].Low[0] && a < b); });
+    for (std::size_t i = 0; i < moved.size(); ++i)
+    {
+      const BoxEntry& a = this->Boxes[moved[i]];
+      for (std::size_t j = i + 1; j < moved.size() && this->Boxes[moved[j]].Low[0] <= a.High[0];
+           ++j)
+      {
+        if (this->Wanted(moved[i], moved[j]) && Overlap(a, this->Boxes[moved[j]]))
+        {
+          this->JudgeUnshared(moved[i], moved[j], found);
+        }
+      }
+    }
   }
 
   // A bin's position along each axis.
@@ -831,22 +867,40 @@ private:
   int CellSize;
   std::size_t NumberOfCells;
   double Tolerance;
-  const std::vector<char>* Candidates; // null: every cell
-  std::vector<BoxEntry> Boxes;         // per cell in the grid
+  const std::vector<char>* Candidates = nullptr; // FindAmong's flags
+  std::vector<BoxEntry> Boxes;                   // per cell
+  std::vector<char> Moved;                       // per cell: flagged since the grid was built
+  std::vector<std::size_t> MovedCells;
   std::vector<std::size_t> AroundStart, AroundCells;
   double Low[3], High[3], BinSize = 1;
   long long Dims[3] = { 1, 1, 1 };
   std::vector<std::size_t> BinStart, BinCells;
 };
+
+CrossingSearch::CrossingSearch(const double* points, const long long* cellPoints, int cellSize,
+  std::size_t numberOfCells, double tolerance)
+  : Impl(numberOfCells > 0 && (cellSize == 2 || cellSize == 3)
+        ? new Internals(points, cellPoints, cellSize, numberOfCells, tolerance)
+        : nullptr)
+{
+}
+
+CrossingSearch::~CrossingSearch() = default;
+
+std::vector<std::size_t> CrossingSearch::FindAll()
+{
+  return this->Impl ? this->Impl->FindAll() : std::vector<std::size_t>{};
+}
+
+std::vector<std::size_t> CrossingSearch::FindAmong(const std::vector<char>& flagged)
+{
+  return this->Impl ? this->Impl->FindAmong(flagged) : std::vector<std::size_t>{};
 }
 
 std::vector<std::size_t> FindCrossingCells(const double* points, const long long* cellPoints,
   int cellSize, std::size_t numberOfCells, double tolerance, const std::vector<char>* candidates)
 {
-  if (numberOfCells == 0 || (cellSize != 2 && cellSize != 3))
-  {
-    return {};
-  }
-  return CrossingSearch(points, cellPoints, cellSize, numberOfCells, tolerance, candidates).Run();
+  CrossingSearch search(points, cellPoints, cellSize, numberOfCells, tolerance);
+  return candidates ? search.FindAmong(*candidates) : search.FindAll();
 }
 }

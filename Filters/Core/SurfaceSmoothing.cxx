@@ -530,19 +530,12 @@ private:
     std::size_t restored = 0;
     // The first search covers the whole surface; later ones only the cells around the
     // points just restored, as nothing else changed.
+    CrossingSearch search(this->Points, this->CellPoints, this->CellSize, this->NumberOfCells);
     std::vector<char> changed;
-    for (;;)
+    for (std::vector<std::size_t> found = search.FindAll(); !found.empty();
+         found = search.FindAmong(changed))
     {
-      std::vector<long long> crossing;
-      for (const std::size_t c : FindCrossingCells(this->Points, this->CellPoints, this->CellSize,
-             this->NumberOfCells, 1e-8, changed.empty() ? nullptr : &changed))
-      {
-        crossing.push_back(static_cast<long long>(c));
-      }
-      if (crossing.empty())
-      {
-        return restored;
-      }
+      std::vector<long long> crossing(found.begin(), found.end());
       changed.assign(this->NumberOfCells, 0);
       while (!crossing.empty())
       {
@@ -555,6 +548,7 @@ private:
         crossing = this->FlippedAmong(this->Points, &touched);
       }
     }
+    return restored;
   }
 
   double* Points;
