@@ -68,8 +68,8 @@ if (MULTIMATERIAL_WRAP_PYTHON)
   list(APPEND multimaterial_vtk_components Python WrappingPythonCore)
 endif ()
 if (MULTIMATERIAL_BUILD_TOOL)
-  list(APPEND multimaterial_vtk_components # m3c --screenshot
-    InteractionStyle RenderingCore RenderingFreeType RenderingOpenGL2)
+  list(APPEND multimaterial_vtk_components # m3c --screenshot; zlib for its NIfTI check
+    InteractionStyle RenderingCore RenderingFreeType RenderingOpenGL2 zlib)
 endif ()
 find_package(VTK REQUIRED COMPONENTS ${multimaterial_vtk_components})
 

@@ -2,20 +2,38 @@
 #ifndef m3c_NrrdHeaderCheck_h
 #define m3c_NrrdHeaderCheck_h
 
+#include <cmath>
+#include <cstdlib>
 #include <fstream>
+#include <sstream>
 #include <string>
+#include <vector>
 
-// VTK 9.1's NRRD reader can loop forever on a malformed header, so the header is checked
-// first: a "NRRD000N" magic line, then comment ("#"), field ("key: value") or key/value
+// VTK 9.1's NRRD reader can loop forever on a malformed header, and it crashes when the
+// header leaves it with other than 2 or 3 image axes (it never opens the data file; a
+// missing "sizes", a 1D image, or a 2D one whose first axis it takes for vector
+// components), with an empty size, with an empty "data file" name, or with a file name
+// pattern (which it passes to snprintf as the format). So the header is checked first:
+// a "NRRD000N" magic line, then comment ("#"), field ("key: value") or key/value
 // ("key:=value") lines up to a blank line, with no NUL bytes; a header that ends the file
-// must name a detached data file. Returns the problem, or "" for a well-formed header.
+// must name a detached data file. The fields that decide the image's shape are read as
+// the reader reads them, in order (the "dimension" in force when "sizes" comes, "space"
+// setting 3): "sizes" must give every axis a size of at least 1 and leave 2 or 3 axes
+// besides the vector axis the reader guesses (a first size of at most 9, a first spacing
+// of 0, or more than 3 axes); "data file" must name one file. Returns the problem, or ""
+// for a header the reader can take.
 inline std::string NrrdHeaderProblem(const std::string& path)
 {
   std::ifstream in(path, std::ios::binary);
   constexpr std::size_t maximumHeader = 1 << 20;
+  // The reader's vectors are sized by "dimension"; NRRD allows 16 axes.
+  constexpr int maximumAxes = 16;
   std::string line;
   bool detachedData = false;
   std::size_t read = 0;
+  int dimension = 0;
+  std::vector<long> sizes;
+  std::vector<double> spacings;
   for (int number = 0; std::getline(in, line); ++number)
   {
     read += line.size() + 1;
@@ -39,18 +57,117 @@ inline std::string NrrdHeaderProblem(const std::string& path)
     }
     if (line.empty())
     {
-      return "";
+      break;
     }
-    const bool comment = line[0] == '#';
-    const bool field = line.find(": ") != std::string::npos || line.find(":=") != std::string::npos;
-    if (!comment && !field)
+    if (line[0] == '#')
     {
-      return "malformed NRRD header line " + std::to_string(number + 1);
+      continue;
     }
-    detachedData =
-      detachedData || line.compare(0, 9, "data file") == 0 || line.compare(0, 8, "datafile") == 0;
+    const std::size_t separator = line.find(": ");
+    if (separator == std::string::npos)
+    {
+      if (line.find(":=") == std::string::npos)
+      {
+        return "malformed NRRD header line " + std::to_string(number + 1);
+      }
+      continue;
+    }
+    const std::string field = line.substr(0, separator);
+    std::istringstream value(line.substr(separator + 2));
+    std::vector<std::string> words;
+    for (std::string word; value >> word;)
+    {
+      words.push_back(word);
+    }
+    if (field == "dimension" || field == "space dimension")
+    {
+      dimension = words.empty() ? 0 : std::atoi(words[0].c_str());
+    }
+    else if (field == "space")
+    {
+      dimension = 3;
+    }
+    else if (field == "sizes" || field == "spacings")
+    {
+      if (dimension < 1 || dimension > maximumAxes)
+      {
+        return "NRRD \"" + field + "\" without a dimension of 1 to 16 before it";
+      }
+      // Missing values count as 0, as for the reader.
+      words.resize(dimension, "0");
+      if (field == "sizes")
+      {
+        sizes.clear();
+        for (const std::string& word : words)
+        {
+          sizes.push_back(std::atol(word.c_str()));
+        }
+      }
+      else
+      {
+        spacings.clear();
+        for (const std::string& word : words)
+        {
+          spacings.push_back(std::atof(word.c_str()));
+        }
+      }
+    }
+    else if (field == "space directions")
+    {
+      // The reader's lengths: 0 for "none" and for anything but "(x,y,...)".
+      spacings.clear();
+      for (const std::string& word : words)
+      {
+        double squares = 0;
+        if (word.front() == '(' && word.back() == ')')
+        {
+          std::istringstream vector(word.substr(1, word.size() - 2));
+          for (std::string component; std::getline(vector, component, ',');)
+          {
+            const double x = std::atof(component.c_str());
+            squares += x * x;
+          }
+        }
+        spacings.push_back(std::sqrt(squares));
+      }
+    }
+    else if (field == "data file" || field == "datafile")
+    {
+      if (words.empty())
+      {
+        return "NRRD header with an empty data file name";
+      }
+      if (words[0] == "LIST" || words.size() >= 4)
+      {
+        return "NRRD data split over several files is not supported";
+      }
+      detachedData = true;
+    }
   }
-  return detachedData ? "" : "truncated NRRD header";
+  if (in.eof() && !detachedData)
+  {
+    return "truncated NRRD header";
+  }
+  if (sizes.empty())
+  {
+    return "NRRD header without sizes";
+  }
+  for (const long size : sizes)
+  {
+    if (size < 1)
+    {
+      return "NRRD header with a size below 1";
+    }
+  }
+  const bool vectorAxis =
+    sizes.size() > 3 || sizes[0] <= 9 || (!spacings.empty() && spacings[0] == 0);
+  const std::size_t axes = sizes.size() - (vectorAxis ? 1 : 0);
+  if (axes != 2 && axes != 3)
+  {
+    return "NRRD image with " + std::to_string(axes) + " axes besides vector components" +
+      " (VTK's reader needs 2 or 3)";
+  }
+  return "";
 }
 
 #endif

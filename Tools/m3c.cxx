@@ -5,6 +5,8 @@
 // never leave a partial output file: everything is written to a temporary file next to
 // the target and renamed over it only when complete.
 
+#include "MetaImageHeaderCheck.h"
+#include "NiftiHeaderCheck.h"
 #include "NrrdHeaderCheck.h"
 #include "Screenshot.h"
 #include "vtkMultiMaterialDecimate.h"
@@ -1177,6 +1179,24 @@ double SecondsSince(Clock::time_point start)
   return std::chrono::duration<double>(Clock::now() - start).count();
 }
 
+// VTK 9.1's NRRD reader can hang and its NIfTI, MetaImage and NRRD readers crash on
+// malformed headers, so those are checked before the reader sees them.
+std::string HeaderProblem(InputFormat format, const std::string& path)
+{
+  switch (format)
+  {
+    case InputFormat::NIfTI:
+      return NiftiHeaderProblem(path);
+    case InputFormat::MetaImage:
+      return MetaImageHeaderProblem(path);
+    case InputFormat::Nrrd:
+      return NrrdHeaderProblem(path);
+    case InputFormat::XMLImage:
+      break;
+  }
+  return "";
+}
+
 vtkSmartPointer<vtkImageData> ReadImage(const Options& options)
 {
   {
@@ -1193,13 +1213,10 @@ vtkSmartPointer<vtkImageData> ReadImage(const Options& options)
     }
   }
 
-  if (options.Reader == InputFormat::Nrrd)
+  const std::string headerProblem = HeaderProblem(options.Reader, options.Input);
+  if (!headerProblem.empty())
   {
-    const std::string problem = NrrdHeaderProblem(options.Input);
-    if (!problem.empty())
-    {
-      Fail("cannot read input " + Quoted(options.Input) + ": " + problem);
-    }
+    Fail("cannot read input " + Quoted(options.Input) + ": " + headerProblem);
   }
 
   vtkSmartPointer<vtkAlgorithm> reader;

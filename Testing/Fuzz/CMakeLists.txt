@@ -11,7 +11,7 @@ if (NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
 endif ()
 
 find_package(VTK REQUIRED COMPONENTS
-  CommonCore CommonDataModel CommonExecutionModel IOImage IOXML)
+  CommonCore CommonDataModel CommonExecutionModel IOImage IOXML zlib)
 
 set(multimaterial_fuzz_seconds 40 CACHE STRING "Fuzzing time of each fuzz_<name> test")
 
@@ -21,7 +21,7 @@ set(multimaterial_fuzzers
   FuzzImageReaders)
 
 foreach (name IN LISTS multimaterial_fuzzers)
-  add_executable(${name} ${name}.cxx ../Cxx/MeshChecks.cxx)
+  add_executable(${name} ${name}.cxx ../Cxx/MeshChecks.cxx ../Cxx/DecimationChecks.cxx)
   # UBSan must abort (not just print) so that libFuzzer records the input.
   target_compile_options(${name} PRIVATE
     -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
@@ -35,7 +35,8 @@ foreach (name IN LISTS multimaterial_fuzzers)
       VTK::CommonDataModel
       VTK::CommonExecutionModel
       VTK::IOImage
-      VTK::IOXML)
+      VTK::IOXML
+      VTK::zlib) # the NIfTI header check
   vtk_module_autoinit(
     TARGETS ${name}
     MODULES MultiMaterial::FiltersMultiMaterial VTK::IOImage VTK::IOXML)
@@ -61,13 +62,6 @@ foreach (name IN LISTS multimaterial_fuzzers)
       -DWORK=${work}
       -P ${CMAKE_CURRENT_SOURCE_DIR}/RunFuzzer.cmake)
   math(EXPR timeout "${multimaterial_fuzz_seconds} + 80")
-  # VTK 9.1's image readers still crash inside themselves on fuzzed files (vtk-defects/),
-  # even on replays: their tests are labelled fuzz-readers and left out of the test
-  # command until the tool guards against it.
-  set(label fuzz)
-  if (name STREQUAL "FuzzImageReaders")
-    set(label fuzz-readers)
-  endif ()
-  set_tests_properties(fuzz_${name} PROPERTIES TIMEOUT ${timeout} LABELS ${label})
-  set_tests_properties(fuzz_${name}_regressions PROPERTIES TIMEOUT 120 LABELS ${label})
+  set_tests_properties(fuzz_${name} PROPERTIES TIMEOUT ${timeout} LABELS fuzz)
+  set_tests_properties(fuzz_${name}_regressions PROPERTIES TIMEOUT 120 LABELS fuzz)
 endforeach ()

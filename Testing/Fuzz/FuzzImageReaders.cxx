@@ -6,6 +6,8 @@
 // length (little endian), the header goes to in.mhd and the rest to in.raw (the seeds'
 // headers say "ElementDataFile = in.raw"); for the others the rest is the file.
 #include "MeshChecks.h"
+#include "MetaImageHeaderCheck.h"
+#include "NiftiHeaderCheck.h"
 #include "NrrdHeaderCheck.h"
 
 #include "vtkMultiMaterialMarchingCubes.h"
@@ -151,9 +153,13 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     }
   }
   WriteFile(path, data, size);
-  // What m3c does: vtkNrrdReader (VTK 9.1) can loop forever on a malformed header
-  // (regressions/FuzzImageReaders/nrrd-header-hang*), so the tool checks it first.
-  if (format == 3 && !NrrdHeaderProblem(path).empty())
+  // What m3c does: VTK 9.1's readers hang or crash on some malformed headers
+  // (regressions/FuzzImageReaders/, vtk-defects/README.md), so the tool checks them first.
+  const std::string problem = format == 0 ? NiftiHeaderProblem(path)
+    : format <= 2                         ? MetaImageHeaderProblem(path)
+    : format == 3                         ? NrrdHeaderProblem(path)
+                                          : std::string();
+  if (!problem.empty())
   {
     return 0;
   }

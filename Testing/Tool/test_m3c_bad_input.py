@@ -13,6 +13,7 @@ import gzip
 import json
 import os
 import shutil
+import struct
 import subprocess
 import sys
 import tempfile
@@ -60,8 +61,9 @@ def write_vti(path, labels):
     write_image(path, to_vtk_image(labels))
 
 
-def write_nifti(path, labels):
+def write_nifti(path, labels, version=1):
     writer = vtk.vtkNIFTIImageWriter()
+    writer.SetNIFTIVersion(version)
     writer.SetFileName(path)
     writer.SetInputData(to_vtk_image(labels))
     writer.Write()
@@ -188,6 +190,97 @@ class UnreadableInputs(BadInputCase):
                 with open(path, "wb") as stream:
                     stream.write(content)
                 self.assert_error([path, "-o", "OUT"], 1)
+
+    def test_corrupt_nifti_headers(self):
+        # VTK 9.1's reader runs off its datatype table on an unknown datatype (SIGBUS or
+        # SIGSEGV) and allocates what the dimensions announce before reading; m3c checks
+        # the header first (Tools/NiftiHeaderCheck.h). Fields patched into valid files:
+        # (format, byte offset, struct format, value, what the error line names).
+        labels = three_boxes(np.int16, 1, 2, 3)
+        originals = {}
+        for version in (1, 2):
+            path = self.input_path(f"valid-{version}.nii")
+            write_nifti(path, labels, version)
+            with open(path, "rb") as stream:
+                originals[version] = stream.read()
+            with self.subTest(valid=version):
+                self.assert_surface(path)
+        nan = float("nan")
+        cases = {
+            "unknown-datatype": (1, 70, "<h", 10280, "datatype 10280"),
+            "float128": (1, 70, "<hh", (1536, 128), "datatype 1536"),
+            "bitpix": (1, 72, "<h", 8, "bitpix"),
+            "no-dimensions": (1, 40, "<h", 0, "dimensions"),
+            "zero-size": (1, 44, "<h", 0, "dimension 2"),
+            "negative-size": (1, 42, "<h", -5, "dimension 1"),
+            "huge-size": (1, 42, "<hhh", (32767, 32767, 32767), "shorter"),
+            "negative-vox-offset": (1, 108, "<f", -16.0, "vox_offset"),
+            "nan-vox-offset": (1, 108, "<f", nan, "vox_offset"),
+            "far-vox-offset": (1, 108, "<f", 1e9, "shorter"),
+            "sizeof-hdr": (1, 0, "<i", 349, "sizeof_hdr"),
+            "nifti2-unknown-datatype": (2, 12, "<h", 10280, "datatype 10280"),
+            "nifti2-int64-size": (2, 24, "<q", 1 << 40, "dimension 1"),
+            "nifti3-signature": (2, 6, "<c", b"3", "signature"),
+        }
+        inputs = {}
+        for name, (version, offset, layout, value, mentions) in cases.items():
+            data = bytearray(originals[version])
+            struct.pack_into(layout, data, offset, *(value if isinstance(value, tuple) else (value,)))
+            inputs[name + ".nii"] = (bytes(data), mentions)
+        inputs["unknown-datatype.nii.gz"] = (gzip.compress(inputs["unknown-datatype.nii"][0]),
+                                             "datatype 10280")
+        # The fuzzer's find (its first byte picks the format).
+        sample = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "Fuzz",
+                              "regressions", "FuzzImageReaders", "nifti-unknown-datatype-sigbus")
+        with open(sample, "rb") as stream:
+            inputs["fuzzed.nii"] = (stream.read()[1:], "datatype 10280")
+        for name, (content, mentions) in inputs.items():
+            with self.subTest(input=name):
+                path = self.input_path(name)
+                with open(path, "wb") as stream:
+                    stream.write(content)
+                self.assert_error([path, "-o", "OUT"], 1, mentions=mentions)
+
+    def test_nrrd_headers_the_reader_crashes_on(self):
+        # VTK 9.1's NRRD reader reads through a null stream unless the header leaves 2 or
+        # 3 image axes of size >= 1, and misuses empty or patterned data file names; m3c
+        # checks the header first (Tools/NrrdHeaderCheck.h).
+        data = bytes(10 * 10 * 10)
+        cases = {
+            "no-fields": (b"", "without sizes"),
+            "one-axis": (b"dimension: 1\nsizes: 1000\n", "1 axes"),
+            # A first size of at most 9 is taken for vector components.
+            "vector-and-one-axis": (b"dimension: 2\nsizes: 4 250\n", "1 axes"),
+            "zero-size": (b"dimension: 3\nsizes: 10 0 10\n", "size below 1"),
+            "sizes-before-dimension": (b"sizes: 10 10 10\ndimension: 3\n", "dimension"),
+            "empty-data-file": (b"dimension: 3\nsizes: 10 10 10\ndata file: \n",
+                                "empty data file"),
+            "data-file-pattern": (b"dimension: 3\nsizes: 10 10 10\ndata file: %s%s 1 9 1\n",
+                                  "several files"),
+        }
+        for name, (fields, mentions) in cases.items():
+            with self.subTest(input=name):
+                path = self.input_path(name + ".nrrd")
+                with open(path, "wb") as stream:
+                    stream.write(b"NRRD0004\ntype: uint8\nencoding: raw\n" + fields + b"\n" + data)
+                self.assert_error([path, "-o", "OUT"], 1, mentions=mentions)
+
+    def test_metaimage_headers_metaio_overflows_on(self):
+        # MetaIO copies a field name of up to 500 characters into 255 bytes and reads
+        # NDims values per array field into 255 slots; m3c checks the header first
+        # (Tools/MetaImageHeaderCheck.h).
+        data = bytes(10 * 10 * 10)
+        cases = {
+            "long-name": (b"X" * 300 + b" = 1\nNDims = 3\n", "254 characters"),
+            "many-dimensions": (b"NDims = 300\n", "NDims"),
+        }
+        for name, (fields, mentions) in cases.items():
+            with self.subTest(input=name):
+                path = self.input_path(name + ".mha")
+                with open(path, "wb") as stream:
+                    stream.write(b"ObjectType = Image\n" + fields + b"DimSize = 10 10 10\n"
+                                 b"ElementType = MET_UCHAR\nElementDataFile = LOCAL\n" + data)
+                self.assert_error([path, "-o", "OUT"], 1, mentions=mentions)
 
     def test_directory_as_input(self):
         for name in ("plain-directory", "looks-like.vti", "looks-like.nii.gz"):
