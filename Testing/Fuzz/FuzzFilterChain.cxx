@@ -1,11 +1,14 @@
 // libFuzzer harness of the filter chain: bytes -> a small label image (dims 1..8 per
 // axis, uint8/int16/int32/int64/float labels, sometimes spacing, origin and a rotated or
 // mirrored direction matrix) and random properties of vtkMultiMaterialMarchingCubes,
-// then sometimes vtkMultiMaterialSmooth with random settings. Either the extractor fails
-// with an error and an empty output, or every output keeps every invariant of
-// CONVENTIONS.md (mmtest::CheckInvariants) and is the same with sequential execution.
+// then sometimes vtkMultiMaterialSmooth and sometimes vtkMultiMaterialDecimate with random
+// settings. Either the extractor fails with an error and an empty output, or every output
+// keeps every invariant of CONVENTIONS.md (mmtest::CheckInvariants), what its filter
+// promises besides, and is the same with sequential execution.
 #include "ByteStream.h"
+#include "DecimationChecks.h"
 #include "MeshChecks.h"
+#include "vtkMultiMaterialDecimate.h"
 #include "vtkMultiMaterialMarchingCubes.h"
 #include "vtkMultiMaterialSmooth.h"
 
@@ -26,6 +29,7 @@
 #include <vtkSmartPointer.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -141,6 +145,199 @@ Output Snapshot(vtkPolyData* mesh)
     }
   }
   return o;
+}
+
+// What the stages after the extractor are checked with.
+struct Context
+{
+  long long Background;
+  mmtest::InvariantOptions Options;
+  const double* Spacing;
+  bool CompareSequential;
+  mmtest::SilentOutputWindow* Quiet;
+};
+
+// Sometimes the smoothing filter, with random valid settings: the contract still holds,
+// cells and labels stay, no point moves beyond the bound, threads do not matter. Returns
+// the surface for the next stage (the input when it is not smoothed).
+vtkSmartPointer<vtkPolyData> SmoothAndCheck(
+  vtkPolyData* output, mmtest::ByteStream& in, Case& c, const Context& context)
+{
+  const std::uint8_t smoothing = in.Next();
+  if (!(smoothing & 1) || output->GetNumberOfCells() == 0)
+  {
+    return output;
+  }
+  vtkNew<vtkMultiMaterialSmooth> smooth;
+  smooth->SetInputData(output);
+  smooth->SetNumberOfIterations((smoothing >> 1) % 24);
+  smooth->SetSmoothingMethod(
+    smoothing & 64 ? vtkMultiMaterialSmooth::LAPLACIAN : vtkMultiMaterialSmooth::WINDOWED_SINC);
+  smooth->SetRelaxationFactor(0.05 + 0.95 * in.Next() / 255.0);
+  smooth->SetPassBand(0.02 + 1.9 * in.Next() / 255.0);
+  c.Text += " smoothing " + std::to_string(smooth->GetNumberOfIterations()) +
+    (smoothing & 64 ? " laplacian" : " sinc") + " relaxation " +
+    std::to_string(smooth->GetRelaxationFactor()) + " pass band " +
+    std::to_string(smooth->GetPassBand());
+  smooth->Update();
+  if (smooth->GetErrorCode() != 0 || context.Quiet->Errors > 0)
+  {
+    Fail("smoothing refused a valid surface", c.Text);
+  }
+  vtkSmartPointer<vtkPolyData> smoothed = smooth->GetOutput();
+  const mmtest::InvariantReport after =
+    mmtest::CheckInvariants(smoothed, context.Background, context.Options);
+  if (!after.ok())
+  {
+    Fail("invariants after smoothing: " + mmtest::Describe(after), c.Text);
+  }
+  const Output before = Snapshot(output), now = Snapshot(smoothed);
+  if (now.Cells != before.Cells || now.Labels != before.Labels)
+  {
+    Fail("smoothing changed cells or labels", c.Text);
+  }
+  const double* spacing = context.Spacing;
+  const double bound =
+    0.5 * std::min({ std::fabs(spacing[0]), std::fabs(spacing[1]), std::fabs(spacing[2]) });
+  for (std::size_t i = 0; i < before.Points.size(); i += 3)
+  {
+    const double dx = now.Points[i] - before.Points[i],
+                 dy = now.Points[i + 1] - before.Points[i + 1],
+                 dz = now.Points[i + 2] - before.Points[i + 2];
+    if (std::sqrt(dx * dx + dy * dy + dz * dz) > bound * (1 + 1e-6) + 1e-6 * (1 + bound))
+    {
+      Fail("a point moved farther than the constraint distance", c.Text);
+    }
+  }
+  if (context.CompareSequential)
+  {
+    vtkNew<vtkMultiMaterialSmooth> again;
+    again->SetInputData(output);
+    again->SetNumberOfIterations(smooth->GetNumberOfIterations());
+    again->SetSmoothingMethod(smooth->GetSmoothingMethod());
+    again->SetRelaxationFactor(smooth->GetRelaxationFactor());
+    again->SetPassBand(smooth->GetPassBand());
+    vtkSMPTools::LocalScope(
+      vtkSMPTools::Config(std::string("Sequential")), [&] { again->Update(); });
+    if (Snapshot(again->GetOutput()).Points != now.Points)
+    {
+      Fail("smoothing differs with the sequential backend", c.Text);
+    }
+  }
+  return smoothed;
+}
+
+// Sometimes the decimation filter, with a random method, target and error bound: the
+// contract still holds, and so does what vtkMultiMaterialDecimate.h promises: the same
+// material pairs, every corner node in place, each material's components and Euler
+// characteristic, the error bound, points in place for vertex removal, line segments
+// passed through, the same output with the sequential backend.
+void DecimateAndCheck(vtkPolyData* surface, mmtest::ByteStream& in, Case& c, const Context& context)
+{
+  const std::uint8_t settings = in.Next();
+  if (!(settings & 1) || surface->GetNumberOfCells() == 0)
+  {
+    return;
+  }
+  const double* spacing = context.Spacing;
+  const double voxel = std::min({ std::fabs(spacing[0]), std::fabs(spacing[1]), std::fabs(spacing[2]) });
+  const int method = settings & 2 ? vtkMultiMaterialDecimate::EDGE_COLLAPSE
+                                  : vtkMultiMaterialDecimate::VERTEX_REMOVAL;
+  const double target = in.Next() / 255.0;
+  // Unbounded half of the time, else from 0 to two voxels.
+  const std::uint8_t error = in.Next();
+  const double maximumError = error < 128 ? VTK_DOUBLE_MAX : (error - 128) / 64.0 * voxel;
+  vtkNew<vtkMultiMaterialDecimate> decimate;
+  decimate->SetInputData(surface);
+  decimate->SetDecimationMethod(method);
+  decimate->SetTargetReduction(target);
+  decimate->SetMaximumError(maximumError);
+  c.Text += std::string(" decimation ") +
+    (method == vtkMultiMaterialDecimate::EDGE_COLLAPSE ? "edge-collapse" : "vertex-removal") +
+    " target " + std::to_string(target) + " max error " +
+    (error < 128 ? std::string("none") : std::to_string(maximumError));
+  decimate->Update();
+  if (decimate->GetErrorCode() != 0 || context.Quiet->Errors > 0)
+  {
+    Fail("decimation refused a valid surface", c.Text);
+  }
+  vtkPolyData* decimated = decimate->GetOutput();
+  const double achieved = decimate->GetAchievedReduction();
+  const Output before = Snapshot(surface), now = Snapshot(decimated);
+  if (surface->GetNumberOfLines() != 0)
+  {
+    if (achieved != 0 || now.Points != before.Points || now.Cells != before.Cells ||
+      now.Labels != before.Labels)
+    {
+      Fail("decimation changed line segments", c.Text);
+    }
+    return;
+  }
+
+  const mmtest::InvariantReport after =
+    mmtest::CheckInvariants(decimated, context.Background, context.Options);
+  if (!after.ok())
+  {
+    Fail("invariants after decimation: " + mmtest::Describe(after), c.Text);
+  }
+  if (mmtest::MaterialPairs(decimated) != mmtest::MaterialPairs(surface))
+  {
+    Fail("decimation changed the set of material pairs", c.Text);
+  }
+  if (mmtest::MissingCorners(surface, decimated) != 0)
+  {
+    Fail("decimation lost or moved a corner node", c.Text);
+  }
+  if (mmtest::MaterialTopology(decimated, context.Background) !=
+    mmtest::MaterialTopology(surface, context.Background))
+  {
+    Fail("decimation changed a material's components or Euler characteristic", c.Text);
+  }
+  const double removed = 1.0 -
+    static_cast<double>(decimated->GetNumberOfCells()) / static_cast<double>(surface->GetNumberOfCells());
+  if (std::fabs(achieved - removed) > 1e-12)
+  {
+    Fail("AchievedReduction " + std::to_string(achieved) + " but " + std::to_string(removed) +
+        " of the triangles removed",
+      c.Text);
+  }
+  const double distance = error >= 128 ? mmtest::SampledHausdorff(surface, decimated) : 0;
+  if (distance > maximumError + 1e-9 * (1 + maximumError))
+  {
+    Fail("decimated surface " + std::to_string(distance) + " from its input, beyond MaximumError",
+      c.Text);
+  }
+  if (method == vtkMultiMaterialDecimate::VERTEX_REMOVAL)
+  {
+    std::set<std::array<double, 3>> original;
+    for (std::size_t i = 0; i < before.Points.size(); i += 3)
+    {
+      original.insert({ before.Points[i], before.Points[i + 1], before.Points[i + 2] });
+    }
+    for (std::size_t i = 0; i < now.Points.size(); i += 3)
+    {
+      if (!original.count({ now.Points[i], now.Points[i + 1], now.Points[i + 2] }))
+      {
+        Fail("vertex removal moved a point", c.Text);
+      }
+    }
+  }
+  if (context.CompareSequential)
+  {
+    vtkNew<vtkMultiMaterialDecimate> again;
+    again->SetInputData(surface);
+    again->SetDecimationMethod(method);
+    again->SetTargetReduction(target);
+    again->SetMaximumError(maximumError);
+    vtkSMPTools::LocalScope(
+      vtkSMPTools::Config(std::string("Sequential")), [&] { again->Update(); });
+    const Output sequential = Snapshot(again->GetOutput());
+    if (sequential.Points != now.Points || sequential.Cells != now.Cells ||
+      sequential.Labels != now.Labels)
+    {
+      Fail("decimation differs with the sequential backend", c.Text);
+    }
+  }
 }
 }
 
@@ -385,66 +582,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     }
   }
 
-  // The smoothing filter on the surface, with random valid settings: the contract still
-  // holds, cells and labels stay, no point moves beyond the bound, threads do not matter.
-  const std::uint8_t smoothing = in.Next();
-  if (!(smoothing & 1) || output->GetNumberOfCells() == 0)
-  {
-    return 0;
-  }
-  vtkNew<vtkMultiMaterialSmooth> smooth;
-  smooth->SetInputData(output);
-  smooth->SetNumberOfIterations((smoothing >> 1) % 24);
-  smooth->SetSmoothingMethod(
-    smoothing & 64 ? vtkMultiMaterialSmooth::LAPLACIAN : vtkMultiMaterialSmooth::WINDOWED_SINC);
-  smooth->SetRelaxationFactor(0.05 + 0.95 * in.Next() / 255.0);
-  smooth->SetPassBand(0.02 + 1.9 * in.Next() / 255.0);
-  c.Text += " smoothing " + std::to_string(smooth->GetNumberOfIterations()) +
-    (smoothing & 64 ? " laplacian" : " sinc") + " relaxation " +
-    std::to_string(smooth->GetRelaxationFactor()) + " pass band " +
-    std::to_string(smooth->GetPassBand());
-  smooth->Update();
-  if (smooth->GetErrorCode() != 0 || quiet->Errors > 0)
-  {
-    Fail("smoothing refused a valid surface", c.Text);
-  }
-  vtkPolyData* smoothed = smooth->GetOutput();
-  const mmtest::InvariantReport after = mmtest::CheckInvariants(smoothed, background, options);
-  if (!after.ok())
-  {
-    Fail("invariants after smoothing: " + mmtest::Describe(after), c.Text);
-  }
-  const Output before = Snapshot(output), now = Snapshot(smoothed);
-  if (now.Cells != before.Cells || now.Labels != before.Labels)
-  {
-    Fail("smoothing changed cells or labels", c.Text);
-  }
-  const double bound =
-    0.5 * std::min({ std::fabs(spacing[0]), std::fabs(spacing[1]), std::fabs(spacing[2]) });
-  for (std::size_t i = 0; i < before.Points.size(); i += 3)
-  {
-    const double dx = now.Points[i] - before.Points[i],
-                 dy = now.Points[i + 1] - before.Points[i + 1],
-                 dz = now.Points[i + 2] - before.Points[i + 2];
-    if (std::sqrt(dx * dx + dy * dy + dz * dz) > bound * (1 + 1e-6) + 1e-6 * (1 + bound))
-    {
-      Fail("a point moved farther than the constraint distance", c.Text);
-    }
-  }
-  if (compareSequential)
-  {
-    vtkNew<vtkMultiMaterialSmooth> again;
-    again->SetInputData(output);
-    again->SetNumberOfIterations(smooth->GetNumberOfIterations());
-    again->SetSmoothingMethod(smooth->GetSmoothingMethod());
-    again->SetRelaxationFactor(smooth->GetRelaxationFactor());
-    again->SetPassBand(smooth->GetPassBand());
-    vtkSMPTools::LocalScope(
-      vtkSMPTools::Config(std::string("Sequential")), [&] { again->Update(); });
-    if (Snapshot(again->GetOutput()).Points != now.Points)
-    {
-      Fail("smoothing differs with the sequential backend", c.Text);
-    }
-  }
+  const vtkSmartPointer<vtkPolyData> surface =
+    SmoothAndCheck(output, in, c, { background, options, spacing, compareSequential, quiet });
+  DecimateAndCheck(surface, in, c, { background, options, spacing, compareSequential, quiet });
   return 0;
 }
