@@ -39,6 +39,8 @@ inline std::string MetaImageHeaderProblem(const std::string& path)
     {
       return "MetaImage header field name longer than 254 characters";
     }
+    // Compared without the blanks before the separator, as MetaIO compares names.
+    name.erase(name.find_last_not_of(" \t") + 1);
     while (c != EOF && !separator(c))
     {
       c = in.get();
