@@ -15,13 +15,16 @@
 // non-blank character to '=', ':' or the end of the line; its value from the next '='
 // or ':' (even lines later) to the end of that line. Every name must be shorter than
 // 255 characters (blanks before the separator included), and NDims a whole number from
-// 1 to 10, MetaIO's limit. Returns the problem, or "" for a header MetaIO can take.
+// 1 to 10, MetaIO's limit. Compressed data must come with its CompressedDataSize:
+// without it MetaIO measures the file, and on a stream that failed it gets a size near
+// 2^63 and allocates it. Returns the problem, or "" for a header MetaIO can take.
 inline std::string MetaImageHeaderProblem(const std::string& path)
 {
   std::ifstream in(path, std::ios::binary);
   auto separator = [](int c) { return c == '=' || c == ':'; };
   // Past this MetaIO gives up reading (it copies no name).
   constexpr std::size_t maximumRead = 500;
+  bool compressed = false, compressedSize = false;
   for (;;)
   {
     int c = in.get();
@@ -60,9 +63,16 @@ inline std::string MetaImageHeaderProblem(const std::string& path)
       }
     }
     std::getline(in, rest);
+    rest.erase(rest.find_last_not_of(" \t\r") + 1);
+    rest.erase(0, rest.find_first_not_of(" \t"));
+    compressed = compressed || (name == "CompressedData" && rest == "True");
+    compressedSize = compressedSize ||
+      (name == "CompressedDataSize" && !rest.empty() &&
+        rest.find_first_not_of("0123456789") == std::string::npos);
     if (name == "ElementDataFile")
     {
-      return "";
+      return compressed && !compressedSize ? "compressed MetaImage data without CompressedDataSize"
+                                           : "";
     }
   }
 }
