@@ -19,6 +19,7 @@ set(core_sources
 
 set(core_headers
   Core/CellCrossings.h
+  Core/CompressedLists.h
   Core/CubeCases.h
   Core/Decimation.h
   Core/LabelGrid.h

@@ -1,5 +1,6 @@
 #include "CellCrossings.h"
 
+#include "CompressedLists.h"
 #include "Vector3.h"
 
 #include <vtkSMPThreadLocal.h>
@@ -168,7 +169,7 @@ public:
     this->Build();
     vtkSMPThreadLocal<std::vector<std::size_t>> found;
     // Pairs sharing points, around each point; pairs sharing none, in each bin.
-    vtkSMPTools::For(0, static_cast<long long>(this->AroundStart.size() - 1),
+    vtkSMPTools::For(0, static_cast<long long>(this->Around.Start.size() - 1),
       [&](long long first, long long past)
       {
         std::vector<std::size_t>& local = found.Local();
@@ -347,7 +348,6 @@ private:
       });
   }
 
-  // The cells around each point (a counting sort, so each list is in increasing order).
   void BuildIncidence()
   {
     long long points = 0;
@@ -355,28 +355,8 @@ private:
     {
       points = std::max(points, this->CellPoints[i] + 1);
     }
-    auto forEachEntry = [&](auto&& visit)
-    {
-      for (std::size_t c = 0; c < this->NumberOfCells; ++c)
-      {
-        if (!this->Degenerate(c))
-        {
-          for (int v = 0; v < this->CellSize; ++v)
-          {
-            visit(this->Cell(c)[v], c);
-          }
-        }
-      }
-    };
-    this->AroundStart.assign(points + 1, 0);
-    forEachEntry([&](long long point, std::size_t) { ++this->AroundStart[point + 1]; });
-    for (long long p = 0; p < points; ++p)
-    {
-      this->AroundStart[p + 1] += this->AroundStart[p];
-    }
-    this->AroundCells.resize(this->AroundStart.back());
-    std::vector<std::size_t> fill(this->AroundStart.begin(), this->AroundStart.end() - 1);
-    forEachEntry([&](long long point, std::size_t c) { this->AroundCells[fill[point]++] = c; });
+    this->Around = CellsAroundPoints(static_cast<std::size_t>(points), this->CellPoints,
+      this->CellSize, this->NumberOfCells, [this](std::size_t c) { return this->Degenerate(c); });
   }
 
   // A uniform grid over the cells' boxes, bins of about their mean size, at most a few
@@ -533,9 +513,9 @@ private:
   // Pairs around `point` that share points, each judged at its smallest shared point.
   void SearchAround(long long point, std::vector<std::size_t>& found) const
   {
-    const std::size_t first = this->AroundStart[point], past = this->AroundStart[point + 1];
+    const std::size_t first = this->Around.Start[point], past = this->Around.Start[point + 1];
     if (this->Candidates &&
-      std::none_of(this->AroundCells.begin() + first, this->AroundCells.begin() + past,
+      std::none_of(this->Around.Items.begin() + first, this->Around.Items.begin() + past,
         [this](std::size_t c) { return (*this->Candidates)[c] != 0; }))
     {
       return;
@@ -548,7 +528,7 @@ private:
     {
       for (std::size_t j = i + 1; j < past; ++j)
       {
-        const std::size_t a = this->AroundCells[i], b = this->AroundCells[j];
+        const std::size_t a = this->Around.Items[i], b = this->Around.Items[j];
         if (!this->Wanted(a, b))
         {
           continue;
@@ -572,8 +552,8 @@ private:
   bool EmbeddedFan(long long point) const
   {
     constexpr std::size_t largestFan = 24;
-    const std::size_t first = this->AroundStart[point];
-    const std::size_t count = this->AroundStart[point + 1] - first;
+    const std::size_t first = this->Around.Start[point];
+    const std::size_t count = this->Around.Start[point + 1] - first;
     if (this->CellSize != 3 || count < 3 || count > largestFan)
     {
       return false;
@@ -582,7 +562,7 @@ private:
     long long from[largestFan], to[largestFan];
     for (std::size_t i = 0; i < count; ++i)
     {
-      const long long* ids = this->Cell(this->AroundCells[first + i]);
+      const long long* ids = this->Cell(this->Around.Items[first + i]);
       const int at = ids[0] == point ? 0 : ids[1] == point ? 1 : 2;
       from[i] = ids[(at + 1) % 3];
       to[i] = ids[(at + 2) % 3];
@@ -871,7 +851,7 @@ private:
   std::vector<BoxEntry> Boxes;                   // per cell
   std::vector<char> Moved;                       // per cell: flagged since the grid was built
   std::vector<std::size_t> MovedCells;
-  std::vector<std::size_t> AroundStart, AroundCells;
+  CompressedLists Around; // the non-degenerate cells around each point
   double Low[3], High[3], BinSize = 1;
   long long Dims[3] = { 1, 1, 1 };
   std::vector<std::size_t> BinStart, BinCells;

@@ -1,6 +1,7 @@
 #include "SurfaceSmoothing.h"
 
 #include "CellCrossings.h"
+#include "CompressedLists.h"
 #include "NodeClassification.h"
 
 #include <vtkSMPThreadLocal.h>
@@ -14,34 +15,7 @@ namespace m3c
 {
 namespace
 {
-// Compressed lists: the items of entry i are Items[Start[i] .. Start[i + 1]).
-struct Lists
-{
-  std::vector<std::size_t> Start;
-  std::vector<long long> Items;
-};
-
-Lists CellsAroundPoints(
-  std::size_t numberOfPoints, const long long* cellPoints, int cellSize, std::size_t numberOfCells)
-{
-  Lists around;
-  around.Start.assign(numberOfPoints + 1, 0);
-  for (std::size_t i = 0; i < numberOfCells * cellSize; ++i)
-  {
-    ++around.Start[cellPoints[i] + 1];
-  }
-  for (std::size_t p = 0; p < numberOfPoints; ++p)
-  {
-    around.Start[p + 1] += around.Start[p];
-  }
-  around.Items.resize(around.Start.back());
-  std::vector<std::size_t> fill(around.Start.begin(), around.Start.end() - 1);
-  for (std::size_t i = 0; i < numberOfCells * cellSize; ++i)
-  {
-    around.Items[fill[cellPoints[i]]++] = static_cast<long long>(i / cellSize);
-  }
-  return around;
-}
+using Lists = CompressedLists;
 
 // The points each point averages over: simple nodes their neighbours, edge nodes their
 // two curve neighbours, everything else none (it stays).
@@ -128,7 +102,8 @@ public:
     , Settings(settings)
   {
     this->Start.assign(points, points + 3 * numberOfPoints);
-    this->Around = CellsAroundPoints(numberOfPoints, cellPoints, cellSize, numberOfCells);
+    this->Around = CellsAroundPoints(
+      numberOfPoints, cellPoints, cellSize, numberOfCells, [](std::size_t) { return false; });
     std::vector<std::uint8_t> types(numberOfPoints);
     std::vector<long long> curveNeighbours(2 * numberOfPoints);
     ClassifyNodes<long long>(numberOfPoints, cellPoints, cellSize, numberOfCells, pairs,

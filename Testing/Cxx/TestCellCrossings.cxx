@@ -188,6 +188,56 @@ TEST(CellCrossings, AgreesWithBruteForceOnJitteredSurfaces)
   EXPECT_GT(cleanSurfaces, 2);
 }
 
+// One search object over rounds of local moves, as the smoothing filter's guard uses it:
+// each round jitters a few points, flags the cells around them, and must find exactly
+// what the brute force finds among the pairs with a flagged cell, although cells moved in
+// earlier rounds are no longer where the grid of the first search put them.
+TEST(CellCrossings, RepeatedSearchAfterLocalMoves)
+{
+  const int dims[3] = { 9, 8, 7 };
+  vtkNew<vtkMultiMaterialMarchingCubes> extractor;
+  extractor->SetInputData(
+    mmtest::MakeImage<vtkUnsignedCharArray>(dims, mmtest::RandomLabels(dims, 4, 0.1, 5)));
+  extractor->Update();
+  vtkPolyData* surface = extractor->GetOutput();
+  const auto coordinates = vtk::DataArrayValueRange<3>(surface->GetPoints()->GetData());
+  std::vector<double> points(coordinates.begin(), coordinates.end());
+  const auto ids = vtk::DataArrayValueRange<1>(surface->GetPolys()->GetConnectivityArray());
+  const std::vector<long long> cells(ids.begin(), ids.end());
+  const std::size_t cellCount = cells.size() / 3;
+
+  m3c::CrossingSearch search(points.data(), cells.data(), 3, cellCount);
+  EXPECT_TRUE(search.FindAll().empty());
+  std::mt19937 random(3);
+  std::uniform_real_distribution<double> offset(-0.6, 0.6);
+  std::uniform_int_distribution<std::size_t> anyPoint(0, points.size() / 3 - 1);
+  int roundsWithCrossings = 0;
+  for (int round = 0; round < 6; ++round)
+  {
+    std::vector<char> movedPoint(points.size() / 3, 0);
+    for (int i = 0; i < 12; ++i)
+    {
+      const std::size_t p = anyPoint(random);
+      movedPoint[p] = 1;
+      for (int k = 0; k < 3; ++k)
+      {
+        points[3 * p + k] += offset(random);
+      }
+    }
+    std::vector<char> flagged(cellCount, 0);
+    for (std::size_t c = 0; c < cellCount; ++c)
+    {
+      flagged[c] = movedPoint[cells[3 * c]] || movedPoint[cells[3 * c + 1]] ||
+        movedPoint[cells[3 * c + 2]];
+    }
+    const std::set<std::size_t> expected = BruteForceCrossings(points, cells, &flagged);
+    const std::vector<std::size_t> found = search.FindAmong(flagged);
+    EXPECT_EQ(std::set<std::size_t>(found.begin(), found.end()), expected) << "round " << round;
+    roundsWithCrossings += !expected.empty();
+  }
+  EXPECT_GT(roundsWithCrossings, 1);
+}
+
 // Random triangles over a few shared points: the grid search finds exactly the cells of
 // the pairs that the brute-force pair test of MeshChecks calls improper.
 TEST(CellCrossings, AgreesWithBruteForceOnRandomTriangles)
@@ -218,27 +268,7 @@ TEST(CellCrossings, AgreesWithBruteForceOnRandomTriangles)
       }
       cells.insert(cells.end(), { a, b, d });
     }
-    std::set<std::size_t> expected;
-    for (std::size_t i = 0; i < 10; ++i)
-    {
-      for (std::size_t j = i + 1; j < 10; ++j)
-      {
-        double a[3][3], b[3][3];
-        for (int v = 0; v < 3; ++v)
-        {
-          for (int k = 0; k < 3; ++k)
-          {
-            a[v][k] = points[3 * cells[3 * i + v] + k];
-            b[v][k] = points[3 * cells[3 * j + v] + k];
-          }
-        }
-        if (mmtest::TrianglesIntersectImproperly(a, &cells[3 * i], b, &cells[3 * j]))
-        {
-          expected.insert(i);
-          expected.insert(j);
-        }
-      }
-    }
+    const std::set<std::size_t> expected = BruteForceCrossings(points, cells);
     const std::vector<std::size_t> found = Crossing(points, cells);
     EXPECT_EQ(std::set<std::size_t>(found.begin(), found.end()), expected) << "trial " << trial;
     crossingSets += !expected.empty();
