@@ -119,6 +119,21 @@ std::set<std::size_t> BruteForceCrossings(const std::vector<double>& points,
   return crossing;
 }
 
+// The extractor's surface of a small random label image: closed, crossing-free.
+void ExtractRandomSurface(unsigned seed, std::vector<double>& points, std::vector<long long>& cells)
+{
+  const int dims[3] = { 9, 8, 7 };
+  vtkNew<vtkMultiMaterialMarchingCubes> extractor;
+  extractor->SetInputData(
+    mmtest::MakeImage<vtkUnsignedCharArray>(dims, mmtest::RandomLabels(dims, 4, 0.1, seed)));
+  extractor->Update();
+  vtkPolyData* surface = extractor->GetOutput();
+  const auto coordinates = vtk::DataArrayValueRange<3>(surface->GetPoints()->GetData());
+  points.assign(coordinates.begin(), coordinates.end());
+  const auto ids = vtk::DataArrayValueRange<1>(surface->GetPolys()->GetConnectivityArray());
+  cells.assign(ids.begin(), ids.end());
+}
+
 // A fan whose six corners turn twice around its centre, each seen positively along the
 // z axis: a height field around every rim edge, yet two of its triangles cross. The
 // search must not take it for an embedded fan.
@@ -145,22 +160,15 @@ TEST(CellCrossings, FanTurningTwiceIsNotCertified)
 // must still find exactly the cells of the improper pairs, with and without candidates.
 TEST(CellCrossings, AgreesWithBruteForceOnJitteredSurfaces)
 {
-  const int dims[3] = { 9, 8, 7 };
   std::mt19937 random(11);
   int crossingSurfaces = 0, cleanSurfaces = 0;
   for (const double jitter : { 0.02, 0.1, 0.25, 0.45 })
   {
     for (unsigned seed = 1; seed <= 3; ++seed)
     {
-      vtkNew<vtkMultiMaterialMarchingCubes> extractor;
-      extractor->SetInputData(
-        mmtest::MakeImage<vtkUnsignedCharArray>(dims, mmtest::RandomLabels(dims, 4, 0.1, seed)));
-      extractor->Update();
-      vtkPolyData* surface = extractor->GetOutput();
-      const auto coordinates = vtk::DataArrayValueRange<3>(surface->GetPoints()->GetData());
-      std::vector<double> points(coordinates.begin(), coordinates.end());
-      const auto ids = vtk::DataArrayValueRange<1>(surface->GetPolys()->GetConnectivityArray());
-      const std::vector<long long> cells(ids.begin(), ids.end());
+      std::vector<double> points;
+      std::vector<long long> cells;
+      ExtractRandomSurface(seed, points, cells);
       std::uniform_real_distribution<double> offset(-jitter, jitter);
       for (double& x : points)
       {
@@ -194,16 +202,9 @@ TEST(CellCrossings, AgreesWithBruteForceOnJitteredSurfaces)
 // earlier rounds are no longer where the grid of the first search put them.
 TEST(CellCrossings, RepeatedSearchAfterLocalMoves)
 {
-  const int dims[3] = { 9, 8, 7 };
-  vtkNew<vtkMultiMaterialMarchingCubes> extractor;
-  extractor->SetInputData(
-    mmtest::MakeImage<vtkUnsignedCharArray>(dims, mmtest::RandomLabels(dims, 4, 0.1, 5)));
-  extractor->Update();
-  vtkPolyData* surface = extractor->GetOutput();
-  const auto coordinates = vtk::DataArrayValueRange<3>(surface->GetPoints()->GetData());
-  std::vector<double> points(coordinates.begin(), coordinates.end());
-  const auto ids = vtk::DataArrayValueRange<1>(surface->GetPolys()->GetConnectivityArray());
-  const std::vector<long long> cells(ids.begin(), ids.end());
+  std::vector<double> points;
+  std::vector<long long> cells;
+  ExtractRandomSurface(5, points, cells);
   const std::size_t cellCount = cells.size() / 3;
 
   m3c::CrossingSearch search(points.data(), cells.data(), 3, cellCount);
