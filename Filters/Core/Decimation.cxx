@@ -325,9 +325,16 @@ struct Quadric
 };
 
 // Triangles bucketed by the grid cells their bounding boxes overlap; a triangle is
-// removed before it changes and inserted again after.
+// removed before it changes and inserted again after. Each entry keeps the triangle's box
+// (rounded outwards to floats) so that a visit scans its cells without looking elsewhere.
 class TriangleGrid
 {
+  struct Entry
+  {
+    Id Triangle;
+    float Box[6];
+  };
+
 public:
   void Reset(const double bounds[6], double cellSize, std::size_t maxCells)
   {
@@ -343,7 +350,8 @@ public:
       if (cells <= maxCells)
       {
         this->Cells.assign(cells, {});
-        this->CellRound.assign(cells, -1);
+        this->CellEpoch.assign(cells, 0);
+        this->Epoch = 0;
         break;
       }
       size *= 1.26;
@@ -354,8 +362,75 @@ public:
       this->Origin[k] = bounds[2 * k];
     }
   }
-  void Range(const double box[6], long long low[3], long long high[3]) const
+  // Empties the grid at once; cells are cleared when next used.
+  void StartOver() { ++this->Epoch; }
+  void Insert(Id triangle, const double box[6])
   {
+    Entry entry{ triangle, {} };
+    for (int k = 0; k < 6; k += 2)
+    {
+      entry.Box[k] = std::nextafter(static_cast<float>(box[k]), -std::numeric_limits<float>::max());
+      entry.Box[k + 1] =
+        std::nextafter(static_cast<float>(box[k + 1]), std::numeric_limits<float>::max());
+    }
+    this->ForCells(box,
+      [&](long long cell)
+      {
+        if (this->CellEpoch[cell] != this->Epoch)
+        {
+          this->Cells[cell].clear();
+          this->CellEpoch[cell] = this->Epoch;
+        }
+        this->Cells[cell].push_back(entry);
+      });
+  }
+  void Remove(Id triangle, const double box[6])
+  {
+    this->ForCells(box,
+      [&](long long cell)
+      {
+        if (this->CellEpoch[cell] != this->Epoch)
+        {
+          return;
+        }
+        auto& entries = this->Cells[cell];
+        const auto found = std::find_if(entries.begin(), entries.end(),
+          [triangle](const Entry& e) { return e.Triangle == triangle; });
+        if (found != entries.end())
+        {
+          *found = entries.back();
+          entries.pop_back();
+        }
+      });
+  }
+  // Calls visit(t) for the triangles whose boxes may overlap box; a triangle in several
+  // cells is visited once per cell.
+  template <typename Visitor>
+  void Visit(const double box[6], Visitor&& visit) const
+  {
+    this->ForCells(box,
+      [&](long long cell)
+      {
+        if (this->CellEpoch[cell] != this->Epoch)
+        {
+          return;
+        }
+        for (const Entry& e : this->Cells[cell])
+        {
+          if (e.Box[0] <= box[1] && e.Box[1] >= box[0] && e.Box[2] <= box[3] &&
+            e.Box[3] >= box[2] && e.Box[4] <= box[5] && e.Box[5] >= box[4])
+          {
+            visit(e.Triangle);
+          }
+        }
+      });
+  }
+
+private:
+  template <typename Function>
+  void ForCells(const double box[6], Function&& function) const
+  {
+    long long low[3], high[3];
     for (int k = 0; k < 3; ++k)
     {
       low[k] =
@@ -365,63 +440,17 @@ public:
         static_cast<long long>(std::floor((box[2 * k + 1] - this->Origin[k]) / this->Size)), 0LL,
         this->Dims[k] - 1);
     }
-  }
-  // `round` marks the cells so that Visit can look at the cells changed in a round only.
-  void Insert(Id triangle, const double box[6], int round)
-  {
-    long long low[3], high[3];
-    this->Range(box, low, high);
     for (long long z = low[2]; z <= high[2]; ++z)
       for (long long y = low[1]; y <= high[1]; ++y)
         for (long long x = low[0]; x <= high[0]; ++x)
         {
-          const long long cell = (z * this->Dims[1] + y) * this->Dims[0] + x;
-          this->Cells[cell].push_back(triangle);
-          this->CellRound[cell] = round;
-        }
-  }
-  void Remove(Id triangle, const double box[6])
-  {
-    long long low[3], high[3];
-    this->Range(box, low, high);
-    for (long long z = low[2]; z <= high[2]; ++z)
-      for (long long y = low[1]; y <= high[1]; ++y)
-        for (long long x = low[0]; x <= high[0]; ++x)
-        {
-          auto& cell = this->Cells[(z * this->Dims[1] + y) * this->Dims[0] + x];
-          const auto found = std::find(cell.begin(), cell.end(), triangle);
-          if (found != cell.end())
-          {
-            *found = cell.back();
-            cell.pop_back();
-          }
-        }
-  }
-  // Calls visit(t) for the triangles of the cells overlapping box (with round >= 0, of
-  // the cells that received a triangle in that round).
-  template <typename Visitor>
-  void Visit(const double box[6], int round, Visitor&& visit) const
-  {
-    long long low[3], high[3];
-    this->Range(box, low, high);
-    for (long long z = low[2]; z <= high[2]; ++z)
-      for (long long y = low[1]; y <= high[1]; ++y)
-        for (long long x = low[0]; x <= high[0]; ++x)
-        {
-          const long long cell = (z * this->Dims[1] + y) * this->Dims[0] + x;
-          if (round < 0 || this->CellRound[cell] == round)
-          {
-            for (const Id t : this->Cells[cell])
-            {
-              visit(t);
-            }
-          }
+          function((z * this->Dims[1] + y) * this->Dims[0] + x);
         }
   }
 
-private:
-  std::vector<std::vector<Id>> Cells;
-  std::vector<int> CellRound;
+  std::vector<std::vector<Entry>> Cells;
+  std::vector<int> CellEpoch;
+  int Epoch = 0;
   double Origin[3] = {};
   double Size = 1;
   long long Dims[3] = { 1, 1, 1 };
@@ -448,9 +477,8 @@ struct NewTriangle
 struct Scratch
 {
   std::vector<Id> Neighbours, Pairs, EdgePairs, Nearby;
-  std::vector<Id> RingU, RingW, OwnMaterials, OtherMaterials;
+  std::vector<Id> RingU, RingW;
   std::vector<std::pair<Id, Id>> LinkU, LinkV, Apexes;
-  std::vector<std::array<double, 6>> NearbyBoxes;
   std::vector<Option> Options;
   std::vector<NewTriangle> Fresh;
 };
@@ -562,17 +590,52 @@ private:
     return this->Tri[t][0] == p || this->Tri[t][1] == p || this->Tri[t][2] == p;
   }
 
-  void Box(Id t, double box[6]) const
+  // Keeps Boxes[t] the bounding box of t's current corners.
+  void UpdateBox(Id t)
   {
     const V3& a = this->X[this->Tri[t][0]];
     const V3& b = this->X[this->Tri[t][1]];
     const V3& c = this->X[this->Tri[t][2]];
-    box[0] = std::min({ a[0], b[0], c[0] });
-    box[1] = std::max({ a[0], b[0], c[0] });
-    box[2] = std::min({ a[1], b[1], c[1] });
-    box[3] = std::max({ a[1], b[1], c[1] });
-    box[4] = std::min({ a[2], b[2], c[2] });
-    box[5] = std::max({ a[2], b[2], c[2] });
+    this->Boxes[t] = { std::min({ a[0], b[0], c[0] }), std::max({ a[0], b[0], c[0] }),
+      std::min({ a[1], b[1], c[1] }), std::max({ a[1], b[1], c[1] }),
+      std::min({ a[2], b[2], c[2] }), std::max({ a[2], b[2], c[2] }) };
+  }
+
+  // The grid of the live triangles, its cells about twice their mean edge (rebuilt as
+  // the triangles grow, so that a triangle stays in a few cells).
+  void BuildGrid(std::size_t liveTriangles)
+  {
+    double bounds[6] = { Infinity, -Infinity, Infinity, -Infinity, Infinity, -Infinity };
+    for (std::size_t p = 0; p < this->X.size(); ++p)
+    {
+      if (this->Alive[p])
+      {
+        for (int k = 0; k < 3; ++k)
+        {
+          bounds[2 * k] = std::min(bounds[2 * k], this->X[p][k]);
+          bounds[2 * k + 1] = std::max(bounds[2 * k + 1], this->X[p][k]);
+        }
+      }
+    }
+    double edges = 0;
+    for (std::size_t t = 0; t < this->Tri.size(); ++t)
+    {
+      if (this->TriAlive[t])
+      {
+        edges += Norm(this->X[this->Tri[t][1]] - this->X[this->Tri[t][0]]);
+      }
+    }
+    const double cellSize = 2.0 * edges / static_cast<double>(liveTriangles);
+    this->Grid.Reset(bounds, cellSize, 2 * liveTriangles + 1);
+    this->RoundGrid.Reset(bounds, cellSize, 2 * liveTriangles + 1);
+    for (std::size_t t = 0; t < this->Tri.size(); ++t)
+    {
+      if (this->TriAlive[t])
+      {
+        this->Grid.Insert(static_cast<Id>(t), this->Boxes[t].data());
+      }
+    }
+    this->GridTriangles = liveTriangles;
   }
 
   // The sorted distinct pairs of the triangles around u (all of them, or with `through`
@@ -613,11 +676,12 @@ private:
   void AllowedTargets(Id u, Scratch& s) const
   {
     this->NeighboursOf(u, s.Neighbours);
-    this->PairsAround(u, -1, s.Pairs);
-    if (s.Pairs.size() == 1)
+    if (this->MaterialsOf(u).Size() == 2)
     {
+      s.Pairs.assign(1, this->PairOf(this->Around[u].front())); // a simple node: one pair
       return;
     }
+    this->PairsAround(u, -1, s.Pairs);
     std::size_t kept = 0;
     for (const Id v : s.Neighbours)
     {
@@ -660,10 +724,8 @@ private:
         bool mergeable = !this->Corner[v];
         if (mergeable && s.Pairs.size() == 1)
         {
-          for (const Id t : this->Around[v])
-          {
-            mergeable = mergeable && this->PairOf(t) == s.Pairs[0];
-          }
+          const MaterialSet mine = this->MaterialsOf(u), theirs = this->MaterialsOf(v);
+          mergeable = theirs.Size() == 2 && std::equal(mine.First, mine.Last, theirs.First);
         }
         else if (mergeable)
         {
@@ -931,76 +993,90 @@ private:
     return true;
   }
 
-  void MaterialsOf(Id p, std::vector<Id>& materials) const
+  // The sorted materials around p, fixed for the run: a node moves only onto a neighbour
+  // holding all of its materials, and every material keeps a fan around each of its
+  // nodes, so no node gains or loses one.
+  struct MaterialSet
   {
-    materials.clear();
-    for (const Id t : this->Around[p])
+    const Id* First;
+    const Id* Last;
+    std::size_t Size() const { return static_cast<std::size_t>(this->Last - this->First); }
+    bool Includes(MaterialSet o) const { return std::includes(First, Last, o.First, o.Last); }
+  };
+  MaterialSet MaterialsOf(Id p) const
+  {
+    const Id* base = this->NodeMaterials.data();
+    return { base + this->NodeMaterialStart[p], base + this->NodeMaterialStart[p + 1] };
+  }
+
+  void NumberNodeMaterials()
+  {
+    const std::size_t n = this->X.size();
+    this->NodeMaterialStart.assign(n + 1, 0);
+    this->NodeMaterials.clear();
+    std::vector<Id> materials;
+    for (std::size_t p = 0; p < n; ++p)
     {
-      materials.push_back(this->Keys[t][0]);
-      materials.push_back(this->Keys[t][1]);
+      materials.clear();
+      for (const Id t : this->Around[p])
+      {
+        materials.push_back(this->Keys[t][0]);
+        materials.push_back(this->Keys[t][1]);
+      }
+      std::sort(materials.begin(), materials.end());
+      materials.erase(std::unique(materials.begin(), materials.end()), materials.end());
+      this->NodeMaterials.insert(this->NodeMaterials.end(), materials.begin(), materials.end());
+      this->NodeMaterialStart[p + 1] = static_cast<Id>(this->NodeMaterials.size());
     }
-    std::sort(materials.begin(), materials.end());
-    materials.erase(std::unique(materials.begin(), materials.end()), materials.end());
   }
 
   // Neighbours of junction node w whose materials include all of w's (M3C.md: an edge
   // node has exactly two), among `neighbours` without `skip`.
-  int Holding(
-    const std::vector<Id>& wMaterials, const std::vector<Id>& neighbours, Id skip, Scratch& s) const
+  int Holding(MaterialSet wMaterials, const std::vector<Id>& neighbours, Id skip) const
   {
     int holding = 0;
     for (const Id x : neighbours)
     {
-      if (x != skip)
-      {
-        this->MaterialsOf(x, s.OtherMaterials);
-        holding += std::includes(
-          s.OtherMaterials.begin(), s.OtherMaterials.end(), wMaterials.begin(), wMaterials.end());
-      }
+      holding += x != skip && this->MaterialsOf(x).Includes(wMaterials);
     }
     return holding;
   }
 
-  // Material sets never change (a node moves only onto a neighbour holding all of its
-  // materials), but adjacency does: refuse a step that would turn an edge node of the
-  // neighbourhood into a corner or back, so junction curves keep their ends and corners
-  // stay corners.
+  // Material sets never change, but adjacency does: refuse a step that would turn an
+  // edge node of the neighbourhood into a corner or back, so junction curves keep their
+  // ends and corners stay corners.
   bool KeepsNodeTypes(Id u, Id v, Scratch& s) const
   {
     this->NeighboursOf(u, s.RingU);
     auto sameType = [](int before, int after) { return (before == 2) == (after == 2); };
     for (const Id w : s.RingU)
     {
-      this->MaterialsOf(w, s.OwnMaterials);
-      if (s.OwnMaterials.size() < 3)
+      const MaterialSet own = this->MaterialsOf(w);
+      if (own.Size() < 3)
       {
         continue;
       }
       this->NeighboursOf(w, s.RingW);
-      const int before = this->Holding(s.OwnMaterials, s.RingW, -1, s);
+      const int before = this->Holding(own, s.RingW, -1);
       int after;
       if (w == v)
       {
         // v's neighbours: its own and u's, without u.
-        const std::size_t own = s.RingW.size();
+        const std::size_t ownCount = s.RingW.size();
         for (const Id x : s.RingU)
         {
-          if (x != v && !std::binary_search(s.RingW.begin(), s.RingW.begin() + own, x))
+          if (x != v && !std::binary_search(s.RingW.begin(), s.RingW.begin() + ownCount, x))
           {
             s.RingW.push_back(x);
           }
         }
-        after = this->Holding(s.OwnMaterials, s.RingW, u, s);
+        after = this->Holding(own, s.RingW, u);
       }
       else
       {
         const bool gainsV = !std::binary_search(s.RingW.begin(), s.RingW.end(), v);
-        this->MaterialsOf(u, s.OtherMaterials);
-        const bool uHolds = std::includes(s.OtherMaterials.begin(), s.OtherMaterials.end(),
-          s.OwnMaterials.begin(), s.OwnMaterials.end());
-        this->MaterialsOf(v, s.OtherMaterials);
-        const bool vHolds = std::includes(s.OtherMaterials.begin(), s.OtherMaterials.end(),
-          s.OwnMaterials.begin(), s.OwnMaterials.end());
+        const bool uHolds = this->MaterialsOf(u).Includes(own);
+        const bool vHolds = this->MaterialsOf(v).Includes(own);
         after = before - uHolds + (gainsV && vHolds);
       }
       if (!sameType(before, after))
@@ -1040,9 +1116,9 @@ private:
   }
 
   // True when no new triangle touches another new one or a current triangle near it
-  // (other than those the step replaces); with `round` >= 0 only the triangles changed in
-  // that round are looked at.
-  bool StaysApart(Id u, const Option& option, int round, Scratch& s) const
+  // (other than those the step replaces); with `inRound`, only the triangles changed in
+  // the current round are looked at.
+  bool StaysApart(Id u, const Option& option, bool inRound, Scratch& s) const
   {
     double region[6] = { Infinity, -Infinity, Infinity, -Infinity, Infinity, -Infinity };
     for (const NewTriangle& n : s.Fresh)
@@ -1056,28 +1132,17 @@ private:
       }
     }
     s.Nearby.clear();
-    this->Grid.Visit(region, round,
-      [&](Id t)
-      {
-        if (this->TriAlive[t] && (round < 0 || this->TriRound[t] == round) &&
-          !this->Contains(t, u) && !(option.Merge && this->Contains(t, option.Keep)))
+    (inRound ? this->RoundGrid : this->Grid)
+      .Visit(region,
+        [&](Id t)
         {
-          double box[6];
-          this->Box(t, box);
-          if (box[0] <= region[1] && box[1] >= region[0] && box[2] <= region[3] &&
-            box[3] >= region[2] && box[4] <= region[5] && box[5] >= region[4])
-          {
-            s.Nearby.push_back(t);
-          }
+          if (!this->Contains(t, u) && !(option.Merge && this->Contains(t, option.Keep)))
+        {
+          s.Nearby.push_back(t);
         }
       });
     std::sort(s.Nearby.begin(), s.Nearby.end());
     s.Nearby.erase(std::unique(s.Nearby.begin(), s.Nearby.end()), s.Nearby.end());
-    s.NearbyBoxes.resize(s.Nearby.size());
-    for (std::size_t k = 0; k < s.Nearby.size(); ++k)
-    {
-      this->Box(s.Nearby[k], s.NearbyBoxes[k].data());
-    }
     for (std::size_t i = 0; i < s.Fresh.size(); ++i)
     {
       const NewTriangle& n = s.Fresh[i];
@@ -1086,7 +1151,7 @@ private:
       for (std::size_t k = 0; k < s.Nearby.size(); ++k)
       {
         const Id t = s.Nearby[k];
-        const double* other = s.NearbyBoxes[k].data();
+        const double* other = this->Boxes[t].data();
         if (other[0] > box[1] || other[1] < box[0] || other[2] > box[3] || other[3] < box[2] ||
           other[4] > box[5] || other[5] < box[4])
         {
@@ -1099,7 +1164,7 @@ private:
           return false;
         }
       }
-      for (std::size_t j = round < 0 ? i + 1 : s.Fresh.size(); j < s.Fresh.size(); ++j)
+      for (std::size_t j = inRound ? s.Fresh.size() : i + 1; j < s.Fresh.size(); ++j)
       {
         if (Touch(n.Corners, n.Ids, s.Fresh[j].Corners, s.Fresh[j].Ids, this->Tolerance))
         {
@@ -1219,7 +1284,7 @@ private:
           continue;
         }
       }
-      if (!this->StaysApart(u, option, -1, s))
+      if (!this->StaysApart(u, option, false, s))
       {
         continue;
       }
@@ -1238,12 +1303,7 @@ private:
     const Id v = option.Keep;
     std::size_t removed = 0;
     std::vector<Id>& aroundV = this->Around[v];
-    auto unlist = [&](Id t)
-    {
-      double box[6];
-      this->Box(t, box);
-      this->Grid.Remove(t, box);
-    };
+    auto unlist = [&](Id t) { this->Grid.Remove(t, this->Boxes[t].data()); };
     std::for_each(this->Around[u].begin(), this->Around[u].end(), unlist);
     if (option.Merge)
     {
@@ -1290,10 +1350,9 @@ private:
     this->X[v] = option.Position;
     for (const Id t : this->Moved)
     {
-      double box[6];
-      this->Box(t, box);
-      this->Grid.Insert(t, box, round);
-      this->TriRound[t] = round;
+      this->UpdateBox(t);
+      this->Grid.Insert(t, this->Boxes[t].data());
+      this->RoundGrid.Insert(t, this->Boxes[t].data());
       this->TriError[t] = error;
     }
     touched.push_back(v);
@@ -1313,13 +1372,16 @@ private:
   std::vector<std::array<Id, 3>> Keys;
   std::vector<std::uint8_t> Corner;
   std::vector<std::uint8_t> TriAlive, Alive, Stuck;
-  std::vector<int> TriRound;
   std::vector<float> TriError;
   std::vector<std::vector<Id>> Around;
+  std::vector<Id> NodeMaterialStart, NodeMaterials; // see MaterialsOf
   std::vector<Quadric> Quadrics;
   std::vector<int> MovedRound; // the last round in which a merge moved the node
   std::vector<Id> Moved;
+  std::vector<std::array<double, 6>> Boxes; // see UpdateBox
   TriangleGrid Grid;
+  TriangleGrid RoundGrid; // the triangles changed in the current round
+  std::size_t GridTriangles = 0; // live triangles when the grid was built
   double Tolerance = 0;
 };
 
@@ -1352,13 +1414,13 @@ DecimatedSurface Decimator::Run()
       }
     }
   }
+  this->NumberNodeMaterials();
   this->Alive.assign(numberOfPoints, 0);
   for (std::size_t p = 0; p < numberOfPoints; ++p)
   {
     this->Alive[p] = !this->Around[p].empty();
   }
   this->TriAlive.assign(numberOfTriangles, 1);
-  this->TriRound.assign(numberOfTriangles, -1);
   this->TriError.assign(numberOfTriangles, 0.0f);
   this->Stuck.assign(numberOfPoints, 0);
   this->MovedRound.assign(numberOfPoints, -1);
@@ -1370,31 +1432,18 @@ DecimatedSurface Decimator::Run()
 
   if (alive > target)
   {
-    // Grid cells about twice the mean edge, bounded in number.
-    double bounds[6] = { Infinity, -Infinity, Infinity, -Infinity, Infinity, -Infinity };
     double edges = 0;
-    for (std::size_t p = 0; p < numberOfPoints; ++p)
-    {
-      const double c[3] = { this->X[p][0], this->X[p][1], this->X[p][2] };
-      for (int k = 0; k < 3; ++k)
-      {
-        bounds[2 * k] = std::min(bounds[2 * k], c[k]);
-        bounds[2 * k + 1] = std::max(bounds[2 * k + 1], c[k]);
-      }
-    }
     for (const auto& t : this->Tri)
     {
       edges += Norm(this->X[t[1]] - this->X[t[0]]);
     }
-    const double meanEdge = edges / static_cast<double>(numberOfTriangles);
-    this->Tolerance = 1e-5 * meanEdge;
-    this->Grid.Reset(bounds, 2.0 * meanEdge, 2 * numberOfTriangles + 1);
+    this->Tolerance = 1e-5 * edges / static_cast<double>(numberOfTriangles);
+    this->Boxes.resize(numberOfTriangles);
     for (std::size_t t = 0; t < numberOfTriangles; ++t)
     {
-      double box[6];
-      this->Box(static_cast<Id>(t), box);
-      this->Grid.Insert(static_cast<Id>(t), box, -1);
+      this->UpdateBox(static_cast<Id>(t));
     }
+    this->BuildGrid(numberOfTriangles);
     if (this->Settings.Method == DecimationMethod::EdgeCollapse)
     {
       this->Quadrics.assign(numberOfPoints, {});
@@ -1446,6 +1495,11 @@ DecimatedSurface Decimator::Run()
       result.Aborted = true;
       return result;
     }
+    if (2 * alive <= this->GridTriangles)
+    {
+      this->BuildGrid(alive);
+    }
+    this->RoundGrid.StartOver();
     vtkSMPTools::For(0, dirty.size(),
       [&](std::size_t first, std::size_t past)
       {
@@ -1493,18 +1547,21 @@ DecimatedSurface Decimator::Run()
     for (std::size_t i = 0; i < considered && chosen.size() < budget; ++i)
     {
       const Id u = candidates[i].second;
-      this->NeighboursOf(u, serial.Neighbours);
-      bool free = locked[u] != round;
-      for (std::size_t k = 0; free && k < serial.Neighbours.size(); ++k)
-      {
-        free = locked[serial.Neighbours[k]] != round;
-      }
+      const auto& around = this->Around[u];
+      const bool free = std::none_of(around.begin(), around.end(),
+        [&](Id t)
+        {
+          const auto& ids = this->Tri[t];
+          return locked[ids[0]] == round || locked[ids[1]] == round || locked[ids[2]] == round;
+        });
       if (free)
       {
-        locked[u] = round;
-        for (const Id p : serial.Neighbours)
+        for (const Id t : around)
         {
-          locked[p] = round;
+          for (const Id p : this->Tri[t])
+          {
+            locked[p] = round;
+          }
         }
         chosen.push_back(u);
       }
@@ -1548,7 +1605,7 @@ DecimatedSurface Decimator::Run()
         }
       }
       this->Changed(u, outcomes[i].Chosen, serial.Fresh);
-      if (!this->StaysApart(u, outcomes[i].Chosen, round, serial))
+      if (!this->StaysApart(u, outcomes[i].Chosen, true, serial))
       {
         continue;
       }
