@@ -481,6 +481,7 @@ struct Scratch
   std::vector<std::pair<Id, Id>> LinkU, LinkV, Apexes;
   std::vector<Option> Options;
   std::vector<NewTriangle> Fresh;
+  std::vector<std::pair<Id, double>> VolumeChanges; // (region, change), see RegionChanges
 };
 
 struct Outcome
@@ -551,8 +552,10 @@ private:
     distinct.erase(std::unique(distinct.begin(), distinct.end()), distinct.end());
     const Id materialCount = static_cast<Id>(labels.size());
     this->Keys.resize(n);
+    this->OutOfFirst.resize(n);
     for (std::size_t t = 0; t < n; ++t)
     {
+      this->OutOfFirst[t] = materials[2 * t] <= materials[2 * t + 1];
       auto index = [&](long long label) {
         return static_cast<Id>(
           std::lower_bound(labels.begin(), labels.end(), label) - labels.begin());
@@ -1262,6 +1265,162 @@ private:
     return previous + distance;
   }
 
+  // Regions: the connected pieces of each material's surface (a triangle has one on
+  // each side, in Keys order), with their enclosed volumes. Only closed regions are
+  // guarded; the volume of an open one means nothing.
+  void NumberRegions()
+  {
+    const std::size_t n = this->Tri.size();
+    std::vector<Id> parent(2 * n);
+    for (std::size_t i = 0; i < parent.size(); ++i)
+    {
+      parent[i] = static_cast<Id>(i);
+    }
+    auto root = [&](Id i)
+    {
+      while (parent[i] != i)
+      {
+        i = parent[i] = parent[parent[i]];
+      }
+      return i;
+    };
+    std::vector<std::uint8_t> open(2 * n, 0);
+    for (std::size_t t = 0; t < n; ++t)
+    {
+      for (int k = 0; k < 3; ++k)
+      {
+        const Id a = this->Tri[t][k], b = this->Tri[t][(k + 1) % 3];
+        bool across[2] = { false, false };
+        for (const Id other : this->Around[a])
+        {
+          if (other == static_cast<Id>(t) || !this->Contains(other, b))
+          {
+            continue;
+          }
+          for (int side = 0; side < 2; ++side)
+          {
+            for (int otherSide = 0; otherSide < 2; ++otherSide)
+            {
+              if (this->Keys[t][side] == this->Keys[other][otherSide])
+              {
+                across[side] = true;
+                const Id i = root(static_cast<Id>(2 * t + side)), j = root(2 * other + otherSide);
+                parent[std::max(i, j)] = std::min(i, j);
+              }
+            }
+          }
+        }
+        open[2 * t] |= !across[0];
+        open[2 * t + 1] |= !across[1];
+      }
+    }
+    std::vector<Id> number(2 * n, -1);
+    this->Regions.resize(n);
+    std::vector<std::uint8_t> regionOpen;
+    for (std::size_t i = 0; i < 2 * n; ++i)
+    {
+      Id& region = number[root(static_cast<Id>(i))];
+      if (region < 0)
+      {
+        region = static_cast<Id>(regionOpen.size());
+        regionOpen.push_back(0);
+      }
+      this->Regions[i / 2][i % 2] = region;
+      regionOpen[region] |= open[i];
+    }
+    this->RegionVolume.assign(regionOpen.size(), 0.0);
+    for (std::size_t t = 0; t < n; ++t)
+    {
+      const V3 corners[3] = { this->X[this->Tri[t][0]], this->X[this->Tri[t][1]],
+        this->X[this->Tri[t][2]] };
+      const double volume = this->VolumeUnder(static_cast<Id>(t), corners);
+      this->RegionVolume[this->Regions[t][0]] += volume;
+      this->RegionVolume[this->Regions[t][1]] -= volume;
+    }
+    this->RegionInitialVolume = this->RegionVolume;
+    for (std::size_t r = 0; r < regionOpen.size(); ++r)
+    {
+      if (regionOpen[r])
+      {
+        this->RegionInitialVolume[r] = 0;
+      }
+    }
+  }
+
+  // The signed volume of the cone from VolumeOrigin to triangle t with these corners,
+  // counted for the material on t's first side (Keys order): the regions' volumes are
+  // sums of these.
+  double VolumeUnder(Id t, const V3 corners[3]) const
+  {
+    const V3 a = corners[0] - this->VolumeOrigin, b = corners[1] - this->VolumeOrigin,
+             c = corners[2] - this->VolumeOrigin;
+    const double volume = Dot(a, Cross(b, c)) / 6.0;
+    return this->OutOfFirst[t] ? volume : -volume;
+  }
+
+  // The change of the enclosed volume of each region the step touches, in s.VolumeChanges
+  // (sorted by region).
+  void RegionChanges(Id u, const Option& option, Scratch& s) const
+  {
+    s.VolumeChanges.clear();
+    auto add = [&](Id t, const V3 corners[3], double sign)
+    {
+      const double volume = sign * this->VolumeUnder(t, corners);
+      s.VolumeChanges.emplace_back(this->Regions[t][0], volume);
+      s.VolumeChanges.emplace_back(this->Regions[t][1], -volume);
+    };
+    auto addOld = [&](Id t)
+    {
+      const V3 corners[3] = { this->X[this->Tri[t][0]], this->X[this->Tri[t][1]],
+        this->X[this->Tri[t][2]] };
+      add(t, corners, -1.0);
+    };
+    for (const Id t : this->Around[u])
+    {
+      if (this->Contains(t, option.Keep))
+      {
+        addOld(t);
+      }
+    }
+    for (const NewTriangle& n : s.Fresh)
+    {
+      addOld(n.Triangle);
+      add(n.Triangle, n.Corners, 1.0);
+    }
+    std::sort(s.VolumeChanges.begin(), s.VolumeChanges.end(),
+      [](const auto& a, const auto& b) { return a.first < b.first; });
+    std::size_t kept = 0;
+    for (std::size_t i = 0; i < s.VolumeChanges.size(); ++i)
+    {
+      if (kept > 0 && s.VolumeChanges[kept - 1].first == s.VolumeChanges[i].first)
+      {
+        s.VolumeChanges[kept - 1].second += s.VolumeChanges[i].second;
+      }
+      else
+      {
+        s.VolumeChanges[kept++] = s.VolumeChanges[i];
+      }
+    }
+    s.VolumeChanges.resize(kept);
+  }
+
+  // No closed region may shrink below a tenth of its volume in the input, so that no step
+  // flattens a small cavity or piece to nothing (an octahedron that becomes a
+  // tetrahedron keeps about a fifth).
+  bool KeepsRegions(Id u, const Option& option, Scratch& s) const
+  {
+    this->RegionChanges(u, option, s);
+    for (const auto& [region, change] : s.VolumeChanges)
+    {
+      const double initial = this->RegionInitialVolume[region];
+      if (initial != 0 && (this->RegionVolume[region] + change) / initial < 0.1)
+      {
+        return false;
+      }
+    }
+    return true;
+  }
+
   Outcome Check(Id u, Scratch& s) const
   {
     Outcome outcome;
@@ -1271,7 +1430,7 @@ private:
     {
       this->Changed(u, option, s.Fresh);
       if (!this->KeepsTopology(u, option, s) || !this->KeepsNodeTypes(u, option.Keep, s) ||
-        !this->KeepsShape(s))
+        !this->KeepsShape(s) || !this->KeepsRegions(u, option, s))
       {
         continue;
       }
@@ -1376,6 +1535,11 @@ private:
   std::vector<std::vector<Id>> Around;
   std::vector<Id> NodeMaterialStart, NodeMaterials; // see MaterialsOf
   std::vector<Quadric> Quadrics;
+  std::vector<std::uint8_t> OutOfFirst;     // t's normal points out of material Keys[t][0]
+  std::vector<std::array<Id, 2>> Regions;   // see NumberRegions
+  std::vector<double> RegionVolume;         // enclosed, as now
+  std::vector<double> RegionInitialVolume;  // as in the input; 0 for open regions
+  V3 VolumeOrigin{ 0, 0, 0 };               // near the surface, for fewer cancellations
   std::vector<int> MovedRound; // the last round in which a merge moved the node
   std::vector<Id> Moved;
   std::vector<std::array<double, 6>> Boxes; // see UpdateBox
@@ -1438,6 +1602,12 @@ DecimatedSurface Decimator::Run()
       edges += Norm(this->X[t[1]] - this->X[t[0]]);
     }
     this->Tolerance = 1e-5 * edges / static_cast<double>(numberOfTriangles);
+    for (const V3& x : this->X)
+    {
+      this->VolumeOrigin = this->VolumeOrigin + x;
+    }
+    this->VolumeOrigin = (1.0 / static_cast<double>(numberOfPoints)) * this->VolumeOrigin;
+    this->NumberRegions();
     this->Boxes.resize(numberOfTriangles);
     for (std::size_t t = 0; t < numberOfTriangles; ++t)
     {
@@ -1604,10 +1774,16 @@ DecimatedSurface Decimator::Run()
           }
         }
       }
+      // Steps of the round may share a region: its volume is checked again as it is now.
       this->Changed(u, outcomes[i].Chosen, serial.Fresh);
-      if (!this->StaysApart(u, outcomes[i].Chosen, true, serial))
+      if (!this->KeepsRegions(u, outcomes[i].Chosen, serial) ||
+        !this->StaysApart(u, outcomes[i].Chosen, true, serial))
       {
         continue;
+      }
+      for (const auto& [region, change] : serial.VolumeChanges)
+      {
+        this->RegionVolume[region] += change;
       }
       alive -= this->Apply(u, outcomes[i].Chosen, outcomes[i].Error, round, touched);
       appliedSinceReset = true;

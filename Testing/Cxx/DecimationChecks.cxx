@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <map>
 #include <numeric>
 #include <vector>
 
@@ -86,6 +87,58 @@ std::map<long long, SurfaceTopology> MaterialTopology(vtkPolyData* mesh, long lo
         static_cast<long long>(cells.size()) };
   }
   return result;
+}
+
+std::vector<double> RegionVolumes(vtkPolyData* mesh)
+{
+  vtkDataArray* labels = mesh->GetCellData()->GetArray("BoundaryLabels");
+  std::map<long long, std::vector<std::pair<vtkIdType, double>>> cellsOf; // (cell, sign)
+  for (vtkIdType c = 0; c < mesh->GetNumberOfCells(); ++c)
+  {
+    cellsOf[static_cast<long long>(labels->GetComponent(c, 0))].emplace_back(c, 1.0);
+    cellsOf[static_cast<long long>(labels->GetComponent(c, 1))].emplace_back(c, -1.0);
+  }
+  std::vector<double> volumes;
+  std::vector<vtkIdType> parent(mesh->GetNumberOfPoints());
+  vtkNew<vtkIdList> ids;
+  for (const auto& [label, cells] : cellsOf)
+  {
+    for (const auto& [c, sign] : cells)
+    {
+      mesh->GetCellPoints(c, ids);
+      for (vtkIdType k = 0; k < 3; ++k)
+      {
+        parent[ids->GetId(k)] = ids->GetId(k);
+      }
+    }
+    for (const auto& [c, sign] : cells)
+    {
+      mesh->GetCellPoints(c, ids);
+      for (vtkIdType k = 1; k < 3; ++k)
+      {
+        parent[Root(parent, ids->GetId(k))] = Root(parent, ids->GetId(0));
+      }
+    }
+    std::map<vtkIdType, double> volumeOf; // by root point
+    for (const auto& [c, sign] : cells)
+    {
+      mesh->GetCellPoints(c, ids);
+      double x[3][3];
+      for (vtkIdType k = 0; k < 3; ++k)
+      {
+        mesh->GetPoint(ids->GetId(k), x[k]);
+      }
+      const double det = x[0][0] * (x[1][1] * x[2][2] - x[1][2] * x[2][1]) -
+        x[0][1] * (x[1][0] * x[2][2] - x[1][2] * x[2][0]) +
+        x[0][2] * (x[1][0] * x[2][1] - x[1][1] * x[2][0]);
+      volumeOf[Root(parent, ids->GetId(0))] += sign * det / 6.0;
+    }
+    for (const auto& [root, volume] : volumeOf)
+    {
+      volumes.push_back(volume);
+    }
+  }
+  return volumes;
 }
 
 std::set<std::pair<long long, long long>> MaterialPairs(vtkPolyData* mesh)

@@ -9,6 +9,7 @@
 #include <map>
 #include <set>
 #include <utility>
+#include <vector>
 
 class vtkPolyData;
 
@@ -27,6 +28,11 @@ struct SurfaceTopology
 /// For each material label in BoundaryLabels (background excluded): the connected
 /// components (through shared points) and the Euler characteristic of its triangles.
 std::map<long long, SurfaceTopology> MaterialTopology(vtkPolyData* mesh, long long background);
+
+/// The enclosed volume of each region: each connected piece (through shared points) of
+/// each label's triangles, background included, with the triangles oriented out of their
+/// first BoundaryLabels component. The outside of the background comes out negative.
+std::vector<double> RegionVolumes(vtkPolyData* mesh);
 
 /// The (smaller, larger) label pairs present in BoundaryLabels.
 std::set<std::pair<long long, long long>> MaterialPairs(vtkPolyData* mesh);

@@ -6,8 +6,10 @@
 #include "Decimation.h"
 #include "DecimationChecks.h"
 #include "MeshChecks.h"
+#include "TestImages.h"
 #include "vtkMultiMaterialDecimate.h"
 #include "vtkMultiMaterialMarchingCubes.h"
+#include "vtkMultiMaterialSmooth.h"
 
 #include <vtkCallbackCommand.h>
 #include <vtkCellArray.h>
@@ -211,6 +213,48 @@ TEST(Decimate, MaximumErrorBoundsTheDistanceToTheInput)
       EXPECT_LE(mmtest::SampledHausdorff(input, output), bound);
       EXPECT_GT(achieved, 0.3) << "bound " << bound; // flat parts still go
       EXPECT_LT(achieved, 0.98) << "bound " << bound;
+    }
+  }
+}
+
+// The smallest enclosed volume among the regions (the outside excluded).
+double SmallestRegion(vtkPolyData* mesh)
+{
+  double smallest = INFINITY;
+  for (const double volume : mmtest::RegionVolumes(mesh))
+  {
+    smallest = volume > 0 ? std::min(smallest, volume) : smallest;
+  }
+  return smallest;
+}
+
+TEST(Decimate, NoRegionCollapses)
+{
+  // A noisy Voronoi volume (the volume-mesh export tests' random volume 6) with one-voxel
+  // regions and background cavities, as extracted and as smoothed.
+  const int dims[3] = { 13, 8, 9 };
+  const mmtest::Geometry geometry{ { 0.8, 1.3, 2.1 }, { -4.5, 3.25, 10.0 },
+    { 1, 0, 0, 0, -1, 0, 0, 0, 1 } };
+  const auto image =
+    mmtest::MakeImage<vtkTypeInt32Array>(dims, mmtest::RandomLabels(dims, 2, 0.08, 6), geometry);
+  vtkNew<vtkMultiMaterialSmooth> smooth;
+  smooth->SetInputData(Extract(image));
+  smooth->Update();
+  for (vtkPolyData* input : { vtkPolyData::SafeDownCast(smooth->GetInput()), smooth->GetOutput() })
+  {
+    const double smallest = SmallestRegion(input);
+    for (const int method :
+      { vtkMultiMaterialDecimate::VERTEX_REMOVAL, vtkMultiMaterialDecimate::EDGE_COLLAPSE })
+    {
+      SCOPED_TRACE(MethodName(method));
+      for (const double target : { 0.9, 0.95 })
+      {
+        double achieved = 0;
+        const auto output = Decimate(input, { method, target }, &achieved);
+        ExpectKept(Reference(input), output, achieved);
+        // Each region keeps a tenth of its volume, so the smallest keeps at least that.
+        EXPECT_GE(SmallestRegion(output), 0.1 * smallest) << "target " << target;
+      }
     }
   }
 }
