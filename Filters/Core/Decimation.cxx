@@ -324,15 +324,29 @@ struct Quadric
   }
 };
 
+// A triangle in a TriangleGrid with its bounding box, rounded outwards to floats.
+struct GridEntry
+{
+  Id Triangle;
+  float Box[6];
+
+  bool Overlaps(const double box[6]) const
+  {
+    return this->Box[0] <= box[1] && this->Box[1] >= box[0] && this->Box[2] <= box[3] &&
+      this->Box[3] >= box[2] && this->Box[4] <= box[5] && this->Box[5] >= box[4];
+  }
+};
+
 // Triangles bucketed by the grid cells their bounding boxes overlap; a triangle is
-// removed before it changes and inserted again after. Each entry keeps the triangle's box
-// (rounded outwards to floats) so that a visit scans its cells without looking elsewhere.
+// removed before it changes and inserted again after. Entries keep the boxes so that a
+// visit scans its cells without looking elsewhere.
 class TriangleGrid
 {
-  struct Entry
+  // The epoch lives with the entries' header: one cache miss fewer per cell visited.
+  struct Cell
   {
-    Id Triangle;
-    float Box[6];
+    int Epoch = 0;
+    std::vector<GridEntry> Entries;
   };
 
 public:
@@ -350,7 +364,6 @@ public:
       if (cells <= maxCells)
       {
         this->Cells.assign(cells, {});
-        this->CellEpoch.assign(cells, 0);
         this->Epoch = 0;
         break;
       }
@@ -366,7 +379,7 @@ public:
   void StartOver() { ++this->Epoch; }
   void Insert(Id triangle, const double box[6])
   {
-    Entry entry{ triangle, {} };
+    GridEntry entry{ triangle, {} };
     for (int k = 0; k < 6; k += 2)
     {
       entry.Box[k] = std::nextafter(static_cast<float>(box[k]), -std::numeric_limits<float>::max());
@@ -374,28 +387,30 @@ public:
         std::nextafter(static_cast<float>(box[k + 1]), std::numeric_limits<float>::max());
     }
     this->ForCells(box,
-      [&](long long cell)
+      [&](long long index)
       {
-        if (this->CellEpoch[cell] != this->Epoch)
+        Cell& cell = this->Cells[index];
+        if (cell.Epoch != this->Epoch)
         {
-          this->Cells[cell].clear();
-          this->CellEpoch[cell] = this->Epoch;
+          cell.Entries.clear();
+          cell.Epoch = this->Epoch;
         }
-        this->Cells[cell].push_back(entry);
+        cell.Entries.push_back(entry);
       });
   }
   void Remove(Id triangle, const double box[6])
   {
     this->ForCells(box,
-      [&](long long cell)
+      [&](long long index)
       {
-        if (this->CellEpoch[cell] != this->Epoch)
+        Cell& cell = this->Cells[index];
+        if (cell.Epoch != this->Epoch)
         {
           return;
         }
-        auto& entries = this->Cells[cell];
+        auto& entries = cell.Entries;
         const auto found = std::find_if(entries.begin(), entries.end(),
-          [triangle](const Entry& e) { return e.Triangle == triangle; });
+          [triangle](const GridEntry& e) { return e.Triangle == triangle; });
         if (found != entries.end())
         {
           *found = entries.back();
@@ -403,24 +418,23 @@ public:
         }
       });
   }
-  // Calls visit(t) for the triangles whose boxes may overlap box; a triangle in several
-  // cells is visited once per cell.
-  template <typename Visitor>
-  void Visit(const double box[6], Visitor&& visit) const
+  // Appends the entries whose boxes may overlap box; a triangle in several cells comes
+  // once per cell.
+  void Find(const double box[6], std::vector<GridEntry>& found) const
   {
     this->ForCells(box,
-      [&](long long cell)
+      [&](long long index)
       {
-        if (this->CellEpoch[cell] != this->Epoch)
+        const Cell& cell = this->Cells[index];
+        if (cell.Epoch != this->Epoch)
         {
           return;
         }
-        for (const Entry& e : this->Cells[cell])
+        for (const GridEntry& e : cell.Entries)
         {
-          if (e.Box[0] <= box[1] && e.Box[1] >= box[0] && e.Box[2] <= box[3] &&
-            e.Box[3] >= box[2] && e.Box[4] <= box[5] && e.Box[5] >= box[4])
+          if (e.Overlaps(box))
           {
-            visit(e.Triangle);
+            found.push_back(e);
           }
         }
       });
@@ -448,8 +462,7 @@ private:
         }
   }
 
-  std::vector<std::vector<Entry>> Cells;
-  std::vector<int> CellEpoch;
+  std::vector<Cell> Cells;
   int Epoch = 0;
   double Origin[3] = {};
   double Size = 1;
@@ -476,7 +489,8 @@ struct NewTriangle
 
 struct Scratch
 {
-  std::vector<Id> Neighbours, Pairs, EdgePairs, Nearby;
+  std::vector<Id> Neighbours, Pairs, EdgePairs;
+  std::vector<GridEntry> Nearby;
   std::vector<Id> RingU, RingW;
   std::vector<std::pair<Id, Id>> LinkU, LinkV, Apexes;
   std::vector<Option> Options;
@@ -1135,28 +1149,39 @@ private:
       }
     }
     s.Nearby.clear();
-    (inRound ? this->RoundGrid : this->Grid)
-      .Visit(region,
-        [&](Id t)
+    (inRound ? this->RoundGrid : this->Grid).Find(region, s.Nearby);
+    // One entry per triangle, with the union of its boxes: the round's grid may also hold
+    // the box of a triangle from before a second change in the round.
+    std::sort(s.Nearby.begin(), s.Nearby.end(),
+      [](const GridEntry& a, const GridEntry& b) { return a.Triangle < b.Triangle; });
+    std::size_t distinct = 0;
+    for (std::size_t k = 0; k < s.Nearby.size(); ++k)
+    {
+      if (distinct > 0 && s.Nearby[distinct - 1].Triangle == s.Nearby[k].Triangle)
+      {
+        GridEntry& last = s.Nearby[distinct - 1];
+        for (int c = 0; c < 6; c += 2)
         {
-          if (!this->Contains(t, u) && !(option.Merge && this->Contains(t, option.Keep)))
-        {
-          s.Nearby.push_back(t);
+          last.Box[c] = std::min(last.Box[c], s.Nearby[k].Box[c]);
+          last.Box[c + 1] = std::max(last.Box[c + 1], s.Nearby[k].Box[c + 1]);
         }
-      });
-    std::sort(s.Nearby.begin(), s.Nearby.end());
-    s.Nearby.erase(std::unique(s.Nearby.begin(), s.Nearby.end()), s.Nearby.end());
+      }
+      else
+      {
+        s.Nearby[distinct++] = s.Nearby[k];
+      }
+    }
+    s.Nearby.resize(distinct);
     for (std::size_t i = 0; i < s.Fresh.size(); ++i)
     {
       const NewTriangle& n = s.Fresh[i];
       double box[6];
       BoxOf(n, this->Tolerance, box);
-      for (std::size_t k = 0; k < s.Nearby.size(); ++k)
+      for (const GridEntry& e : s.Nearby)
       {
-        const Id t = s.Nearby[k];
-        const double* other = this->Boxes[t].data();
-        if (other[0] > box[1] || other[1] < box[0] || other[2] > box[3] || other[3] < box[2] ||
-          other[4] > box[5] || other[5] < box[4])
+        const Id t = e.Triangle;
+        if (!e.Overlaps(box) || this->Contains(t, u) ||
+          (option.Merge && this->Contains(t, option.Keep)))
         {
           continue;
         }
