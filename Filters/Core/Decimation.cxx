@@ -1018,7 +1018,10 @@ private:
     const Id* First;
     const Id* Last;
     std::size_t Size() const { return static_cast<std::size_t>(this->Last - this->First); }
-    bool Includes(MaterialSet o) const { return std::includes(First, Last, o.First, o.Last); }
+    bool Includes(MaterialSet o) const
+    {
+      return std::includes(this->First, this->Last, o.First, o.Last);
+    }
   };
   MaterialSet MaterialsOf(Id p) const
   {
@@ -1560,16 +1563,16 @@ private:
   std::vector<std::vector<Id>> Around;
   std::vector<Id> NodeMaterialStart, NodeMaterials; // see MaterialsOf
   std::vector<Quadric> Quadrics;
-  std::vector<std::uint8_t> OutOfFirst;     // t's normal points out of material Keys[t][0]
-  std::vector<std::array<Id, 2>> Regions;   // see NumberRegions
-  std::vector<double> RegionVolume;         // enclosed, as now
-  std::vector<double> RegionInitialVolume;  // as in the input; 0 for open regions
-  V3 VolumeOrigin{ 0, 0, 0 };               // near the surface, for fewer cancellations
-  std::vector<int> MovedRound; // the last round in which a merge moved the node
+  std::vector<std::uint8_t> OutOfFirst;    // t's normal points out of material Keys[t][0]
+  std::vector<std::array<Id, 2>> Regions;  // see NumberRegions
+  std::vector<double> RegionVolume;        // enclosed, as now
+  std::vector<double> RegionInitialVolume; // as in the input; 0 for open regions
+  V3 VolumeOrigin{ 0, 0, 0 };              // near the surface, for fewer cancellations
+  std::vector<int> MovedRound;             // the last round in which a merge moved the node
   std::vector<Id> Moved;
   std::vector<std::array<double, 6>> Boxes; // see UpdateBox
   TriangleGrid Grid;
-  TriangleGrid RoundGrid; // the triangles changed in the current round
+  TriangleGrid RoundGrid;        // the triangles changed in the current round
   std::size_t GridTriangles = 0; // live triangles when the grid was built
   double Tolerance = 0;
 };
