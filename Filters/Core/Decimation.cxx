@@ -1140,6 +1140,10 @@ private:
   // the current round are looked at.
   bool StaysApart(Id u, const Option& option, bool inRound, Scratch& s) const
   {
+    if (s.Fresh.empty())
+    {
+      return true; // nothing new can touch anything (and the region below would stay +-inf)
+    }
     double region[6] = { Infinity, -Infinity, Infinity, -Infinity, Infinity, -Infinity };
     for (const NewTriangle& n : s.Fresh)
     {
