@@ -1276,7 +1276,9 @@ private:
     };
     if (s.Fresh.empty())
     {
-      return previous;
+      // Only triangles go (an ear of an open surface): no new triangle carries their
+      // distance to what stays, so no bound holds for it.
+      return Infinity;
     }
     double distance = toNew(this->X[u]);
     if (option.Merge)
