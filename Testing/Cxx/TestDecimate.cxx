@@ -476,6 +476,28 @@ TEST(DecimationCore, CoreRejectsBadArrays)
   EXPECT_THROW(m3c::DecimateSurface(infinite, 3, good, 1, materials, {}), std::invalid_argument);
 }
 
+TEST(DecimationCore, EarOfAnOpenSurfaceGoesOnlyWithoutABound)
+{
+  // An open square of two triangles: removing corner 1 or 3 deletes its triangle and makes
+  // no new one (the step once ran the intersection search over an infinite box, and with
+  // a bound took the old estimate, 0, for a surface that moved 0.7 away).
+  const double points[12] = { 0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 1, 0 };
+  const long long triangles[6] = { 0, 1, 2, 0, 2, 3 };
+  const long long materials[4] = { 1, 0, 1, 0 };
+  for (const auto method :
+    { m3c::DecimationMethod::VertexRemoval, m3c::DecimationMethod::EdgeCollapse })
+  {
+    m3c::DecimationSettings settings;
+    settings.Method = method;
+    settings.TargetReduction = 0.5;
+    EXPECT_EQ(
+      m3c::DecimateSurface(points, 4, triangles, 2, materials, settings).Triangles.size(), 3u);
+    settings.MaximumError = 0.1;
+    EXPECT_EQ(
+      m3c::DecimateSurface(points, 4, triangles, 2, materials, settings).Triangles.size(), 6u);
+  }
+}
+
 // ---- Regression baselines of the phantoms (Data/make_phantoms.py) ------------------------
 
 class DecimationBaseline : public ::testing::TestWithParam<std::tuple<std::string, int>>
