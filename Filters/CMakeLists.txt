@@ -11,6 +11,7 @@ set(core_sources
   Core/Decimation.cxx
   Core/LabelGrid.cxx
   Core/MaterialClosure.cxx
+  Core/MaterialRegions.cxx
   Core/MeshMeasures.cxx
   Core/NodeClassification.cxx
   Core/SurfaceExtraction.cxx
@@ -24,6 +25,7 @@ set(core_headers
   Core/Decimation.h
   Core/LabelGrid.h
   Core/MaterialClosure.h
+  Core/MaterialRegions.h
   Core/MeshMeasures.h
   Core/NodeClassification.h
   Core/SurfaceExtraction.h

@@ -1,5 +1,6 @@
 #include "Decimation.h"
 
+#include "MaterialRegions.h"
 #include "NodeClassification.h"
 #include "Vector3.h"
 
@@ -543,6 +544,7 @@ public:
     }
     this->NumberKeys(materials);
     this->ClassifyCorners(triangles, materials);
+    this->NumberRegions(triangles, materials);
   }
 
   DecimatedSurface Run();
@@ -1299,71 +1301,29 @@ private:
     return previous + distance;
   }
 
-  // Regions: the connected pieces of each material's surface (a triangle has one on
-  // each side, in Keys order), with their enclosed volumes. Only closed regions are
-  // guarded; the volume of an open one means nothing.
-  void NumberRegions()
+  // Regions: the connected pieces of each material's surface (MaterialRegions.h); a
+  // triangle has one on each side, here in Keys order.
+  void NumberRegions(const long long* triangles, const long long* materials)
   {
-    const std::size_t n = this->Tri.size();
-    std::vector<Id> parent(2 * n);
-    for (std::size_t i = 0; i < parent.size(); ++i)
+    const MaterialRegions regions =
+      m3c::NumberRegions(this->X.size(), triangles, this->Tri.size(), materials);
+    this->Regions.resize(this->Tri.size());
+    for (std::size_t t = 0; t < this->Tri.size(); ++t)
     {
-      parent[i] = static_cast<Id>(i);
+      const std::size_t first = 2 * t + (this->OutOfFirst[t] ? 0 : 1);
+      const std::size_t second = 2 * t + (this->OutOfFirst[t] ? 1 : 0);
+      this->Regions[t] = { static_cast<Id>(regions.OfSide[first]),
+        static_cast<Id>(regions.OfSide[second]) };
     }
-    auto root = [&](Id i)
-    {
-      while (parent[i] != i)
-      {
-        i = parent[i] = parent[parent[i]];
-      }
-      return i;
-    };
-    std::vector<std::uint8_t> open(2 * n, 0);
-    for (std::size_t t = 0; t < n; ++t)
-    {
-      for (int k = 0; k < 3; ++k)
-      {
-        const Id a = this->Tri[t][k], b = this->Tri[t][(k + 1) % 3];
-        bool across[2] = { false, false };
-        for (const Id other : this->Around[a])
-        {
-          if (other == static_cast<Id>(t) || !this->Contains(other, b))
-          {
-            continue;
-          }
-          for (int side = 0; side < 2; ++side)
-          {
-            for (int otherSide = 0; otherSide < 2; ++otherSide)
-            {
-              if (this->Keys[t][side] == this->Keys[other][otherSide])
-              {
-                across[side] = true;
-                const Id i = root(static_cast<Id>(2 * t + side)), j = root(2 * other + otherSide);
-                parent[std::max(i, j)] = std::min(i, j);
-              }
-            }
-          }
-        }
-        open[2 * t] |= !across[0];
-        open[2 * t + 1] |= !across[1];
-      }
-    }
-    std::vector<Id> number(2 * n, -1);
-    this->Regions.resize(n);
-    std::vector<std::uint8_t> regionOpen;
-    for (std::size_t i = 0; i < 2 * n; ++i)
-    {
-      Id& region = number[root(static_cast<Id>(i))];
-      if (region < 0)
-      {
-        region = static_cast<Id>(regionOpen.size());
-        regionOpen.push_back(0);
-      }
-      this->Regions[i / 2][i % 2] = region;
-      regionOpen[region] |= open[i];
-    }
-    this->RegionVolume.assign(regionOpen.size(), 0.0);
-    for (std::size_t t = 0; t < n; ++t)
+    this->RegionOpen = regions.Open;
+  }
+
+  // The regions' enclosed volumes. Only closed regions are guarded; the volume of an open
+  // one means nothing.
+  void MeasureRegions()
+  {
+    this->RegionVolume.assign(this->RegionOpen.size(), 0.0);
+    for (std::size_t t = 0; t < this->Tri.size(); ++t)
     {
       const V3 corners[3] = { this->X[this->Tri[t][0]], this->X[this->Tri[t][1]],
         this->X[this->Tri[t][2]] };
@@ -1372,9 +1332,9 @@ private:
       this->RegionVolume[this->Regions[t][1]] -= volume;
     }
     this->RegionInitialVolume = this->RegionVolume;
-    for (std::size_t r = 0; r < regionOpen.size(); ++r)
+    for (std::size_t r = 0; r < this->RegionOpen.size(); ++r)
     {
-      if (regionOpen[r])
+      if (this->RegionOpen[r])
       {
         this->RegionInitialVolume[r] = 0;
       }
@@ -1571,6 +1531,7 @@ private:
   std::vector<Quadric> Quadrics;
   std::vector<std::uint8_t> OutOfFirst;    // t's normal points out of material Keys[t][0]
   std::vector<std::array<Id, 2>> Regions;  // see NumberRegions
+  std::vector<char> RegionOpen;            // has a border, see NumberRegions
   std::vector<double> RegionVolume;        // enclosed, as now
   std::vector<double> RegionInitialVolume; // as in the input; 0 for open regions
   V3 VolumeOrigin{ 0, 0, 0 };              // near the surface, for fewer cancellations
@@ -1641,7 +1602,7 @@ DecimatedSurface Decimator::Run()
       this->VolumeOrigin = this->VolumeOrigin + x;
     }
     this->VolumeOrigin = (1.0 / static_cast<double>(numberOfPoints)) * this->VolumeOrigin;
-    this->NumberRegions();
+    this->MeasureRegions();
     this->Boxes.resize(numberOfTriangles);
     for (std::size_t t = 0; t < numberOfTriangles; ++t)
     {

@@ -2,6 +2,7 @@
 
 #include "CellCrossings.h"
 #include "CompressedLists.h"
+#include "MaterialRegions.h"
 #include "NodeClassification.h"
 
 #include <vtkSMPThreadLocal.h>
@@ -99,6 +100,7 @@ public:
     , CellPoints(cellPoints)
     , CellSize(cellSize)
     , NumberOfCells(numberOfCells)
+    , Pairs(pairs)
     , Settings(settings)
   {
     this->Start.assign(points, points + 3 * numberOfPoints);
@@ -139,9 +141,13 @@ public:
       std::copy(this->Start.begin(), this->Start.end(), this->Points);
       return report;
     }
+    if (this->CellSize == 3)
+    {
+      report.PointsRestored += this->KeepRegions();
+    }
     if (this->Settings.PreventCrossings)
     {
-      report.PointsRestored = this->UndoCrossings();
+      report.PointsRestored += this->UndoCrossings();
     }
     return report;
   }
@@ -499,6 +505,47 @@ private:
     return refused;
   }
 
+  // The points of `cells` go back to their start, then those of cells that this flips,
+  // until none is flipped. Counts the points in `restored`; returns the cells around them.
+  std::vector<long long> Restore(std::vector<long long> cells, std::size_t& restored)
+  {
+    std::vector<long long> around;
+    while (!cells.empty())
+    {
+      const std::vector<long long> touched =
+        this->Reset(this->Points, this->Start.data(), cells, restored);
+      around.insert(around.end(), touched.begin(), touched.end());
+      cells = this->FlippedAmong(this->Points, &touched);
+    }
+    return around;
+  }
+
+  // Closed regions (connected pieces of a material's surface) that kept less than half
+  // their volume go back to their start: a region of a voxel or two is all stair steps,
+  // and the low-pass filter would flatten it to nothing.
+  std::size_t KeepRegions()
+  {
+    const MaterialRegions regions =
+      NumberRegions(this->NumberOfPoints, this->CellPoints, this->NumberOfCells, this->Pairs);
+    const std::vector<double> before =
+      RegionVolumes(regions, this->Start.data(), this->CellPoints, this->NumberOfCells);
+    const std::vector<double> after =
+      RegionVolumes(regions, this->Points, this->CellPoints, this->NumberOfCells);
+    std::vector<long long> collapsed;
+    for (std::size_t side = 0; side < regions.OfSide.size(); ++side)
+    {
+      const long long r = regions.OfSide[side];
+      // The outside of the outermost region encloses a negative volume; it cannot collapse.
+      if (!regions.Open[r] && before[r] > 0 && !(after[r] >= 0.5 * before[r]))
+      {
+        collapsed.push_back(static_cast<long long>(side / 2));
+      }
+    }
+    std::size_t restored = 0;
+    this->Restore(collapsed, restored);
+    return restored;
+  }
+
   // Points of crossing (or flipped) cells go back to their start until none is left.
   std::size_t UndoCrossings()
   {
@@ -510,17 +557,10 @@ private:
     for (std::vector<std::size_t> found = search.FindAll(); !found.empty();
          found = search.FindAmong(changed))
     {
-      std::vector<long long> crossing(found.begin(), found.end());
       changed.assign(this->NumberOfCells, 0);
-      while (!crossing.empty())
+      for (const long long c : this->Restore({ found.begin(), found.end() }, restored))
       {
-        const std::vector<long long> touched =
-          this->Reset(this->Points, this->Start.data(), crossing, restored);
-        for (const long long c : touched)
-        {
-          changed[c] = 1;
-        }
-        crossing = this->FlippedAmong(this->Points, &touched);
+        changed[c] = 1;
       }
     }
     return restored;
@@ -531,6 +571,7 @@ private:
   const long long* CellPoints;
   int CellSize;
   std::size_t NumberOfCells;
+  const long long* Pairs;
   const SmoothingSettings& Settings;
   std::vector<double> Start;
   std::vector<double> StartOrientation; // per cell: normal (triangles) or direction

@@ -3,6 +3,7 @@
 // along their curve, border nodes on their plane, the distance bound), fidelity to
 // analytic surfaces, thread-count independence and progress.
 #include "BaselineCompare.h"
+#include "DecimationChecks.h"
 #include "MeshChecks.h"
 #include "NodeClassification.h"
 #include "TestImages.h"
@@ -312,6 +313,43 @@ TEST(Smoothing, RandomVolumesKeepTheContract)
       ExpectConstrainedMotion(surface, smoothed, 0.5);
       EXPECT_EQ(smoothed->GetFieldData()->GetArray("VoxelSpacing") != nullptr, true);
     }
+  }
+}
+
+// Each closed region (a connected piece of one material's boundary) keeps at least half
+// its volume: the low-pass filter would flatten the one-voxel regions of a noisy volume
+// (the volume-mesh export tests' random volume 6) to about a millionth of their volume.
+TEST(Smoothing, RegionsKeepHalfTheirVolume)
+{
+  const int dims[3] = { 13, 8, 9 };
+  const mmtest::Geometry geometry{ { 0.8, 1.3, 2.1 }, { -4.5, 3.25, 10.0 },
+    { 1, 0, 0, 0, -1, 0, 0, 0, 1 } };
+  auto surface = Extract(
+    mmtest::MakeImage<vtkTypeInt32Array>(dims, mmtest::RandomLabels(dims, 2, 0.08, 6), geometry));
+  const std::vector<double> before = mmtest::RegionVolumes(surface);
+  for (const bool sinc : { true, false })
+  {
+    vtkNew<vtkMultiMaterialSmooth> smooth;
+    smooth->SetInputData(surface);
+    smooth->SetSmoothingMethod(
+      sinc ? vtkMultiMaterialSmooth::WINDOWED_SINC : vtkMultiMaterialSmooth::LAPLACIAN);
+    smooth->Update();
+    vtkPolyData* smoothed = smooth->GetOutput();
+    const std::vector<double> after = mmtest::RegionVolumes(smoothed);
+    ASSERT_EQ(after.size(), before.size());
+    int small = 0;
+    for (std::size_t r = 0; r < before.size(); ++r)
+    {
+      if (before[r] > 0)
+      {
+        EXPECT_GE(after[r], 0.5 * before[r]) << "region " << r << (sinc ? ", windowed sinc" : "");
+        small += before[r] < 1.0;
+      }
+    }
+    EXPECT_GT(small, 10); // one-voxel regions are there to be guarded
+    EXPECT_GT(smooth->GetNumberOfPointsRestored(), 0);
+    const auto report = mmtest::CheckInvariants(smoothed, 0);
+    EXPECT_TRUE(report.ok()) << mmtest::Describe(report);
   }
 }
 
