@@ -96,7 +96,8 @@ assert decimate.DecimationMethod == "Edge Collapse" and abs(decimate.TargetReduc
 decimated = servermanager.Fetch(decimate)
 decimate.UpdatePropertyInformation()
 reached = decimate.GetProperty("AchievedReduction").GetElement(0)
-assert 0.85 <= reached <= 0.9 + 1e-9, reached
+# The last step may take a few triangles more than the target leaves (a junction edge's).
+assert 0.85 <= reached and reached * surface.GetNumberOfCells() <= 0.9 * surface.GetNumberOfCells() + 8, reached
 assert abs(decimated.GetNumberOfCells() - (1 - reached) * surface.GetNumberOfCells()) <= 1
 decimated_pairs = boundary_labels(decimated)
 assert label_convention_violations(decimated_pairs, 0) == 0
