@@ -132,12 +132,14 @@ bool Overlap(const BoxEntry& a, const BoxEntry& b)
 float FloatBelow(double x)
 {
   const float f = static_cast<float>(x);
-  return static_cast<double>(f) <= x ? f : std::nextafter(f, -std::numeric_limits<float>::infinity());
+  return static_cast<double>(f) <= x ? f
+                                     : std::nextafter(f, -std::numeric_limits<float>::infinity());
 }
 float FloatAbove(double x)
 {
   const float f = static_cast<float>(x);
-  return static_cast<double>(f) >= x ? f : std::nextafter(f, std::numeric_limits<float>::infinity());
+  return static_cast<double>(f) >= x ? f
+                                     : std::nextafter(f, std::numeric_limits<float>::infinity());
 }
 
 // A cell as the pair loop of one bin reads it.
@@ -699,9 +701,12 @@ private:
   void SweepMoved(std::vector<std::size_t>& found)
   {
     std::vector<std::size_t>& moved = this->MovedCells;
-    std::sort(moved.begin(), moved.end(), [this](std::size_t a, std::size_t b)
-      { return this->Boxes[a].Low[0] < this->Boxes[b].Low[0] ||
-          (this->Boxes[a].Low[0] == this->Boxes[b].Low[0] && a < b); });
+    std::sort(moved.begin(), moved.end(),
+      [this](std::size_t a, std::size_t b)
+      {
+        return this->Boxes[a].Low[0] < this->Boxes[b].Low[0] ||
+          (this->Boxes[a].Low[0] == this->Boxes[b].Low[0] && a < b);
+      });
     for (std::size_t i = 0; i < moved.size(); ++i)
     {
       const BoxEntry& a = this->Boxes[moved[i]];

@@ -84,8 +84,9 @@ std::vector<double> RegionVolumes(const MaterialRegions& regions, const double* 
   // Cones from a point near the surface, so that the sums cancel less.
   const Vector3 origin{ points[3 * cellPoints[0]], points[3 * cellPoints[0] + 1],
     points[3 * cellPoints[0] + 2] };
-  auto corner = [&](long long id)
-  { return Vector3{ points[3 * id], points[3 * id + 1], points[3 * id + 2] } - origin; };
+  auto corner = [&](long long id) {
+    return Vector3{ points[3 * id], points[3 * id + 1], points[3 * id + 2] } - origin;
+  };
   for (std::size_t t = 0; t < numberOfCells; ++t)
   {
     const long long* ids = cellPoints + 3 * t;

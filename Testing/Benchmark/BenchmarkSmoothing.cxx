@@ -168,8 +168,8 @@ void BenchmarkOneImage(const std::string& path, const Options& options)
     "M3C smooth, sinc", m3cSeconds, options.Iterations,
     static_cast<long long>(sincM3C->GetNumberOfFoldsPrevented()),
     static_cast<long long>(sincM3C->GetNumberOfPointsRestored()));
-  std::printf("  %-22s %8.3f s  (no crossing guard)   unguarded / VTK = %.2f\n",
-    "M3C smooth, sinc", unguardedSeconds, unguardedSeconds / sincSeconds);
+  std::printf("  %-22s %8.3f s  (no crossing guard)   unguarded / VTK = %.2f\n", "M3C smooth, sinc",
+    unguardedSeconds, unguardedSeconds / sincSeconds);
   std::printf("  %-22s %8.3f s  (%d passes)\n", "M3C smooth, Laplacian", laplacianSeconds,
     options.Iterations);
   std::printf("  %-22s %8.3f s  (%d iterations)   M3C / VTK = %.2f\n", "vtkWindowedSinc",

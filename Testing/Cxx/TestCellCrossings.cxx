@@ -184,8 +184,8 @@ TEST(CellCrossings, AgreesWithBruteForceOnJitteredSurfaces)
       {
         candidates[c] = 1;
       }
-      const std::vector<std::size_t> foundAmongCandidates = m3c::FindCrossingCells(
-        points.data(), cells.data(), 3, cells.size() / 3, 1e-8, &candidates);
+      const std::vector<std::size_t> foundAmongCandidates =
+        m3c::FindCrossingCells(points.data(), cells.data(), 3, cells.size() / 3, 1e-8, &candidates);
       EXPECT_EQ(std::set<std::size_t>(foundAmongCandidates.begin(), foundAmongCandidates.end()),
         BruteForceCrossings(points, cells, &candidates))
         << "candidates, jitter " << jitter << ", seed " << seed;
@@ -228,8 +228,8 @@ TEST(CellCrossings, RepeatedSearchAfterLocalMoves)
     std::vector<char> flagged(cellCount, 0);
     for (std::size_t c = 0; c < cellCount; ++c)
     {
-      flagged[c] = movedPoint[cells[3 * c]] || movedPoint[cells[3 * c + 1]] ||
-        movedPoint[cells[3 * c + 2]];
+      flagged[c] =
+        movedPoint[cells[3 * c]] || movedPoint[cells[3 * c + 1]] || movedPoint[cells[3 * c + 2]];
     }
     const std::set<std::size_t> expected = BruteForceCrossings(points, cells, &flagged);
     const std::vector<std::size_t> found = search.FindAmong(flagged);

@@ -240,7 +240,8 @@ void DecimateAndCheck(vtkPolyData* surface, mmtest::ByteStream& in, Case& c, con
     return;
   }
   const double* spacing = context.Spacing;
-  const double voxel = std::min({ std::fabs(spacing[0]), std::fabs(spacing[1]), std::fabs(spacing[2]) });
+  const double voxel =
+    std::min({ std::fabs(spacing[0]), std::fabs(spacing[1]), std::fabs(spacing[2]) });
   const int method = settings & 2 ? vtkMultiMaterialDecimate::EDGE_COLLAPSE
                                   : vtkMultiMaterialDecimate::VERTEX_REMOVAL;
   const double target = in.Next() / 255.0;
@@ -294,7 +295,8 @@ void DecimateAndCheck(vtkPolyData* surface, mmtest::ByteStream& in, Case& c, con
     Fail("decimation changed a material's components or Euler characteristic", c.Text);
   }
   const double removed = 1.0 -
-    static_cast<double>(decimated->GetNumberOfCells()) / static_cast<double>(surface->GetNumberOfCells());
+    static_cast<double>(decimated->GetNumberOfCells()) /
+      static_cast<double>(surface->GetNumberOfCells());
   if (std::fabs(achieved - removed) > 1e-12)
   {
     Fail("AchievedReduction " + std::to_string(achieved) + " but " + std::to_string(removed) +
