@@ -8,9 +8,11 @@
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <memory>
 #include <utility>
 
 namespace m3c
@@ -384,7 +386,8 @@ private:
         this->Low[k] = std::min(this->Low[k], static_cast<double>(box.Low[k]));
         this->High[k] = std::max(this->High[k], static_cast<double>(box.High[k]));
       }
-      sumSize += this->Side(c);
+      sumSize +=
+        std::max({ box.High[0] - box.Low[0], box.High[1] - box.Low[1], box.High[2] - box.Low[2] });
       ++gridded;
     }
     if (gridded == 0)
@@ -426,28 +429,55 @@ private:
           }
         }
       });
-    // Counting sort of (bin, cell) entries: each bin lists its cells in increasing order.
-    this->BinStart.assign(static_cast<std::size_t>(binCount) + 1, 0);
-    for (std::size_t c = 0; c < this->NumberOfCells; ++c)
-    {
-      if (!this->Degenerate(c))
+    // Counting sort of (bin, cell) entries, the threads counting and filling at once;
+    // each bin's list is then sorted, so that it is the same for any number of threads.
+    const std::size_t bins = static_cast<std::size_t>(binCount);
+    std::unique_ptr<std::atomic<std::size_t>[]> fill(new std::atomic<std::size_t>[bins]);
+    vtkSMPTools::For(0, bins,
+      [&](std::size_t first, std::size_t past)
       {
-        this->ForEachBin(this->Boxes[c], [&](std::size_t bin) { ++this->BinStart[bin + 1]; });
-      }
-    }
-    for (std::size_t b = 1; b < this->BinStart.size(); ++b)
+        for (std::size_t b = first; b < past; ++b)
+        {
+          fill[b].store(0, std::memory_order_relaxed);
+        }
+      });
+    auto forEachEntry = [&](auto&& visit)
     {
-      this->BinStart[b] += this->BinStart[b - 1];
-    }
-    this->BinCells.resize(this->BinStart.back());
-    std::vector<std::size_t> fill(this->BinStart.begin(), this->BinStart.end() - 1);
-    for (std::size_t c = 0; c < this->NumberOfCells; ++c)
+      vtkSMPTools::For(0, this->NumberOfCells,
+        [&](std::size_t first, std::size_t past)
+        {
+          for (std::size_t c = first; c < past; ++c)
+          {
+            if (!this->Degenerate(c))
+            {
+              this->ForEachBin(this->Boxes[c], [&](std::size_t bin) { visit(bin, c); });
+            }
+          }
+        });
+    };
+    forEachEntry(
+      [&](std::size_t bin, std::size_t) { fill[bin].fetch_add(1, std::memory_order_relaxed); });
+    this->BinStart.resize(bins + 1);
+    std::size_t entries = 0;
+    for (std::size_t b = 0; b < bins; ++b)
     {
-      if (!this->Degenerate(c))
+      this->BinStart[b] = entries;
+      entries += fill[b].load(std::memory_order_relaxed);
+      fill[b].store(this->BinStart[b], std::memory_order_relaxed);
+    }
+    this->BinStart[bins] = entries;
+    this->BinCells.resize(entries);
+    forEachEntry([&](std::size_t bin, std::size_t c)
+      { this->BinCells[fill[bin].fetch_add(1, std::memory_order_relaxed)] = c; });
+    vtkSMPTools::For(0, bins,
+      [&](std::size_t first, std::size_t past)
       {
-        this->ForEachBin(this->Boxes[c], [&](std::size_t bin) { this->BinCells[fill[bin]++] = c; });
-      }
-    }
+        for (std::size_t b = first; b < past; ++b)
+        {
+          std::sort(this->BinCells.begin() + this->BinStart[b],
+            this->BinCells.begin() + this->BinStart[b + 1]);
+        }
+      });
   }
 
   void SetFirstBin(BoxEntry& box) const

@@ -3,72 +3,163 @@
 #include "CompressedLists.h"
 #include "Vector3.h"
 
+#include <vtkSMPTools.h>
+
 #include <algorithm>
-#include <numeric>
+#include <atomic>
+#include <memory>
 
 namespace m3c
 {
-MaterialRegions NumberRegions(std::size_t numberOfPoints, const long long* cellPoints,
-  std::size_t numberOfCells, const long long* pairs)
+namespace
 {
-  const CompressedLists around = CellsAroundPoints(
-    numberOfPoints, cellPoints, 3, numberOfCells, [](std::size_t) { return false; });
-  std::vector<std::size_t> parent(2 * numberOfCells);
-  std::iota(parent.begin(), parent.end(), std::size_t(0));
-  auto root = [&](std::size_t i)
+// Union-find over triangle sides that several threads may join at once: a root is only
+// ever linked below a smaller one, by compare-and-swap, so no cycle can form and the
+// components do not depend on the order of the unions.
+class ConcurrentSets
+{
+public:
+  explicit ConcurrentSets(std::size_t size)
+    : Parent(new std::atomic<std::size_t>[size])
   {
-    while (parent[i] != i)
+    for (std::size_t i = 0; i < size; ++i)
     {
-      i = parent[i] = parent[parent[i]];
-    }
-    return i;
-  };
-  std::vector<char> open(2 * numberOfCells, 0);
-  for (std::size_t t = 0; t < numberOfCells; ++t)
-  {
-    const long long* ids = cellPoints + 3 * t;
-    for (int e = 0; e < 3; ++e)
-    {
-      const long long a = ids[e], b = ids[(e + 1) % 3];
-      bool goesOn[2] = { false, false };
-      for (std::size_t i = around.Start[a]; i < around.Start[a + 1]; ++i)
-      {
-        const std::size_t other = static_cast<std::size_t>(around.Items[i]);
-        const long long* otherIds = cellPoints + 3 * other;
-        if (other == t || std::find(otherIds, otherIds + 3, b) == otherIds + 3)
-        {
-          continue;
-        }
-        for (int side = 0; side < 2; ++side)
-        {
-          for (int otherSide = 0; otherSide < 2; ++otherSide)
-          {
-            if (pairs[2 * t + side] == pairs[2 * other + otherSide])
-            {
-              goesOn[side] = true;
-              const std::size_t i = root(2 * t + side), j = root(2 * other + otherSide);
-              parent[std::max(i, j)] = std::min(i, j);
-            }
-          }
-        }
-      }
-      open[2 * t] |= !goesOn[0];
-      open[2 * t + 1] |= !goesOn[1];
+      this->Parent[i].store(i, std::memory_order_relaxed);
     }
   }
+
+  std::size_t Root(std::size_t i) const
+  {
+    for (;;)
+    {
+      std::size_t parent = this->Parent[i].load(std::memory_order_relaxed);
+      if (parent == i)
+      {
+        return i;
+      }
+      const std::size_t grandparent = this->Parent[parent].load(std::memory_order_relaxed);
+      if (grandparent == parent)
+      {
+        return parent;
+      }
+      // Path halving; losing the race to another thread only leaves a longer path.
+      this->Parent[i].compare_exchange_weak(parent, grandparent, std::memory_order_relaxed);
+      i = grandparent;
+    }
+  }
+
+  void Join(std::size_t a, std::size_t b)
+  {
+    for (;;)
+    {
+      a = this->Root(a);
+      b = this->Root(b);
+      if (a == b)
+      {
+        return;
+      }
+      if (a < b)
+      {
+        std::swap(a, b);
+      }
+      std::size_t expected = a;
+      if (this->Parent[a].compare_exchange_strong(expected, b, std::memory_order_relaxed))
+      {
+        return;
+      }
+    }
+  }
+
+private:
+  std::unique_ptr<std::atomic<std::size_t>[]> Parent;
+};
+}
+
+MaterialRegions NumberRegions(std::size_t numberOfPoints, const long long* cellPoints,
+  std::size_t numberOfCells, const long long* pairs, const CompressedLists* cellsAround)
+{
+  CompressedLists built;
+  if (!cellsAround)
+  {
+    built = CellsAroundPoints(
+      numberOfPoints, cellPoints, 3, numberOfCells, [](std::size_t) { return false; });
+  }
+  const CompressedLists& around = cellsAround ? *cellsAround : built;
+  ConcurrentSets sides(2 * numberOfCells);
+  std::vector<char> open(2 * numberOfCells, 0);
+  // Each triangle looks across its edges: the other triangles around the edge's first
+  // end that also hold its second. A pair of sides is joined from the smaller triangle,
+  // and a side is open when no triangle across some edge faces its material.
+  vtkSMPTools::For(0, numberOfCells,
+    [&](std::size_t first, std::size_t past)
+    {
+      for (std::size_t t = first; t < past; ++t)
+      {
+        const long long* ids = cellPoints + 3 * t;
+        for (int e = 0; e < 3; ++e)
+        {
+          const long long a = ids[e], b = ids[(e + 1) % 3];
+          bool goesOn[2] = { false, false };
+          for (std::size_t i = around.Start[a]; i < around.Start[a + 1]; ++i)
+          {
+            const std::size_t other = static_cast<std::size_t>(around.Items[i]);
+            const long long* otherIds = cellPoints + 3 * other;
+            // Evaluated without branches: which neighbour holds b is hard to predict.
+            if (!((other != t) & ((otherIds[0] == b) | (otherIds[1] == b) | (otherIds[2] == b))))
+            {
+              continue;
+            }
+            for (int side = 0; side < 2; ++side)
+            {
+              for (int otherSide = 0; otherSide < 2; ++otherSide)
+              {
+                if (pairs[2 * t + side] == pairs[2 * other + otherSide])
+                {
+                  goesOn[side] = true;
+                  if (t < other)
+                  {
+                    sides.Join(2 * t + side, 2 * other + otherSide);
+                  }
+                }
+              }
+            }
+          }
+          open[2 * t] |= !goesOn[0];
+          open[2 * t + 1] |= !goesOn[1];
+        }
+      }
+    });
+  // A root is the smallest side of its region, so numbering the roots in order numbers
+  // the regions in the order of their first side, whatever the threads did.
   MaterialRegions regions;
-  regions.OfSide.assign(2 * numberOfCells, -1);
-  std::vector<long long> number(2 * numberOfCells, -1);
+  regions.OfSide.resize(2 * numberOfCells);
+  vtkSMPTools::For(0, 2 * numberOfCells,
+    [&](std::size_t first, std::size_t past)
+    {
+      for (std::size_t side = first; side < past; ++side)
+      {
+        regions.OfSide[side] = static_cast<long long>(sides.Root(side));
+      }
+    });
+  std::vector<long long> number(2 * numberOfCells);
+  long long count = 0;
   for (std::size_t side = 0; side < 2 * numberOfCells; ++side)
   {
-    long long& region = number[root(side)];
-    if (region < 0)
+    number[side] = count;
+    count += regions.OfSide[side] == static_cast<long long>(side);
+  }
+  vtkSMPTools::For(0, 2 * numberOfCells,
+    [&](std::size_t first, std::size_t past)
     {
-      region = static_cast<long long>(regions.Open.size());
-      regions.Open.push_back(0);
-    }
-    regions.OfSide[side] = region;
-    regions.Open[region] |= open[side];
+      for (std::size_t side = first; side < past; ++side)
+      {
+        regions.OfSide[side] = number[regions.OfSide[side]];
+      }
+    });
+  regions.Open.assign(static_cast<std::size_t>(count), 0);
+  for (std::size_t side = 0; side < 2 * numberOfCells; ++side)
+  {
+    regions.Open[regions.OfSide[side]] |= open[side];
   }
   return regions;
 }

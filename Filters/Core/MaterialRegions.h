@@ -4,6 +4,7 @@
 #ifndef m3c_MaterialRegions_h
 #define m3c_MaterialRegions_h
 
+#include "CompressedLists.h"
 #include "vtkFiltersMultiMaterialModule.h" // For export macro
 
 #include <cstddef>
@@ -23,9 +24,12 @@ struct MaterialRegions
 
 /// cellPoints: 3 ids per triangle; pairs: 2 materials per triangle. Two triangle sides
 /// belong to one region when the triangles share an edge and the sides face the same
-/// material.
+/// material. cellsAround: the cells around each point (CompressedLists.h), if the caller
+/// has them; otherwise they are built here. Threaded; the numbering is the same for any
+/// number of threads (regions in the order of their first triangle side).
 VTKFILTERSMULTIMATERIAL_EXPORT MaterialRegions NumberRegions(std::size_t numberOfPoints,
-  const long long* cellPoints, std::size_t numberOfCells, const long long* pairs);
+  const long long* cellPoints, std::size_t numberOfCells, const long long* pairs,
+  const CompressedLists* cellsAround = nullptr);
 
 /// The volume each region encloses, from the triangles' orientation (a normal points out
 /// of its first material): positive for a closed region, whatever its shape.

@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 
 namespace m3c
 {
@@ -18,13 +19,22 @@ namespace
 {
 using Lists = CompressedLists;
 
+// Point ids as narrow as the mesh allows: the sweeps read the stencils every time.
+template <typename Index>
+struct StencilLists
+{
+  std::vector<std::size_t> Start;
+  std::vector<Index> Items;
+};
+
 // The points each point averages over: simple nodes their neighbours, edge nodes their
 // two curve neighbours, everything else none (it stays).
-Lists Stencils(std::size_t numberOfPoints, const long long* cellPoints, int cellSize,
+template <typename Index>
+StencilLists<Index> Stencils(std::size_t numberOfPoints, const long long* cellPoints, int cellSize,
   const Lists& around, const std::vector<std::uint8_t>& types,
   const std::vector<long long>& curveNeighbours, const std::vector<bool>& pinned)
 {
-  Lists stencil;
+  StencilLists<Index> stencil;
   stencil.Start.assign(numberOfPoints + 1, 0);
   auto upperBound = [&](std::size_t p) -> std::size_t
   {
@@ -45,16 +55,16 @@ Lists Stencils(std::size_t numberOfPoints, const long long* cellPoints, int cell
     {
       for (std::size_t p = first; p < past; ++p)
       {
-        long long* out = stencil.Items.data() + stencil.Start[p];
-        long long* end = out;
+        Index* out = stencil.Items.data() + stencil.Start[p];
+        Index* end = out;
         if (upperBound(p) == 0)
         {
           continue;
         }
         if (types[p] == EdgeNode)
         {
-          *end++ = curveNeighbours[2 * p];
-          *end++ = curveNeighbours[2 * p + 1];
+          *end++ = static_cast<Index>(curveNeighbours[2 * p]);
+          *end++ = static_cast<Index>(curveNeighbours[2 * p + 1]);
         }
         else
         {
@@ -65,7 +75,7 @@ Lists Stencils(std::size_t numberOfPoints, const long long* cellPoints, int cell
             {
               if (cell[k] != static_cast<long long>(p))
               {
-                *end++ = cell[k];
+                *end++ = static_cast<Index>(cell[k]);
               }
             }
           }
@@ -90,6 +100,7 @@ Lists Stencils(std::size_t numberOfPoints, const long long* cellPoints, int cell
   return stencil;
 }
 
+template <typename Index>
 class Smoother
 {
 public:
@@ -111,7 +122,7 @@ public:
     ClassifyNodes<long long>(numberOfPoints, cellPoints, cellSize, numberOfCells, pairs,
       types.data(), curveNeighbours.data());
     this->FindPlanes();
-    this->Stencil = Stencils(
+    this->Stencil = Stencils<Index>(
       numberOfPoints, cellPoints, cellSize, this->Around, types, curveNeighbours, this->Pinned);
     this->StartOrientation.resize(3 * numberOfCells);
     vtkSMPTools::For(0, numberOfCells,
@@ -383,8 +394,9 @@ private:
       sum += coefficient[j];
     }
     // The recurrence T_j+1 = 2 W T_j - T_j-1 and the running sum in one sweep per term.
+    // A point's T_j-1 is read by that point only, so T_j+1 takes its place.
     const std::size_t size = 3 * this->NumberOfPoints;
-    std::vector<double> previous(this->Start), current(size), next(size), result(size);
+    std::vector<double> previous(this->Start), current(size), result(size);
     this->Average(previous.data(),
       [&](std::size_t p, const double* value)
       {
@@ -406,12 +418,11 @@ private:
         {
           for (std::size_t i = 3 * p; i < 3 * p + 3; ++i)
           {
-            next[i] = 2.0 * value[i - 3 * p] - previous[i];
-            result[i] += cj * next[i];
+            previous[i] = 2.0 * value[i - 3 * p] - previous[i];
+            result[i] += cj * previous[i];
           }
         });
       std::swap(previous, current);
-      std::swap(current, next);
       if (!this->Progress(j, degree))
       {
         return false;
@@ -525,8 +536,8 @@ private:
   // and the low-pass filter would flatten it to nothing.
   std::size_t KeepRegions()
   {
-    const MaterialRegions regions =
-      NumberRegions(this->NumberOfPoints, this->CellPoints, this->NumberOfCells, this->Pairs);
+    const MaterialRegions regions = NumberRegions(
+      this->NumberOfPoints, this->CellPoints, this->NumberOfCells, this->Pairs, &this->Around);
     const std::vector<double> before =
       RegionVolumes(regions, this->Start.data(), this->CellPoints, this->NumberOfCells);
     const std::vector<double> after =
@@ -576,7 +587,7 @@ private:
   std::vector<double> Start;
   std::vector<double> StartOrientation; // per cell: normal (triangles) or direction
   Lists Around;                         // cells around each point
-  Lists Stencil;                        // points each point averages over
+  StencilLists<Index> Stencil;          // points each point averages over
   std::vector<bool> Pinned;             // on three fixed planes
   std::vector<std::uint8_t> PlaneCount; // fixed planes through each point (at most 2 kept)
   std::vector<double> PlaneNormals;     // 2 normals per point
@@ -591,7 +602,14 @@ SmoothingReport SmoothSurface(double* points, std::size_t numberOfPoints,
   {
     return {};
   }
-  return Smoother(points, numberOfPoints, cellPoints, cellSize, numberOfCells, pairs, settings)
+  if (numberOfPoints <= std::numeric_limits<std::uint32_t>::max())
+  {
+    return Smoother<std::uint32_t>(
+      points, numberOfPoints, cellPoints, cellSize, numberOfCells, pairs, settings)
+      .Run();
+  }
+  return Smoother<std::uint64_t>(
+    points, numberOfPoints, cellPoints, cellSize, numberOfCells, pairs, settings)
     .Run();
 }
 }
