@@ -23,9 +23,11 @@
  * Guards: with ConstrainMotion on (default) no point ends farther than
  * ConstraintDistance from where the extractor put it (by default half the smallest
  * voxel spacing, read from the input's field data "VoxelSpacing"). A move that would
- * flip a cell against its original orientation is refused for that point, and with
- * PreventIntersections on (default) points of cells that cross other cells after
- * smoothing go back to their input positions until no cell crosses another.
+ * flip a cell against its original orientation is refused for that point. A closed
+ * region (a connected piece of one material's boundary) that kept less than half of its
+ * enclosed volume (2D: area) goes back to its input position, so small islands of a
+ * label stay. With PreventIntersections on (default) points of cells that cross other
+ * cells after smoothing go back to their input positions until no cell crosses another.
  *
  * Output: the input's cells, cell data, field data and point data, with new points of
  * the input's precision; point data "NodeType" is passed on (computed when missing).
@@ -124,7 +126,8 @@ public:
 
   /**
    * After a run: point moves refused because a cell would have flipped, summed over the
-   * passes, and points put back to their input position to undo crossings.
+   * passes, and points put back to their input position to keep a region or to undo
+   * crossings.
    */
   vtkGetMacro(NumberOfFoldsPrevented, vtkIdType);
   vtkGetMacro(NumberOfPointsRestored, vtkIdType);

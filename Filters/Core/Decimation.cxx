@@ -1306,7 +1306,7 @@ private:
   void NumberRegions(const long long* triangles, const long long* materials)
   {
     const MaterialRegions regions =
-      m3c::NumberRegions(this->X.size(), triangles, this->Tri.size(), materials);
+      m3c::NumberRegions(this->X.size(), triangles, 3, this->Tri.size(), materials);
     this->Regions.resize(this->Tri.size());
     for (std::size_t t = 0; t < this->Tri.size(); ++t)
     {

@@ -6,6 +6,7 @@
 #include <vtkSMPTools.h>
 
 #include <algorithm>
+#include <array>
 #include <atomic>
 #include <memory>
 
@@ -75,37 +76,39 @@ private:
 };
 }
 
-MaterialRegions NumberRegions(std::size_t numberOfPoints, const long long* cellPoints,
+MaterialRegions NumberRegions(std::size_t numberOfPoints, const long long* cellPoints, int cellSize,
   std::size_t numberOfCells, const long long* pairs, const CompressedLists* cellsAround)
 {
   CompressedLists built;
   if (!cellsAround)
   {
     built = CellsAroundPoints(
-      numberOfPoints, cellPoints, 3, numberOfCells, [](std::size_t) { return false; });
+      numberOfPoints, cellPoints, cellSize, numberOfCells, [](std::size_t) { return false; });
   }
   const CompressedLists& around = cellsAround ? *cellsAround : built;
   ConcurrentSets sides(2 * numberOfCells);
   std::vector<char> open(2 * numberOfCells, 0);
-  // Each triangle looks across its edges: the other triangles around the edge's first
-  // end that also hold its second. A pair of sides is joined from the smaller triangle,
-  // and a side is open when no triangle across some edge faces its material.
+  // Each cell looks across its facets (a triangle's edges, a segment's ends): at the other
+  // cells around the facet's first point that also hold its last. A pair of sides is
+  // joined from the smaller cell, and a side is open when no cell across some facet faces
+  // its material.
   vtkSMPTools::For(0, numberOfCells,
     [&](std::size_t first, std::size_t past)
     {
       for (std::size_t t = first; t < past; ++t)
       {
-        const long long* ids = cellPoints + 3 * t;
-        for (int e = 0; e < 3; ++e)
+        const long long* ids = cellPoints + cellSize * t;
+        for (int e = 0; e < cellSize; ++e)
         {
-          const long long a = ids[e], b = ids[(e + 1) % 3];
+          const long long a = ids[e], b = cellSize == 3 ? ids[(e + 1) % 3] : a;
           bool goesOn[2] = { false, false };
           for (std::size_t i = around.Start[a]; i < around.Start[a + 1]; ++i)
           {
             const std::size_t other = static_cast<std::size_t>(around.Items[i]);
-            const long long* otherIds = cellPoints + 3 * other;
+            const long long* otherIds = cellPoints + cellSize * other;
             // Evaluated without branches: which neighbour holds b is hard to predict.
-            if (!((other != t) & ((otherIds[0] == b) | (otherIds[1] == b) | (otherIds[2] == b))))
+            if (!((other != t) &
+                  ((otherIds[0] == b) | (otherIds[1] == b) | (otherIds[cellSize - 1] == b))))
             {
               continue;
             }
@@ -164,27 +167,56 @@ MaterialRegions NumberRegions(std::size_t numberOfPoints, const long long* cellP
   return regions;
 }
 
+namespace
+{
+// Sums measure(corners) (Components numbers per cell, its corners relative to a point
+// near the surface, so that the sums cancel less) into the region on each side of each
+// cell: plus on its first material's side, minus on the other.
+template <int Components, typename Measure>
+std::vector<double> SumOverSides(const MaterialRegions& regions, const double* points,
+  const long long* cellPoints, int cellSize, std::size_t numberOfCells, Measure&& measure)
+{
+  std::vector<double> sums(Components * regions.Open.size(), 0.0);
+  if (numberOfCells == 0)
+  {
+    return sums;
+  }
+  const Vector3 origin{ points[3 * cellPoints[0]], points[3 * cellPoints[0] + 1],
+    points[3 * cellPoints[0] + 2] };
+  Vector3 corners[3];
+  for (std::size_t c = 0; c < numberOfCells; ++c)
+  {
+    for (int k = 0; k < cellSize; ++k)
+    {
+      const double* x = points + 3 * cellPoints[cellSize * c + k];
+      corners[k] = Vector3{ x[0], x[1], x[2] } - origin;
+    }
+    const std::array<double, Components> value = measure(corners);
+    for (int k = 0; k < Components; ++k)
+    {
+      sums[Components * regions.OfSide[2 * c] + k] += value[k];
+      sums[Components * regions.OfSide[2 * c + 1] + k] -= value[k];
+    }
+  }
+  return sums;
+}
+}
+
+std::vector<double> RegionAreas(const MaterialRegions& regions, const double* points,
+  const long long* cellPoints, std::size_t numberOfCells)
+{
+  return SumOverSides<3>(regions, points, cellPoints, 2, numberOfCells,
+    [](const Vector3* x)
+    {
+      const Vector3 area = 0.5 * Cross(x[0], x[1]);
+      return std::array<double, 3>{ area[0], area[1], area[2] };
+    });
+}
+
 std::vector<double> RegionVolumes(const MaterialRegions& regions, const double* points,
   const long long* cellPoints, std::size_t numberOfCells)
 {
-  std::vector<double> volumes(regions.Open.size(), 0.0);
-  if (numberOfCells == 0)
-  {
-    return volumes;
-  }
-  // Cones from a point near the surface, so that the sums cancel less.
-  const Vector3 origin{ points[3 * cellPoints[0]], points[3 * cellPoints[0] + 1],
-    points[3 * cellPoints[0] + 2] };
-  auto corner = [&](long long id) {
-    return Vector3{ points[3 * id], points[3 * id + 1], points[3 * id + 2] } - origin;
-  };
-  for (std::size_t t = 0; t < numberOfCells; ++t)
-  {
-    const long long* ids = cellPoints + 3 * t;
-    const double cone = Dot(corner(ids[0]), Cross(corner(ids[1]), corner(ids[2]))) / 6.0;
-    volumes[regions.OfSide[2 * t]] += cone;
-    volumes[regions.OfSide[2 * t + 1]] -= cone;
-  }
-  return volumes;
+  return SumOverSides<1>(regions, points, cellPoints, 3, numberOfCells,
+    [](const Vector3* x) { return std::array<double, 1>{ Dot(x[0], Cross(x[1], x[2])) / 6.0 }; });
 }
 }

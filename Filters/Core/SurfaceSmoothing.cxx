@@ -152,10 +152,7 @@ public:
       std::copy(this->Start.begin(), this->Start.end(), this->Points);
       return report;
     }
-    if (this->CellSize == 3)
-    {
-      report.PointsRestored += this->KeepRegions();
-    }
+    report.PointsRestored += this->KeepRegions();
     if (this->Settings.PreventCrossings)
     {
       report.PointsRestored += this->UndoCrossings();
@@ -532,29 +529,61 @@ private:
   }
 
   // Closed regions (connected pieces of a material's surface) that kept less than half
-  // their volume go back to their start: a region of a voxel or two is all stair steps,
-  // and the low-pass filter would flatten it to nothing.
+  // their volume (2D: area) go back to their start: a region of a voxel or two is all
+  // stair steps, and the low-pass filter would flatten it to nothing.
   std::size_t KeepRegions()
   {
-    const MaterialRegions regions = NumberRegions(
-      this->NumberOfPoints, this->CellPoints, this->NumberOfCells, this->Pairs, &this->Around);
+    const MaterialRegions regions = NumberRegions(this->NumberOfPoints, this->CellPoints,
+      this->CellSize, this->NumberOfCells, this->Pairs, &this->Around);
+    const std::vector<bool> collapsed =
+      this->CellSize == 3 ? this->LostHalfTheirVolume(regions) : this->LostHalfTheirArea(regions);
+    std::vector<long long> cells;
+    for (std::size_t side = 0; side < regions.OfSide.size(); ++side)
+    {
+      const long long r = regions.OfSide[side];
+      if (!regions.Open[r] && collapsed[r])
+      {
+        cells.push_back(static_cast<long long>(side / 2));
+      }
+    }
+    std::size_t restored = 0;
+    this->Restore(cells, restored);
+    return restored;
+  }
+
+  std::vector<bool> LostHalfTheirVolume(const MaterialRegions& regions) const
+  {
     const std::vector<double> before =
       RegionVolumes(regions, this->Start.data(), this->CellPoints, this->NumberOfCells);
     const std::vector<double> after =
       RegionVolumes(regions, this->Points, this->CellPoints, this->NumberOfCells);
-    std::vector<long long> collapsed;
-    for (std::size_t side = 0; side < regions.OfSide.size(); ++side)
+    std::vector<bool> lost(before.size());
+    for (std::size_t r = 0; r < before.size(); ++r)
     {
-      const long long r = regions.OfSide[side];
       // The outside of the outermost region encloses a negative volume; it cannot collapse.
-      if (!regions.Open[r] && before[r] > 0 && !(after[r] >= 0.5 * before[r]))
-      {
-        collapsed.push_back(static_cast<long long>(side / 2));
-      }
+      lost[r] = before[r] > 0 && !(after[r] >= 0.5 * before[r]);
     }
-    std::size_t restored = 0;
-    this->Restore(collapsed, restored);
-    return restored;
+    return lost;
+  }
+
+  // Regions are judged by their vector areas: with no plane normal to say which way round
+  // a curve encloses its material, both sides of every curve are guarded.
+  std::vector<bool> LostHalfTheirArea(const MaterialRegions& regions) const
+  {
+    const std::vector<double> before =
+      RegionAreas(regions, this->Start.data(), this->CellPoints, this->NumberOfCells);
+    const std::vector<double> after =
+      RegionAreas(regions, this->Points, this->CellPoints, this->NumberOfCells);
+    std::vector<bool> lost(before.size() / 3);
+    for (std::size_t r = 0; r < lost.size(); ++r)
+    {
+      const double* b = &before[3 * r];
+      const double* a = &after[3 * r];
+      const double kept = a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+      const double was = b[0] * b[0] + b[1] * b[1] + b[2] * b[2];
+      lost[r] = was > 0 && !(kept >= 0.5 * was);
+    }
+    return lost;
   }
 
   // Points of crossing (or flipped) cells go back to their start until none is left.

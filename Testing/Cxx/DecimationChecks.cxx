@@ -89,7 +89,12 @@ std::map<long long, SurfaceTopology> MaterialTopology(vtkPolyData* mesh, long lo
   return result;
 }
 
-std::vector<double> RegionVolumes(vtkPolyData* mesh)
+namespace
+{
+// Per region (each connected piece, through shared points, of each label's cells): the
+// sum of measure(cell corners) over its cells, with the sign of the side it lies on.
+template <typename Measure>
+std::vector<double> RegionSums(vtkPolyData* mesh, Measure&& measure)
 {
   vtkDataArray* labels = mesh->GetCellData()->GetArray("BoundaryLabels");
   std::map<long long, std::vector<std::pair<vtkIdType, double>>> cellsOf; // (cell, sign)
@@ -98,7 +103,7 @@ std::vector<double> RegionVolumes(vtkPolyData* mesh)
     cellsOf[static_cast<long long>(labels->GetComponent(c, 0))].emplace_back(c, 1.0);
     cellsOf[static_cast<long long>(labels->GetComponent(c, 1))].emplace_back(c, -1.0);
   }
-  std::vector<double> volumes;
+  std::vector<double> sums;
   std::vector<vtkIdType> parent(mesh->GetNumberOfPoints());
   vtkNew<vtkIdList> ids;
   for (const auto& [label, cells] : cellsOf)
@@ -106,7 +111,7 @@ std::vector<double> RegionVolumes(vtkPolyData* mesh)
     for (const auto& [c, sign] : cells)
     {
       mesh->GetCellPoints(c, ids);
-      for (vtkIdType k = 0; k < 3; ++k)
+      for (vtkIdType k = 0; k < ids->GetNumberOfIds(); ++k)
       {
         parent[ids->GetId(k)] = ids->GetId(k);
       }
@@ -114,31 +119,55 @@ std::vector<double> RegionVolumes(vtkPolyData* mesh)
     for (const auto& [c, sign] : cells)
     {
       mesh->GetCellPoints(c, ids);
-      for (vtkIdType k = 1; k < 3; ++k)
+      for (vtkIdType k = 1; k < ids->GetNumberOfIds(); ++k)
       {
         parent[Root(parent, ids->GetId(k))] = Root(parent, ids->GetId(0));
       }
     }
-    std::map<vtkIdType, double> volumeOf; // by root point
+    std::map<vtkIdType, double> sumOf; // by root point
     for (const auto& [c, sign] : cells)
     {
       mesh->GetCellPoints(c, ids);
-      double x[3][3];
-      for (vtkIdType k = 0; k < 3; ++k)
+      double x[3][3] = {};
+      for (vtkIdType k = 0; k < ids->GetNumberOfIds() && k < 3; ++k)
       {
         mesh->GetPoint(ids->GetId(k), x[k]);
       }
-      const double det = x[0][0] * (x[1][1] * x[2][2] - x[1][2] * x[2][1]) -
-        x[0][1] * (x[1][0] * x[2][2] - x[1][2] * x[2][0]) +
-        x[0][2] * (x[1][0] * x[2][1] - x[1][1] * x[2][0]);
-      volumeOf[Root(parent, ids->GetId(0))] += sign * det / 6.0;
+      sumOf[Root(parent, ids->GetId(0))] += sign * measure(x);
     }
-    for (const auto& [root, volume] : volumeOf)
+    for (const auto& [root, sum] : sumOf)
     {
-      volumes.push_back(volume);
+      sums.push_back(sum);
     }
   }
-  return volumes;
+  return sums;
+}
+}
+
+std::vector<double> RegionVolumes(vtkPolyData* mesh)
+{
+  return RegionSums(mesh,
+    [](const double x[3][3])
+    {
+      return (x[0][0] * (x[1][1] * x[2][2] - x[1][2] * x[2][1]) -
+               x[0][1] * (x[1][0] * x[2][2] - x[1][2] * x[2][0]) +
+               x[0][2] * (x[1][0] * x[2][1] - x[1][1] * x[2][0])) /
+        6.0;
+    });
+}
+
+std::vector<double> RegionAreas(vtkPolyData* mesh, const double planeNormal[3])
+{
+  // Segment a -> b leaves its first material on the left, seen against the plane normal:
+  // a closed curve around a material runs counter-clockwise.
+  return RegionSums(mesh,
+    [planeNormal](const double x[3][3])
+    {
+      const double cross[3] = { x[0][1] * x[1][2] - x[0][2] * x[1][1],
+        x[0][2] * x[1][0] - x[0][0] * x[1][2], x[0][0] * x[1][1] - x[0][1] * x[1][0] };
+      return 0.5 *
+        (cross[0] * planeNormal[0] + cross[1] * planeNormal[1] + cross[2] * planeNormal[2]);
+    });
 }
 
 std::set<std::pair<long long, long long>> MaterialPairs(vtkPolyData* mesh)

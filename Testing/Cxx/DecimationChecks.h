@@ -34,6 +34,10 @@ std::map<long long, SurfaceTopology> MaterialTopology(vtkPolyData* mesh, long lo
 /// first BoundaryLabels component. The outside of the background comes out negative.
 std::vector<double> RegionVolumes(vtkPolyData* mesh);
 
+/// The same for the segments of a 2D surface in the plane with unit normal planeNormal:
+/// the area each region encloses, positive around its material.
+std::vector<double> RegionAreas(vtkPolyData* mesh, const double planeNormal[3]);
+
 /// The (smaller, larger) label pairs present in BoundaryLabels.
 std::set<std::pair<long long, long long>> MaterialPairs(vtkPolyData* mesh);
 

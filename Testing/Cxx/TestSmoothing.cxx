@@ -316,17 +316,14 @@ TEST(Smoothing, RandomVolumesKeepTheContract)
   }
 }
 
-// Each closed region (a connected piece of one material's boundary) keeps at least half
-// its volume: the low-pass filter would flatten the one-voxel regions of a noisy volume
-// (the volume-mesh export tests' random volume 6) to about a millionth of their volume.
-TEST(Smoothing, RegionsKeepHalfTheirVolume)
+// Smooths `surface` with both methods and expects every region that `measure` finds
+// enclosing a positive amount to keep at least half of it, with at least `smallest`
+// regions under 1 (one voxel or pixel) to guard, and the contract kept.
+void ExpectRegionsKeepHalf(vtkPolyData* surface,
+  const std::function<std::vector<double>(vtkPolyData*)>& measure, int smallest,
+  const mmtest::InvariantOptions& options = {})
 {
-  const int dims[3] = { 13, 8, 9 };
-  const mmtest::Geometry geometry{ { 0.8, 1.3, 2.1 }, { -4.5, 3.25, 10.0 },
-    { 1, 0, 0, 0, -1, 0, 0, 0, 1 } };
-  auto surface = Extract(
-    mmtest::MakeImage<vtkTypeInt32Array>(dims, mmtest::RandomLabels(dims, 2, 0.08, 6), geometry));
-  const std::vector<double> before = mmtest::RegionVolumes(surface);
+  const std::vector<double> before = measure(surface);
   for (const bool sinc : { true, false })
   {
     vtkNew<vtkMultiMaterialSmooth> smooth;
@@ -335,7 +332,7 @@ TEST(Smoothing, RegionsKeepHalfTheirVolume)
       sinc ? vtkMultiMaterialSmooth::WINDOWED_SINC : vtkMultiMaterialSmooth::LAPLACIAN);
     smooth->Update();
     vtkPolyData* smoothed = smooth->GetOutput();
-    const std::vector<double> after = mmtest::RegionVolumes(smoothed);
+    const std::vector<double> after = measure(smoothed);
     ASSERT_EQ(after.size(), before.size());
     int small = 0;
     for (std::size_t r = 0; r < before.size(); ++r)
@@ -346,11 +343,38 @@ TEST(Smoothing, RegionsKeepHalfTheirVolume)
         small += before[r] < 1.0;
       }
     }
-    EXPECT_GT(small, 10); // one-voxel regions are there to be guarded
+    EXPECT_GT(small, smallest); // small regions are there to be guarded
     EXPECT_GT(smooth->GetNumberOfPointsRestored(), 0);
-    const auto report = mmtest::CheckInvariants(smoothed, 0);
+    const auto report = mmtest::CheckInvariants(smoothed, 0, options);
     EXPECT_TRUE(report.ok()) << mmtest::Describe(report);
   }
+}
+
+// Each closed region (a connected piece of one material's boundary) keeps at least half
+// its volume: the low-pass filter would flatten the one-voxel regions of a noisy volume
+// (the volume-mesh export tests' random volume 6) to about a millionth of their volume.
+TEST(Smoothing, RegionsKeepHalfTheirVolume)
+{
+  const int dims[3] = { 13, 8, 9 };
+  const mmtest::Geometry geometry{ { 0.8, 1.3, 2.1 }, { -4.5, 3.25, 10.0 },
+    { 1, 0, 0, 0, -1, 0, 0, 0, 1 } };
+  auto surface = Extract(
+    mmtest::MakeImage<vtkTypeInt32Array>(dims, mmtest::RandomLabels(dims, 2, 0.08, 6), geometry));
+  ExpectRegionsKeepHalf(surface, mmtest::RegionVolumes, 10);
+}
+
+// The same in 2D, by area: one-pixel regions of a noisy slice fell to a quarter.
+TEST(Smoothing, RegionsKeepHalfTheirArea)
+{
+  const int dims[3] = { 31, 1, 27 };
+  auto surface =
+    Extract(mmtest::MakeImage<vtkTypeInt32Array>(dims, mmtest::RandomLabels(dims, 3, 0.1, 4)));
+  mmtest::InvariantOptions options;
+  std::fill(options.planeNormal, options.planeNormal + 3, 0.0);
+  options.planeNormal[1] = 1.0;
+  ExpectRegionsKeepHalf(
+    surface, [&](vtkPolyData* mesh) { return mmtest::RegionAreas(mesh, options.planeNormal); }, 5,
+    options);
 }
 
 TEST(Smoothing, RotatedImageKeepsTheContract)
