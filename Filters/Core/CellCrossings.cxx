@@ -144,12 +144,70 @@ float FloatAbove(double x)
                                      : std::nextafter(f, std::numeric_limits<float>::infinity());
 }
 
-// A cell as the pair loop of one bin reads it.
-struct BinMember
+// The cells of one bin as its pair loop reads them, one array per field, so that one
+// cell's tests against all later ones run in vector lanes. Index: point ids, as narrow
+// as the mesh allows (32-bit lanes match the boxes' floats).
+template <typename Index>
+struct BinMembers
 {
-  BoxEntry Box;
-  long long Ids[3]; // a segment's third id repeats its first
-  std::size_t Cell;
+  std::vector<float> Low[3], High[3];
+  std::vector<std::int32_t> FirstBin[3];
+  std::vector<Index> Ids[3]; // a segment's third id repeats its first
+  std::vector<std::size_t> Cells;
+  std::vector<std::int32_t> Judge; // per later cell: the pair is to be judged
+
+  void Resize(std::size_t size)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      this->Low[k].resize(size);
+      this->High[k].resize(size);
+      this->FirstBin[k].resize(size);
+      this->Ids[k].resize(size);
+    }
+    this->Cells.resize(size);
+    this->Judge.resize(size);
+  }
+
+  // Marks in Judge the cells j > i whose boxes overlap i's with `position` the first bin
+  // both cover, and that share no point with i. No branches, so that it vectorizes.
+  void MarkPartners(std::size_t i, const std::array<std::int32_t, 3>& position)
+  {
+    const std::size_t size = this->Cells.size();
+    const float lowX = this->Low[0][i], lowY = this->Low[1][i], lowZ = this->Low[2][i];
+    const float highX = this->High[0][i], highY = this->High[1][i], highZ = this->High[2][i];
+    const std::int32_t binX = this->FirstBin[0][i], binY = this->FirstBin[1][i];
+    const std::int32_t binZ = this->FirstBin[2][i];
+    const Index a0 = this->Ids[0][i], a1 = this->Ids[1][i], a2 = this->Ids[2][i];
+    const float* __restrict lx = this->Low[0].data();
+    const float* __restrict ly = this->Low[1].data();
+    const float* __restrict lz = this->Low[2].data();
+    const float* __restrict hx = this->High[0].data();
+    const float* __restrict hy = this->High[1].data();
+    const float* __restrict hz = this->High[2].data();
+    const std::int32_t* __restrict bx = this->FirstBin[0].data();
+    const std::int32_t* __restrict by = this->FirstBin[1].data();
+    const std::int32_t* __restrict bz = this->FirstBin[2].data();
+    const Index* __restrict b0 = this->Ids[0].data();
+    const Index* __restrict b1 = this->Ids[1].data();
+    const Index* __restrict b2 = this->Ids[2].data();
+    std::int32_t* __restrict judge = this->Judge.data();
+    for (std::size_t j = i + 1; j < size; ++j)
+    {
+      // 32-bit integers throughout, the lanes of the floats.
+      const std::int32_t overlap = std::int32_t(lowX <= hx[j]) & std::int32_t(lx[j] <= highX) &
+        std::int32_t(lowY <= hy[j]) & std::int32_t(ly[j] <= highY) & std::int32_t(lowZ <= hz[j]) &
+        std::int32_t(lz[j] <= highZ);
+      const std::int32_t first = std::int32_t(std::max(binX, bx[j]) == position[0]) &
+        std::int32_t(std::max(binY, by[j]) == position[1]) &
+        std::int32_t(std::max(binZ, bz[j]) == position[2]);
+      const std::int32_t shared = std::int32_t(a0 == b0[j]) | std::int32_t(a0 == b1[j]) |
+        std::int32_t(a0 == b2[j]) | std::int32_t(a1 == b0[j]) | std::int32_t(a1 == b1[j]) |
+        std::int32_t(a1 == b2[j]) | std::int32_t(a2 == b0[j]) | std::int32_t(a2 == b1[j]) |
+        std::int32_t(a2 == b2[j]);
+      judge[j] = overlap & first & (shared ^ 1);
+    }
+  }
 };
 
 }
@@ -182,17 +240,14 @@ public:
           this->SearchAround(point, local);
         }
       });
-    vtkSMPThreadLocal<std::vector<BinMember>> scratch;
-    vtkSMPTools::For(0, static_cast<long long>(this->BinStart.size() - 1),
-      [&](long long first, long long past)
-      {
-        std::vector<std::size_t>& local = found.Local();
-        std::vector<BinMember>& members = scratch.Local();
-        for (long long bin = first; bin < past; ++bin)
-        {
-          this->SearchBin(bin, members, local);
-        }
-      });
+    if (this->NarrowIds)
+    {
+      this->SearchBins<std::uint32_t>(found);
+    }
+    else
+    {
+      this->SearchBins<std::uint64_t>(found);
+    }
     return Gather(found);
   }
 
@@ -361,6 +416,7 @@ private:
     }
     this->Around = CellsAroundPoints(static_cast<std::size_t>(points), this->CellPoints,
       this->CellSize, this->NumberOfCells, [this](std::size_t c) { return this->Degenerate(c); });
+    this->NarrowIds = points <= static_cast<long long>(std::numeric_limits<std::uint32_t>::max());
   }
 
   // A uniform grid over the cells' boxes, bins of about their mean size, at most a few
@@ -659,10 +715,26 @@ private:
     return true;
   }
 
+  template <typename Index>
+  void SearchBins(vtkSMPThreadLocal<std::vector<std::size_t>>& found) const
+  {
+    vtkSMPThreadLocal<BinMembers<Index>> scratch;
+    vtkSMPTools::For(0, static_cast<long long>(this->BinStart.size() - 1),
+      [&](long long first, long long past)
+      {
+        std::vector<std::size_t>& local = found.Local();
+        BinMembers<Index>& members = scratch.Local();
+        for (long long bin = first; bin < past; ++bin)
+        {
+          this->SearchBin(bin, members, local);
+        }
+      });
+  }
+
   // Pairs in `bin` that share no point, each judged once: in the first bin both cover.
   // The bin's cells are gathered first so that the pair loop reads them in order.
-  void SearchBin(
-    long long bin, std::vector<BinMember>& members, std::vector<std::size_t>& found) const
+  template <typename Index>
+  void SearchBin(long long bin, BinMembers<Index>& members, std::vector<std::size_t>& found) const
   {
     const std::size_t begin = this->BinStart[bin], end = this->BinStart[bin + 1];
     if (end - begin < 2)
@@ -670,41 +742,34 @@ private:
       return;
     }
     const std::array<std::int32_t, 3> position = this->BinPosition(bin);
-    members.resize(end - begin);
+    members.Resize(end - begin);
     for (std::size_t i = begin; i < end; ++i)
     {
-      BinMember& member = members[i - begin];
-      member.Cell = this->BinCells[i];
-      member.Box = this->Boxes[member.Cell];
-      const long long* ids = this->Cell(member.Cell);
-      member.Ids[0] = ids[0];
-      member.Ids[1] = ids[1];
-      member.Ids[2] = ids[this->CellSize - 1];
-    }
-    for (std::size_t i = 0; i < members.size(); ++i)
-    {
-      const BinMember& a = members[i];
-      for (std::size_t j = i + 1; j < members.size(); ++j)
+      const std::size_t m = i - begin, cell = this->BinCells[i];
+      const BoxEntry& box = this->Boxes[cell];
+      const long long* ids = this->Cell(cell);
+      for (int k = 0; k < 3; ++k)
       {
-        const BinMember& b = members[j];
-        if (FirstCommonBin(a.Box, b.Box, position) && !ShareAPoint(a.Ids, b.Ids) &&
-          this->Touch(a.Cell, b.Cell, 0, this->PairTolerance(a.Cell, b.Cell)))
+        members.Low[k][m] = box.Low[k];
+        members.High[k][m] = box.High[k];
+        members.FirstBin[k][m] = box.FirstBin[k];
+        members.Ids[k][m] = static_cast<Index>(ids[k < this->CellSize ? k : 0]);
+      }
+      members.Cells[m] = cell;
+    }
+    for (std::size_t i = 0; i + 1 < members.Cells.size(); ++i)
+    {
+      members.MarkPartners(i, position);
+      for (std::size_t j = i + 1; j < members.Cells.size(); ++j)
+      {
+        const std::size_t a = members.Cells[i], b = members.Cells[j];
+        if (members.Judge[j] && this->Touch(a, b, 0, this->PairTolerance(a, b)))
         {
-          found.push_back(a.Cell);
-          found.push_back(b.Cell);
+          found.push_back(a);
+          found.push_back(b);
         }
       }
     }
-  }
-
-  static bool ShareAPoint(const long long a[3], const long long b[3])
-  {
-    bool shared = false;
-    for (int i = 0; i < 3; ++i)
-    {
-      shared |= (a[i] == b[0]) | (a[i] == b[1]) | (a[i] == b[2]);
-    }
-    return shared;
   }
 
   // Flagged cell c against the never moved cells whose boxes overlap its own, each pair
@@ -890,6 +955,7 @@ private:
   double Low[3], High[3], BinSize = 1;
   long long Dims[3] = { 1, 1, 1 };
   std::vector<std::size_t> BinStart, BinCells;
+  bool NarrowIds = true; // point ids fit in 32 bits
 };
 
 CrossingSearch::CrossingSearch(const double* points, const long long* cellPoints, int cellSize,

@@ -9,6 +9,7 @@
 #include <array>
 #include <atomic>
 #include <memory>
+#include <utility>
 
 namespace m3c
 {
@@ -87,48 +88,77 @@ MaterialRegions NumberRegions(std::size_t numberOfPoints, const long long* cellP
   }
   const CompressedLists& around = cellsAround ? *cellsAround : built;
   ConcurrentSets sides(2 * numberOfCells);
-  std::vector<char> open(2 * numberOfCells, 0);
-  // Each cell looks across its facets (a triangle's edges, a segment's ends): at the other
-  // cells around the facet's first point that also hold its last. A pair of sides is
-  // joined from the smaller cell, and a side is open when no cell across some facet faces
-  // its material.
-  vtkSMPTools::For(0, numberOfCells,
+  // Written by several threads (a cell's facets are met at different points), rarely.
+  std::unique_ptr<std::atomic<char>[]> open(new std::atomic<char>[2 * numberOfCells]);
+  vtkSMPTools::For(0, 2 * numberOfCells,
     [&](std::size_t first, std::size_t past)
     {
-      for (std::size_t t = first; t < past; ++t)
+      for (std::size_t side = first; side < past; ++side)
       {
-        const long long* ids = cellPoints + cellSize * t;
-        for (int e = 0; e < cellSize; ++e)
+        open[side].store(0, std::memory_order_relaxed);
+      }
+    });
+  // Each facet (a triangle's edge, a segment's end) is met once, at its smallest point:
+  // there the cells around the point are grouped by the facet's other end. Within a
+  // group the sides facing one material are joined; a side whose material no other cell
+  // of the group faces is open.
+  vtkSMPTools::For(0, numberOfPoints,
+    [&](std::size_t first, std::size_t past)
+    {
+      std::vector<std::pair<long long, std::size_t>> facets; // (other end, cell)
+      for (std::size_t p = first; p < past; ++p)
+      {
+        const long long point = static_cast<long long>(p);
+        facets.clear();
+        for (std::size_t i = around.Start[p]; i < around.Start[p + 1]; ++i)
         {
-          const long long a = ids[e], b = cellSize == 3 ? ids[(e + 1) % 3] : a;
-          bool goesOn[2] = { false, false };
-          for (std::size_t i = around.Start[a]; i < around.Start[a + 1]; ++i)
+          const std::size_t cell = static_cast<std::size_t>(around.Items[i]);
+          const long long* ids = cellPoints + cellSize * cell;
+          for (int k = 0; k < cellSize; ++k)
           {
-            const std::size_t other = static_cast<std::size_t>(around.Items[i]);
-            const long long* otherIds = cellPoints + cellSize * other;
-            // Evaluated without branches: which neighbour holds b is hard to predict.
-            if (!((other != t) &
-                  ((otherIds[0] == b) | (otherIds[1] == b) | (otherIds[cellSize - 1] == b))))
+            if (cellSize == 2 ? ids[k] == point : ids[k] > point)
             {
-              continue;
+              facets.emplace_back(ids[k], cell);
             }
-            for (int side = 0; side < 2; ++side)
+          }
+        }
+        std::sort(facets.begin(), facets.end());
+        for (std::size_t begin = 0, end; begin < facets.size(); begin = end)
+        {
+          for (end = begin + 1; end < facets.size() && facets[end].first == facets[begin].first;)
+          {
+            ++end;
+          }
+          for (std::size_t i = begin; i < end; ++i)
+          {
+            const std::size_t t = facets[i].second;
+            bool goesOn[2] = { false, false };
+            for (std::size_t j = begin; j < end; ++j)
             {
-              for (int otherSide = 0; otherSide < 2; ++otherSide)
+              const std::size_t other = facets[j].second;
+              for (int side = 0; side < 2 && other != t; ++side)
               {
-                if (pairs[2 * t + side] == pairs[2 * other + otherSide])
+                for (int otherSide = 0; otherSide < 2; ++otherSide)
                 {
-                  goesOn[side] = true;
-                  if (t < other)
+                  if (pairs[2 * t + side] == pairs[2 * other + otherSide])
                   {
-                    sides.Join(2 * t + side, 2 * other + otherSide);
+                    goesOn[side] = true;
+                    if (t < other)
+                    {
+                      sides.Join(2 * t + side, 2 * other + otherSide);
+                    }
                   }
                 }
               }
             }
+            for (int side = 0; side < 2; ++side)
+            {
+              if (!goesOn[side])
+              {
+                open[2 * t + side].store(1, std::memory_order_relaxed);
+              }
+            }
           }
-          open[2 * t] |= !goesOn[0];
-          open[2 * t + 1] |= !goesOn[1];
         }
       }
     });
@@ -162,7 +192,7 @@ MaterialRegions NumberRegions(std::size_t numberOfPoints, const long long* cellP
   regions.Open.assign(static_cast<std::size_t>(count), 0);
   for (std::size_t side = 0; side < 2 * numberOfCells; ++side)
   {
-    regions.Open[regions.OfSide[side]] |= open[side];
+    regions.Open[regions.OfSide[side]] |= open[side].load(std::memory_order_relaxed);
   }
   return regions;
 }
