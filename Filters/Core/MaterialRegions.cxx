@@ -15,7 +15,7 @@ namespace m3c
 {
 namespace
 {
-// Union-find over triangle sides that several threads may join at once: a root is only
+// Union-find over cell sides that several threads may join at once: a root is only
 // ever linked below a smaller one, by compare-and-swap, so no cycle can form and the
 // components do not depend on the order of the unions.
 class ConcurrentSets
