@@ -144,6 +144,15 @@ float FloatAbove(double x)
                                      : std::nextafter(f, std::numeric_limits<float>::infinity());
 }
 
+// What the exact pair tests need of a cell besides its corners: its unit normal
+// (triangles) and the longest side of its box (near-contacts reach this times the
+// tolerance). Around a junction point each cell meets many others: computed once there.
+struct CellShape
+{
+  Vector Normal;
+  double Side;
+};
+
 // The cells of one bin as its pair loop reads them, one array per field, so that one
 // cell's tests against all later ones run in vector lanes. Index: point ids, as narrow
 // as the mesh allows (32-bit lanes match the boxes' floats).
@@ -231,13 +240,14 @@ public:
     this->Build();
     vtkSMPThreadLocal<std::vector<std::size_t>> found;
     // Pairs sharing points, around each point; pairs sharing none, in each bin.
+    vtkSMPThreadLocal<std::vector<CellShape>> shapes;
     vtkSMPTools::For(0, static_cast<long long>(this->Around.Start.size() - 1),
       [&](long long first, long long past)
       {
         std::vector<std::size_t>& local = found.Local();
         for (long long point = first; point < past; ++point)
         {
-          this->SearchAround(point, local);
+          this->SearchAround(point, shapes.Local(), local);
         }
       });
     if (this->NarrowIds)
@@ -281,13 +291,14 @@ public:
     std::sort(points.begin(), points.end());
     points.erase(std::unique(points.begin(), points.end()), points.end());
     vtkSMPThreadLocal<std::vector<std::size_t>> found;
+    vtkSMPThreadLocal<std::vector<CellShape>> shapes;
     vtkSMPTools::For(0, points.size(),
       [&](std::size_t first, std::size_t past)
       {
         std::vector<std::size_t>& local = found.Local();
         for (std::size_t i = first; i < past; ++i)
         {
-          this->SearchAround(points[i], local);
+          this->SearchAround(points[i], shapes.Local(), local);
         }
       });
     vtkSMPTools::For(0, flaggedCells.size(),
@@ -593,13 +604,14 @@ private:
     return shared;
   }
 
-  double PairTolerance(std::size_t a, std::size_t b) const
+  CellShape Shape(std::size_t c) const
   {
-    return this->Tolerance * std::max(this->Side(a), this->Side(b));
+    return { this->CellSize == 3 ? this->Normal(c) : Vector{ 0, 0, 0 }, this->Side(c) };
   }
 
   // Pairs around `point` that share points, each judged at its smallest shared point.
-  void SearchAround(long long point, std::vector<std::size_t>& found) const
+  void SearchAround(
+    long long point, std::vector<CellShape>& shapes, std::vector<std::size_t>& found) const
   {
     const std::size_t first = this->Around.Start[point], past = this->Around.Start[point + 1];
     if (this->Candidates &&
@@ -612,6 +624,11 @@ private:
     {
       return;
     }
+    shapes.resize(past - first);
+    for (std::size_t i = first; i < past; ++i)
+    {
+      shapes[i - first] = this->Shape(this->Around.Items[i]);
+    }
     for (std::size_t i = first; i < past; ++i)
     {
       for (std::size_t j = i + 1; j < past; ++j)
@@ -623,7 +640,7 @@ private:
         }
         long long smallest;
         const int shared = this->Shared(a, b, smallest);
-        if (smallest == point && this->Touch(a, b, shared, this->PairTolerance(a, b)))
+        if (smallest == point && this->Touch(a, b, shared, shapes[i - first], shapes[j - first]))
         {
           found.push_back(a);
           found.push_back(b);
@@ -763,7 +780,7 @@ private:
       for (std::size_t j = i + 1; j < members.Cells.size(); ++j)
       {
         const std::size_t a = members.Cells[i], b = members.Cells[j];
-        if (members.Judge[j] && this->Touch(a, b, 0, this->PairTolerance(a, b)))
+        if (members.Judge[j] && this->Touch(a, b, 0, this->Shape(a), this->Shape(b)))
         {
           found.push_back(a);
           found.push_back(b);
@@ -839,7 +856,7 @@ private:
   void JudgeUnshared(std::size_t a, std::size_t b, std::vector<std::size_t>& found) const
   {
     long long smallest;
-    if (this->Shared(a, b, smallest) == 0 && this->Touch(a, b, 0, this->PairTolerance(a, b)))
+    if (this->Shared(a, b, smallest) == 0 && this->Touch(a, b, 0, this->Shape(a), this->Shape(b)))
     {
       found.push_back(a);
       found.push_back(b);
@@ -847,7 +864,7 @@ private:
   }
 
   // Triangles a and b share exactly one point: do they meet beyond it?
-  bool WedgesMeetAt(std::size_t a, std::size_t b) const
+  bool WedgesMeetAt(std::size_t a, std::size_t b, const Vector& na, const Vector& nb) const
   {
     const long long* idsA = this->Cell(a);
     const long long* idsB = this->Cell(b);
@@ -862,12 +879,14 @@ private:
     }
     // Turned, not reflected, so that the shared point comes first.
     return WedgesMeet(Load(this->Point(idsA[i])), Load(this->Point(idsA[(i + 1) % 3])),
-      Load(this->Point(idsA[(i + 2) % 3])), this->Normal(a), Load(this->Point(idsB[(j + 1) % 3])),
-      Load(this->Point(idsB[(j + 2) % 3])), this->Normal(b), this->Tolerance);
+      Load(this->Point(idsA[(i + 2) % 3])), na, Load(this->Point(idsB[(j + 1) % 3])),
+      Load(this->Point(idsB[(j + 2) % 3])), nb, this->Tolerance);
   }
 
-  // Whether cells a and b, sharing `shared` point ids, touch anywhere else (within tol).
-  bool Touch(std::size_t a, std::size_t b, int shared, double tol) const
+  // Whether cells a and b, sharing `shared` point ids, touch anywhere else (within the
+  // tolerance times the larger side).
+  bool Touch(
+    std::size_t a, std::size_t b, int shared, const CellShape& sa, const CellShape& sb) const
   {
     if (shared == this->CellSize)
     {
@@ -875,8 +894,9 @@ private:
     }
     if (this->CellSize == 3 && shared == 1)
     {
-      return this->WedgesMeetAt(a, b);
+      return this->WedgesMeetAt(a, b, sa.Normal, sb.Normal);
     }
+    const double tol = this->Tolerance * std::max(sa.Side, sb.Side);
     // The corners, shared ones first and in the same order in both cells.
     const long long* idsA = this->Cell(a);
     const long long* idsB = this->Cell(b);
@@ -908,8 +928,8 @@ private:
       }
       return SegmentDistance(pa[0], pa[1], pb[0], pb[1]) <= tol;
     }
-    const Triangle ta{ { pa[0], pa[1], pa[2] }, this->Normal(a) };
-    const Triangle tb{ { pb[0], pb[1], pb[2] }, this->Normal(b) };
+    const Triangle ta{ { pa[0], pa[1], pa[2] }, sa.Normal };
+    const Triangle tb{ { pb[0], pb[1], pb[2] }, sb.Normal };
     if (shared == 2) // folded onto each other across the shared edge
     {
       const Vector edge = pa[1] - pa[0];
