@@ -63,6 +63,18 @@ vtkSmartPointer<vtkPolyData> Smooth(vtkPolyData* surface, const Configure& confi
   return output;
 }
 
+// The filter after a run with the default settings and the given method (its counters
+// are read after the run).
+vtkSmartPointer<vtkMultiMaterialSmooth> SmoothWithMethod(vtkPolyData* surface, bool sinc)
+{
+  auto smooth = vtkSmartPointer<vtkMultiMaterialSmooth>::New();
+  smooth->SetInputData(surface);
+  smooth->SetSmoothingMethod(
+    sinc ? vtkMultiMaterialSmooth::WINDOWED_SINC : vtkMultiMaterialSmooth::LAPLACIAN);
+  smooth->Update();
+  return smooth;
+}
+
 std::array<double, 3> PointOf(vtkPolyData* mesh, vtkIdType id)
 {
   std::array<double, 3> p;
@@ -301,11 +313,7 @@ TEST(Smoothing, RandomVolumesKeepTheContract)
     auto surface = Extract(mmtest::MakeImage<vtkTypeInt32Array>(dims, labels, geometry));
     for (const bool sinc : { true, false })
     {
-      vtkNew<vtkMultiMaterialSmooth> smooth;
-      smooth->SetInputData(surface);
-      smooth->SetSmoothingMethod(
-        sinc ? vtkMultiMaterialSmooth::WINDOWED_SINC : vtkMultiMaterialSmooth::LAPLACIAN);
-      smooth->Update();
+      const auto smooth = SmoothWithMethod(surface, sinc);
       vtkPolyData* smoothed = smooth->GetOutput();
       const auto report = mmtest::CheckInvariants(smoothed, 0);
       EXPECT_TRUE(report.ok()) << "seed " << seed << (sinc ? " windowed sinc: " : " Laplacian: ")
@@ -326,11 +334,7 @@ void ExpectRegionsKeepHalf(vtkPolyData* surface,
   const std::vector<double> before = measure(surface);
   for (const bool sinc : { true, false })
   {
-    vtkNew<vtkMultiMaterialSmooth> smooth;
-    smooth->SetInputData(surface);
-    smooth->SetSmoothingMethod(
-      sinc ? vtkMultiMaterialSmooth::WINDOWED_SINC : vtkMultiMaterialSmooth::LAPLACIAN);
-    smooth->Update();
+    const auto smooth = SmoothWithMethod(surface, sinc);
     vtkPolyData* smoothed = smooth->GetOutput();
     const std::vector<double> after = measure(smoothed);
     ASSERT_EQ(after.size(), before.size());
