@@ -8,11 +8,9 @@
 
 #include <algorithm>
 #include <array>
-#include <atomic>
 #include <cmath>
 #include <cstdint>
 #include <limits>
-#include <memory>
 #include <utility>
 
 namespace m3c
@@ -127,21 +125,6 @@ bool Overlap(const BoxEntry& a, const BoxEntry& b)
 {
   return (a.Low[0] <= b.High[0]) & (b.Low[0] <= a.High[0]) & (a.Low[1] <= b.High[1]) &
     (b.Low[1] <= a.High[1]) & (a.Low[2] <= b.High[2]) & (b.Low[2] <= a.High[2]);
-}
-
-// The largest float not above x, and the smallest not below it (a libm call per
-// coordinate would cost more than the rest of the box).
-float FloatBelow(double x)
-{
-  const float f = static_cast<float>(x);
-  return static_cast<double>(f) <= x ? f
-                                     : std::nextafter(f, -std::numeric_limits<float>::infinity());
-}
-float FloatAbove(double x)
-{
-  const float f = static_cast<float>(x);
-  return static_cast<double>(f) >= x ? f
-                                     : std::nextafter(f, std::numeric_limits<float>::infinity());
 }
 
 // What the exact pair tests need of a cell besides its corners: its unit normal
@@ -496,46 +479,18 @@ private:
           }
         }
       });
-    // Counting sort of (bin, cell) entries, the threads counting and filling at once;
-    // each bin's list is then sorted, so that it is the same for any number of threads.
+    // Each bin's list is sorted, so that it is the same for any number of threads.
     const std::size_t bins = static_cast<std::size_t>(binCount);
-    std::unique_ptr<std::atomic<std::size_t>[]> fill(new std::atomic<std::size_t>[bins]);
-    vtkSMPTools::For(0, bins,
-      [&](std::size_t first, std::size_t past)
+    ListByKeyInParallel(
+      bins, this->NumberOfCells,
+      [&](std::size_t c, auto&& visit)
       {
-        for (std::size_t b = first; b < past; ++b)
+        if (!this->Degenerate(c))
         {
-          fill[b].store(0, std::memory_order_relaxed);
+          this->ForEachBin(this->Boxes[c], visit);
         }
-      });
-    auto forEachEntry = [&](auto&& visit)
-    {
-      vtkSMPTools::For(0, this->NumberOfCells,
-        [&](std::size_t first, std::size_t past)
-        {
-          for (std::size_t c = first; c < past; ++c)
-          {
-            if (!this->Degenerate(c))
-            {
-              this->ForEachBin(this->Boxes[c], [&](std::size_t bin) { visit(bin, c); });
-            }
-          }
-        });
-    };
-    forEachEntry(
-      [&](std::size_t bin, std::size_t) { fill[bin].fetch_add(1, std::memory_order_relaxed); });
-    this->BinStart.resize(bins + 1);
-    std::size_t entries = 0;
-    for (std::size_t b = 0; b < bins; ++b)
-    {
-      this->BinStart[b] = entries;
-      entries += fill[b].load(std::memory_order_relaxed);
-      fill[b].store(this->BinStart[b], std::memory_order_relaxed);
-    }
-    this->BinStart[bins] = entries;
-    this->BinCells.resize(entries);
-    forEachEntry([&](std::size_t bin, std::size_t c)
-      { this->BinCells[fill[bin].fetch_add(1, std::memory_order_relaxed)] = c; });
+      },
+      this->BinStart, this->BinCells);
     vtkSMPTools::For(0, bins,
       [&](std::size_t first, std::size_t past)
       {

@@ -1,9 +1,13 @@
 // Compressed lists, and the ones the core builds most often: the cells around each point.
-// Plain C++, header only.
+// Plain C++ (vtkSMPTools for threads), header only.
 #ifndef m3c_CompressedLists_h
 #define m3c_CompressedLists_h
 
+#include <vtkSMPTools.h>
+
+#include <atomic>
 #include <cstddef>
+#include <memory>
 #include <vector>
 
 namespace m3c
@@ -44,6 +48,50 @@ CompressedLists CellsAroundPoints(std::size_t numberOfPoints, const long long* c
     }
   }
   return around;
+}
+
+/// Lists items 0 to numberOfItems - 1 under keys 0 to numberOfKeys - 1, in parallel:
+/// forKeysOf(i, visit) calls visit(key) once for each key of item i. A counting sort in
+/// which the threads count and fill at once, so each list comes in no particular order.
+/// Item is the integer type stored in `items`.
+template <typename Item, typename ForKeysOf>
+void ListByKeyInParallel(std::size_t numberOfKeys, std::size_t numberOfItems, ForKeysOf&& forKeysOf,
+  std::vector<std::size_t>& start, std::vector<Item>& items)
+{
+  std::unique_ptr<std::atomic<std::size_t>[]> fill(new std::atomic<std::size_t>[numberOfKeys]);
+  vtkSMPTools::For(0, numberOfKeys,
+    [&](std::size_t first, std::size_t past)
+    {
+      for (std::size_t k = first; k < past; ++k)
+      {
+        fill[k].store(0, std::memory_order_relaxed);
+      }
+    });
+  auto forEachEntry = [&](auto&& visit)
+  {
+    vtkSMPTools::For(0, numberOfItems,
+      [&](std::size_t first, std::size_t past)
+      {
+        for (std::size_t i = first; i < past; ++i)
+        {
+          forKeysOf(i, [&](std::size_t key) { visit(key, i); });
+        }
+      });
+  };
+  forEachEntry(
+    [&](std::size_t key, std::size_t) { fill[key].fetch_add(1, std::memory_order_relaxed); });
+  start.resize(numberOfKeys + 1);
+  std::size_t entries = 0;
+  for (std::size_t k = 0; k < numberOfKeys; ++k)
+  {
+    start[k] = entries;
+    entries += fill[k].load(std::memory_order_relaxed);
+    fill[k].store(start[k], std::memory_order_relaxed);
+  }
+  start[numberOfKeys] = entries;
+  items.resize(entries);
+  forEachEntry([&](std::size_t key, std::size_t i)
+    { items[fill[key].fetch_add(1, std::memory_order_relaxed)] = static_cast<Item>(i); });
 }
 }
 

@@ -1,5 +1,6 @@
 #include "Decimation.h"
 
+#include "CompressedLists.h"
 #include "MaterialRegions.h"
 #include "NodeClassification.h"
 #include "Vector3.h"
@@ -325,33 +326,15 @@ struct Quadric
   }
 };
 
-// A triangle in a TriangleGrid with its bounding box, rounded outwards to floats.
-struct GridEntry
+// Items (triangles, or the round's new triangles) bucketed by the cells of a uniform grid
+// that their bounding boxes overlap, in compressed rows. Built at once and in parallel:
+// rebuilding it each round costs less than keeping a changing one up to date.
+class BoxGrid
 {
-  Id Triangle;
-  float Box[6];
-
-  bool Overlaps(const double box[6]) const
-  {
-    return this->Box[0] <= box[1] && this->Box[1] >= box[0] && this->Box[2] <= box[3] &&
-      this->Box[3] >= box[2] && this->Box[4] <= box[5] && this->Box[5] >= box[4];
-  }
-};
-
-// Triangles bucketed by the grid cells their bounding boxes overlap; a triangle is
-// removed before it changes and inserted again after. Entries keep the boxes so that a
-// visit scans its cells without looking elsewhere.
-class TriangleGrid
-{
-  // The epoch lives with the entries' header: one cache miss fewer per cell visited.
-  struct Cell
-  {
-    int Epoch = 0;
-    std::vector<GridEntry> Entries;
-  };
-
 public:
-  void Reset(const double bounds[6], double cellSize, std::size_t maxCells)
+  // Sets the cells (about `cellSize` wide, at most maxCells of them, over `bounds`; boxes
+  // outside go to the border cells).
+  void Shape(const double bounds[6], double cellSize, std::size_t maxCells)
   {
     double size = cellSize;
     for (;;)
@@ -364,8 +347,7 @@ public:
       }
       if (cells <= maxCells)
       {
-        this->Cells.assign(cells, {});
-        this->Epoch = 0;
+        this->Start.assign(cells + 1, 0);
         break;
       }
       size *= 1.26;
@@ -376,69 +358,71 @@ public:
       this->Origin[k] = bounds[2 * k];
     }
   }
-  // Empties the grid at once; cells are cleared when next used.
-  void StartOver() { ++this->Epoch; }
-  void Insert(Id triangle, const double box[6])
+
+  // Fills the grid with items 0 to count - 1; boxOf(i, box) gives item i's box or false
+  // for an item left out. A cell lists its items in no particular order: whoever reads
+  // them must not depend on it.
+  template <typename BoxOf>
+  void Fill(std::size_t count, BoxOf&& boxOf)
   {
-    GridEntry entry{ triangle, {} };
-    for (int k = 0; k < 6; k += 2)
-    {
-      entry.Box[k] = std::nextafter(static_cast<float>(box[k]), -std::numeric_limits<float>::max());
-      entry.Box[k + 1] =
-        std::nextafter(static_cast<float>(box[k + 1]), std::numeric_limits<float>::max());
-    }
-    this->ForCells(box,
-      [&](long long index)
+    this->ItemBoxes.resize(6 * count);
+    vtkSMPTools::For(0, count,
+      [&](std::size_t first, std::size_t past)
       {
-        Cell& cell = this->Cells[index];
-        if (cell.Epoch != this->Epoch)
+        for (std::size_t i = first; i < past; ++i)
         {
-          cell.Entries.clear();
-          cell.Epoch = this->Epoch;
-        }
-        cell.Entries.push_back(entry);
-      });
-  }
-  void Remove(Id triangle, const double box[6])
-  {
-    this->ForCells(box,
-      [&](long long index)
-      {
-        Cell& cell = this->Cells[index];
-        if (cell.Epoch != this->Epoch)
-        {
-          return;
-        }
-        auto& entries = cell.Entries;
-        const auto found = std::find_if(entries.begin(), entries.end(),
-          [triangle](const GridEntry& e) { return e.Triangle == triangle; });
-        if (found != entries.end())
-        {
-          *found = entries.back();
-          entries.pop_back();
-        }
-      });
-  }
-  // Appends the entries whose boxes may overlap box; a triangle in several cells comes
-  // once per cell.
-  void Find(const double box[6], std::vector<GridEntry>& found) const
-  {
-    this->ForCells(box,
-      [&](long long index)
-      {
-        const Cell& cell = this->Cells[index];
-        if (cell.Epoch != this->Epoch)
-        {
-          return;
-        }
-        for (const GridEntry& e : cell.Entries)
-        {
-          if (e.Overlaps(box))
+          double box[6];
+          float* rounded = &this->ItemBoxes[6 * i];
+          if (!boxOf(i, box))
           {
-            found.push_back(e);
+            std::fill(rounded, rounded + 6, std::numeric_limits<float>::quiet_NaN());
+            continue;
+          }
+          for (int k = 0; k < 6; k += 2)
+          {
+            rounded[k] = FloatBelow(box[k]);
+            rounded[k + 1] = FloatAbove(box[k + 1]);
           }
         }
       });
+    ListByKeyInParallel(
+      this->Start.size() - 1, count,
+      [&](std::size_t i, auto&& visit)
+      {
+        const float* rounded = &this->ItemBoxes[6 * i];
+        if (!std::isnan(rounded[0]))
+        {
+          const double box[6] = { rounded[0], rounded[1], rounded[2], rounded[3], rounded[4],
+            rounded[5] };
+          this->ForCells(box, visit);
+        }
+      },
+      this->Start, this->Items);
+  }
+
+  // Calls visit(item) for each item whose box overlaps `box`, once per cell it shares.
+  template <typename Visit>
+  void Find(const double box[6], Visit&& visit) const
+  {
+    this->ForCells(box,
+      [&](std::size_t cell)
+      {
+        for (std::size_t k = this->Start[cell]; k < this->Start[cell + 1]; ++k)
+        {
+          const std::uint32_t item = this->Items[k];
+          if (this->Overlaps(item, box))
+          {
+            visit(static_cast<Id>(item));
+          }
+        }
+      });
+  }
+
+  bool Overlaps(Id item, const double box[6]) const
+  {
+    const float* b = &this->ItemBoxes[6 * static_cast<std::size_t>(item)];
+    return b[0] <= box[1] && b[1] >= box[0] && b[2] <= box[3] && b[3] >= box[2] && b[4] <= box[5] &&
+      b[5] >= box[4];
   }
 
 private:
@@ -459,12 +443,13 @@ private:
       for (long long y = low[1]; y <= high[1]; ++y)
         for (long long x = low[0]; x <= high[0]; ++x)
         {
-          function((z * this->Dims[1] + y) * this->Dims[0] + x);
+          function(static_cast<std::size_t>((z * this->Dims[1] + y) * this->Dims[0] + x));
         }
   }
 
-  std::vector<Cell> Cells;
-  int Epoch = 0;
+  std::vector<std::size_t> Start; // the items of cell c: Items[Start[c]] to Items[Start[c+1]]
+  std::vector<std::uint32_t> Items;
+  std::vector<float> ItemBoxes; // 6 per item, rounded outwards; NaN for one left out
   double Origin[3] = {};
   double Size = 1;
   long long Dims[3] = { 1, 1, 1 };
@@ -491,7 +476,7 @@ struct NewTriangle
 struct Scratch
 {
   std::vector<Id> Neighbours, Pairs, EdgePairs;
-  std::vector<GridEntry> Nearby;
+  std::vector<Id> Nearby;
   std::vector<Id> RingU, RingW;
   std::vector<std::pair<Id, Id>> LinkU, LinkV, Apexes;
   std::vector<Option> Options;
@@ -499,11 +484,19 @@ struct Scratch
   std::vector<std::pair<Id, double>> VolumeChanges; // (region, change), see RegionChanges
 };
 
+// A step chosen in a round: its node, the option that passed the checks against the mesh
+// before the round (with what it changes), and what became of it.
 struct Outcome
 {
-  bool Valid = false;
+  Id Node = 0;
+  bool Valid = false;    // an option passed the checks
+  bool Conflict = false; // a new triangle touches one of an earlier valid step of the round
+  bool Accepted = false; // to be applied
   Option Chosen{};
   float Error = 0;
+  std::size_t Removed = 0;                          // triangles the step removes
+  std::vector<NewTriangle> Fresh;                   // see Changed
+  std::vector<std::pair<Id, double>> VolumeChanges; // see RegionChanges
 };
 
 class Decimator
@@ -620,9 +613,10 @@ private:
       std::min({ a[2], b[2], c[2] }), std::max({ a[2], b[2], c[2] }) };
   }
 
-  // The grid of the live triangles, its cells about twice their mean edge (rebuilt as
-  // the triangles grow, so that a triangle stays in a few cells).
-  void BuildGrid(std::size_t liveTriangles)
+  // The grid's cells: about twice the mean edge of the live triangles, so that a triangle
+  // overlaps a few (reshaped as the triangles grow). The round's grid has the same cells
+  // or coarser ones, as many as it needs.
+  void ShapeGrid(std::size_t liveTriangles)
   {
     double bounds[6] = { Infinity, -Infinity, Infinity, -Infinity, Infinity, -Infinity };
     for (std::size_t p = 0; p < this->X.size(); ++p)
@@ -645,16 +639,20 @@ private:
       }
     }
     const double cellSize = 2.0 * edges / static_cast<double>(liveTriangles);
-    this->Grid.Reset(bounds, cellSize, 2 * liveTriangles + 1);
-    this->RoundGrid.Reset(bounds, cellSize, 2 * liveTriangles + 1);
-    for (std::size_t t = 0; t < this->Tri.size(); ++t)
-    {
-      if (this->TriAlive[t])
-      {
-        this->Grid.Insert(static_cast<Id>(t), this->Boxes[t].data());
-      }
-    }
+    this->Grid.Shape(bounds, cellSize, 2 * liveTriangles + 1);
+    std::copy(bounds, bounds + 6, this->GridBounds);
+    this->GridCellSize = cellSize;
     this->GridTriangles = liveTriangles;
+  }
+
+  void FillGrid()
+  {
+    this->Grid.Fill(this->Tri.size(),
+      [this](std::size_t t, double box[6])
+      {
+        std::copy(this->Boxes[t].begin(), this->Boxes[t].end(), box);
+        return this->TriAlive[t] != 0;
+      });
   }
 
   // The sorted distinct pairs of the triangles around u (all of them, or with `through`
@@ -786,8 +784,9 @@ private:
       { return a.Cost < b.Cost || (a.Cost == b.Cost && a.Keep < b.Keep); });
   }
 
-  // Priority of removing u (smaller first), infinity when u cannot go.
-  double NodeCost(Id u, Scratch& s) const
+  // Priority of removing u (smaller first), infinity when u cannot go. For the quadric
+  // method, notes u's best option: it stays the best until u is touched and costed again.
+  double NodeCost(Id u, Scratch& s)
   {
     if (this->Corner[u] || this->Around[u].empty())
     {
@@ -796,7 +795,12 @@ private:
     if (this->Settings.Method == DecimationMethod::EdgeCollapse)
     {
       this->OptionsOf(u, s);
-      return s.Options.empty() ? Infinity : s.Options.front().Cost;
+      if (s.Options.empty())
+      {
+        return Infinity;
+      }
+      this->Best[u] = s.Options.front();
+      return s.Options.front().Cost;
     }
     this->AllowedTargets(u, s);
     const V3 x = this->X[u];
@@ -1138,9 +1142,8 @@ private:
   }
 
   // True when no new triangle touches another new one or a current triangle near it
-  // (other than those the step replaces); with `inRound`, only the triangles changed in
-  // the current round are looked at.
-  bool StaysApart(Id u, const Option& option, bool inRound, Scratch& s) const
+  // (other than those the step replaces).
+  bool StaysApart(Id u, const Option& option, Scratch& s) const
   {
     if (s.Fresh.empty())
     {
@@ -1158,38 +1161,17 @@ private:
       }
     }
     s.Nearby.clear();
-    (inRound ? this->RoundGrid : this->Grid).Find(region, s.Nearby);
-    // One entry per triangle, with the union of its boxes: the round's grid may also hold
-    // the box of a triangle from before a second change in the round.
-    std::sort(s.Nearby.begin(), s.Nearby.end(),
-      [](const GridEntry& a, const GridEntry& b) { return a.Triangle < b.Triangle; });
-    std::size_t distinct = 0;
-    for (std::size_t k = 0; k < s.Nearby.size(); ++k)
-    {
-      if (distinct > 0 && s.Nearby[distinct - 1].Triangle == s.Nearby[k].Triangle)
-      {
-        GridEntry& last = s.Nearby[distinct - 1];
-        for (int c = 0; c < 6; c += 2)
-        {
-          last.Box[c] = std::min(last.Box[c], s.Nearby[k].Box[c]);
-          last.Box[c + 1] = std::max(last.Box[c + 1], s.Nearby[k].Box[c + 1]);
-        }
-      }
-      else
-      {
-        s.Nearby[distinct++] = s.Nearby[k];
-      }
-    }
-    s.Nearby.resize(distinct);
+    this->Grid.Find(region, [&](Id t) { s.Nearby.push_back(t); });
+    std::sort(s.Nearby.begin(), s.Nearby.end());
+    s.Nearby.erase(std::unique(s.Nearby.begin(), s.Nearby.end()), s.Nearby.end());
     for (std::size_t i = 0; i < s.Fresh.size(); ++i)
     {
       const NewTriangle& n = s.Fresh[i];
       double box[6];
       BoxOf(n, this->Tolerance, box);
-      for (const GridEntry& e : s.Nearby)
+      for (const Id t : s.Nearby)
       {
-        const Id t = e.Triangle;
-        if (!e.Overlaps(box) || this->Contains(t, u) ||
+        if (!this->Grid.Overlaps(t, box) || this->Contains(t, u) ||
           (option.Merge && this->Contains(t, option.Keep)))
         {
           continue;
@@ -1201,7 +1183,7 @@ private:
           return false;
         }
       }
-      for (std::size_t j = inRound ? s.Fresh.size() : i + 1; j < s.Fresh.size(); ++j)
+      for (std::size_t j = i + 1; j < s.Fresh.size(); ++j)
       {
         if (Touch(n.Corners, n.Ids, s.Fresh[j].Corners, s.Fresh[j].Ids, this->Tolerance))
         {
@@ -1404,7 +1386,13 @@ private:
   bool KeepsRegions(Id u, const Option& option, Scratch& s) const
   {
     this->RegionChanges(u, option, s);
-    for (const auto& [region, change] : s.VolumeChanges)
+    return this->KeepVolume(s.VolumeChanges);
+  }
+
+  // The regions keep a tenth of their input volume after these changes (see RegionChanges).
+  bool KeepVolume(const std::vector<std::pair<Id, double>>& changes) const
+  {
+    for (const auto& [region, change] : changes)
     {
       const double initial = this->RegionInitialVolume[region];
       if (initial != 0 && (this->RegionVolume[region] + change) / initial < 0.1)
@@ -1415,66 +1403,119 @@ private:
     return true;
   }
 
-  Outcome Check(Id u, Scratch& s) const
+  // True when some point of the triangles around p was marked in this round.
+  bool Near(const std::vector<int>& marks, Id p) const
   {
-    Outcome outcome;
-    this->OptionsOf(u, s);
-    const bool bounded = this->Settings.MaximumError < Infinity;
-    for (const Option& option : s.Options)
+    for (const Id t : this->Around[p])
     {
-      this->Changed(u, option, s.Fresh);
-      if (!this->KeepsTopology(u, option, s) || !this->KeepsNodeTypes(u, option.Keep, s) ||
-        !this->KeepsShape(s) || !this->KeepsRegions(u, option, s))
+      for (const Id q : this->Tri[t])
       {
-        continue;
-      }
-      double error = 0;
-      if (bounded)
-      {
-        error = this->PatchError(u, option, s);
-        if (!(error <= this->Settings.MaximumError))
+        if (marks[q] == this->Round)
         {
-          continue;
+          return true;
         }
       }
-      if (!this->StaysApart(u, option, false, s))
-      {
-        continue;
-      }
-      outcome.Valid = true;
-      outcome.Chosen = option;
-      outcome.Error = static_cast<float>(error);
-      return outcome;
     }
-    return outcome;
+    return false;
   }
 
-  // Removes u by `option`; returns the number of triangles removed. The nodes whose cost
-  // may change are appended to `touched`.
-  std::size_t Apply(Id u, const Option& option, float error, int round, std::vector<Id>& touched)
+  // The best option of outcome.Node that passes every check against the mesh as it is.
+  void Check(Scratch& s, Outcome& outcome) const
   {
-    const Id v = option.Keep;
-    std::size_t removed = 0;
-    std::vector<Id>& aroundV = this->Around[v];
-    auto unlist = [&](Id t) { this->Grid.Remove(t, this->Boxes[t].data()); };
-    std::for_each(this->Around[u].begin(), this->Around[u].end(), unlist);
-    if (option.Merge)
+    const Id u = outcome.Node;
+    outcome.Valid = outcome.Conflict = outcome.Accepted = false;
+    // The best option noted when u was costed usually passes; the others are listed only
+    // when it does not.
+    const bool noted = this->Settings.Method == DecimationMethod::EdgeCollapse;
+    if (noted && this->Passes(u, this->Best[u], s, outcome))
     {
-      for (const Id t : aroundV)
+      return;
+    }
+    this->OptionsOf(u, s);
+    for (const Option& option : s.Options)
+    {
+      if ((!noted || option.Keep != this->Best[u].Keep) && this->Passes(u, option, s, outcome))
       {
-        if (!this->Contains(t, u))
-        {
-          unlist(t);
-        }
+        return;
       }
     }
-    this->Moved.clear();
+  }
+
+  // Runs every check of removing u by `option`; on success, fills the outcome with it.
+  bool Passes(Id u, const Option& option, Scratch& s, Outcome& outcome) const
+  {
+    this->Changed(u, option, s.Fresh);
+    if (!this->KeepsTopology(u, option, s) || !this->KeepsNodeTypes(u, option.Keep, s) ||
+      !this->KeepsShape(s) || !this->KeepsRegions(u, option, s))
+    {
+      return false;
+    }
+    double error = 0;
+    if (this->Settings.MaximumError < Infinity)
+    {
+      error = this->PatchError(u, option, s);
+      if (!(error <= this->Settings.MaximumError))
+      {
+        return false;
+      }
+    }
+    if (!this->StaysApart(u, option, s))
+    {
+      return false;
+    }
+    outcome.Valid = true;
+    outcome.Chosen = option;
+    outcome.Error = static_cast<float>(error);
+    outcome.Removed = static_cast<std::size_t>(std::count_if(this->Around[u].begin(),
+      this->Around[u].end(), [&](Id t) { return this->Contains(t, option.Keep); }));
+    std::swap(outcome.Fresh, s.Fresh);
+    std::swap(outcome.VolumeChanges, s.VolumeChanges);
+    return true;
+  }
+
+  // Steps of a round are checked against the mesh before the round: a new triangle of a
+  // valid step may still touch a new triangle of an earlier one (their points differ).
+  bool MeetsEarlierStep(std::size_t step, const std::vector<Outcome>& outcomes,
+    const std::vector<std::pair<Id, Id>>& roundTriangles, Scratch& s) const
+  {
+    for (const NewTriangle& n : outcomes[step].Fresh)
+    {
+      double box[6];
+      BoxOf(n, this->Tolerance, box);
+      bool meets = false;
+      this->RoundGrid.Find(box,
+        [&](Id item)
+        {
+          const auto [other, k] = roundTriangles[item];
+          if (!meets && static_cast<std::size_t>(other) < step)
+          {
+            const NewTriangle& m = outcomes[other].Fresh[k];
+            meets = Touch(n.Corners, n.Ids, m.Corners, m.Ids, this->Tolerance);
+          }
+        });
+      if (meets)
+      {
+        return true;
+      }
+    }
+    return false;
+  }
+
+  // Removes outcome.Node by the chosen option. It changes only the step's locked points
+  // and their triangles, so steps of a round may be applied in parallel; the changed
+  // triangles (outcome.Fresh) still have to go into the grid. The nodes whose cost may
+  // change are appended to `touched`.
+  void Apply(const Outcome& outcome, std::vector<Id>& touched)
+  {
+    const Id u = outcome.Node;
+    const Option& option = outcome.Chosen;
+    const Id v = option.Keep;
+    std::vector<Id>& aroundV = this->Around[v];
     for (const Id t : this->Around[u])
     {
       if (this->Contains(t, v))
       {
         this->TriAlive[t] = 0;
-        ++removed;
         for (const Id p : this->Tri[t])
         {
           if (p != u)
@@ -1488,7 +1529,6 @@ private:
       {
         std::replace(this->Tri[t].begin(), this->Tri[t].end(), u, v);
         aroundV.push_back(t);
-        this->Moved.push_back(t);
       }
     }
     this->Around[u].clear();
@@ -1497,16 +1537,12 @@ private:
     if (option.Merge)
     {
       this->Quadrics[v] += this->Quadrics[u];
-      this->Moved = aroundV;
-      this->MovedRound[v] = round;
     }
     this->X[v] = option.Position;
-    for (const Id t : this->Moved)
+    for (const NewTriangle& n : outcome.Fresh)
     {
-      this->UpdateBox(t);
-      this->Grid.Insert(t, this->Boxes[t].data());
-      this->RoundGrid.Insert(t, this->Boxes[t].data());
-      this->TriError[t] = error;
+      this->UpdateBox(n.Triangle);
+      this->TriError[n.Triangle] = outcome.Error;
     }
     touched.push_back(v);
     for (const Id t : aroundV)
@@ -1516,7 +1552,6 @@ private:
         touched.push_back(p);
       }
     }
-    return removed;
   }
 
   const DecimationSettings Settings;
@@ -1525,22 +1560,26 @@ private:
   std::vector<std::array<Id, 3>> Keys;
   std::vector<std::uint8_t> Corner;
   std::vector<std::uint8_t> TriAlive, Alive, Stuck;
+  int Round = 0;
+  std::vector<int> LockRound;  // the last round in which a step locked the point (see Run)
+  std::vector<int> MovedRound; // the last round in which a merge moved the point
+  std::vector<Option> Best;    // see NodeCost
   std::vector<float> TriError;
   std::vector<std::vector<Id>> Around;
   std::vector<Id> NodeMaterialStart, NodeMaterials; // see MaterialsOf
   std::vector<Quadric> Quadrics;
-  std::vector<std::uint8_t> OutOfFirst;    // t's normal points out of material Keys[t][0]
-  std::vector<std::array<Id, 2>> Regions;  // see NumberRegions
-  std::vector<char> RegionOpen;            // has a border, see NumberRegions
-  std::vector<double> RegionVolume;        // enclosed, as now
-  std::vector<double> RegionInitialVolume; // as in the input; 0 for open regions
-  V3 VolumeOrigin{ 0, 0, 0 };              // near the surface, for fewer cancellations
-  std::vector<int> MovedRound;             // the last round in which a merge moved the node
-  std::vector<Id> Moved;
+  std::vector<std::uint8_t> OutOfFirst;     // t's normal points out of material Keys[t][0]
+  std::vector<std::array<Id, 2>> Regions;   // see NumberRegions
+  std::vector<char> RegionOpen;             // has a border, see NumberRegions
+  std::vector<double> RegionVolume;         // enclosed, as now
+  std::vector<double> RegionInitialVolume;  // as in the input; 0 for open regions
+  V3 VolumeOrigin{ 0, 0, 0 };               // near the surface, for fewer cancellations
   std::vector<std::array<double, 6>> Boxes; // see UpdateBox
-  TriangleGrid Grid;
-  TriangleGrid RoundGrid;        // the triangles changed in the current round
-  std::size_t GridTriangles = 0; // live triangles when the grid was built
+  BoxGrid Grid;                             // the live triangles, filled each round
+  BoxGrid RoundGrid;                        // the new triangles of the current round's valid steps
+  std::size_t GridTriangles = 0;            // live triangles when the grids were shaped
+  double GridBounds[6] = {};                // the points' bounds then
+  double GridCellSize = 1;                  // and the cell size
   double Tolerance = 0;
 };
 
@@ -1582,7 +1621,9 @@ DecimatedSurface Decimator::Run()
   this->TriAlive.assign(numberOfTriangles, 1);
   this->TriError.assign(numberOfTriangles, 0.0f);
   this->Stuck.assign(numberOfPoints, 0);
+  this->LockRound.assign(numberOfPoints, -1);
   this->MovedRound.assign(numberOfPoints, -1);
+  this->Best.resize(numberOfPoints);
 
   const double reduction = std::clamp(this->Settings.TargetReduction, 0.0, 1.0);
   const std::size_t target = static_cast<std::size_t>(
@@ -1608,7 +1649,7 @@ DecimatedSurface Decimator::Run()
     {
       this->UpdateBox(static_cast<Id>(t));
     }
-    this->BuildGrid(numberOfTriangles);
+    this->ShapeGrid(numberOfTriangles);
     if (this->Settings.Method == DecimationMethod::EdgeCollapse)
     {
       this->Quadrics.assign(numberOfPoints, {});
@@ -1644,16 +1685,18 @@ DecimatedSurface Decimator::Run()
     }
   }
   std::vector<std::uint8_t> isDirty(numberOfPoints, 0);
-  std::vector<int> locked(numberOfPoints, -1);
   vtkSMPThreadLocal<Scratch> scratch;
+  vtkSMPThreadLocal<std::vector<Id>> touched;
   std::vector<std::pair<double, Id>> candidates;
-  std::vector<Id> chosen, touched;
+  std::vector<Id> chosen;
   std::vector<Outcome> outcomes;
+  std::vector<std::pair<Id, Id>> roundTriangles; // (step, index in its Fresh)
+  std::vector<std::pair<Id, Id>> byNode;         // (node, step), checked in that order
   int resets = 0;
   bool appliedSinceReset = false;
   const std::size_t toRemove = numberOfTriangles - std::min(target, numberOfTriangles);
 
-  for (int round = 0; alive > target; ++round)
+  for (this->Round = 0; alive > target; ++this->Round)
   {
     if (this->Settings.AbortRequested && this->Settings.AbortRequested())
     {
@@ -1662,9 +1705,11 @@ DecimatedSurface Decimator::Run()
     }
     if (2 * alive <= this->GridTriangles)
     {
-      this->BuildGrid(alive);
+      this->ShapeGrid(alive);
     }
-    this->RoundGrid.StartOver();
+    this->FillGrid();
+    // Nodes in id order, which keeps the memory they read close together.
+    vtkSMPTools::Sort(dirty.begin(), dirty.end());
     vtkSMPTools::For(0, dirty.size(),
       [&](std::size_t first, std::size_t past)
       {
@@ -1701,99 +1746,149 @@ DecimatedSurface Decimator::Run()
       std::fill(this->Stuck.begin(), this->Stuck.end(), 0);
       continue;
     }
-    // The cheapest quarter, in (cost, id) order; nodes with disjoint closed neighbourhoods.
+    // The cheapest quarter, in (cost, id) order. Each chosen step locks the points of the
+    // triangles around its node, which no other step may lock. Then no two steps change
+    // the same triangle or point, and no step moves a point of another's new triangles,
+    // except for merges whose targets are neighbours (see below).
     const std::size_t considered =
       std::min(candidates.size(), std::max<std::size_t>(1024, candidates.size() / 4));
     std::nth_element(candidates.begin(), candidates.begin() + (considered - 1), candidates.end());
     vtkSMPTools::Sort(candidates.begin(), candidates.begin() + considered);
     const std::size_t budget = (alive - target + 1) / 2;
     chosen.clear();
-    Scratch& serial = scratch.Local();
     for (std::size_t i = 0; i < considered && chosen.size() < budget; ++i)
     {
       const Id u = candidates[i].second;
-      const auto& around = this->Around[u];
-      const bool free = std::none_of(around.begin(), around.end(),
-        [&](Id t)
-        {
-          const auto& ids = this->Tri[t];
-          return locked[ids[0]] == round || locked[ids[1]] == round || locked[ids[2]] == round;
-        });
-      if (free)
+      if (!this->Near(this->LockRound, u))
       {
-        for (const Id t : around)
+        for (const Id t : this->Around[u])
         {
           for (const Id p : this->Tri[t])
           {
-            locked[p] = round;
+            this->LockRound[p] = this->Round;
           }
         }
         chosen.push_back(u);
       }
     }
 
-    outcomes.assign(chosen.size(), Outcome{});
-    vtkSMPTools::For(0, chosen.size(),
+    outcomes.resize(chosen.size());
+    byNode.resize(chosen.size());
+    for (std::size_t i = 0; i < chosen.size(); ++i)
+    {
+      outcomes[i].Node = chosen[i];
+      byNode[i] = { chosen[i], static_cast<Id>(i) };
+    }
+    vtkSMPTools::Sort(byNode.begin(), byNode.end());
+    vtkSMPTools::For(0, byNode.size(),
       [&](std::size_t first, std::size_t past)
       {
         Scratch& s = scratch.Local();
         for (std::size_t i = first; i < past; ++i)
         {
-          outcomes[i] = this->Check(chosen[i], s);
+          this->Check(s, outcomes[byNode[i].second]);
         }
       });
-
-    touched.clear();
-    for (std::size_t i = 0; i < chosen.size() && alive > target; ++i)
+    roundTriangles.clear();
+    for (std::size_t i = 0; i < outcomes.size(); ++i)
     {
-      const Id u = chosen[i];
-      if (!outcomes[i].Valid)
+      if (outcomes[i].Valid)
       {
-        this->Stuck[u] = 1;
-        continue;
-      }
-      // Steps of one round were checked against the mesh before the round. Disjoint
-      // neighbourhoods keep them independent, except that a merge may have moved a
-      // neighbour of this step's target (check again in full) and that triangles changed
-      // in the round may now be near (check against those).
-      if (outcomes[i].Chosen.Merge)
-      {
-        this->NeighboursOf(outcomes[i].Chosen.Keep, serial.Neighbours);
-        if (std::any_of(serial.Neighbours.begin(), serial.Neighbours.end(),
-              [&](Id p) { return this->MovedRound[p] == round; }))
+        for (std::size_t k = 0; k < outcomes[i].Fresh.size(); ++k)
         {
-          outcomes[i] = this->Check(u, serial);
-          if (!outcomes[i].Valid)
-          {
-            continue;
-          }
+          roundTriangles.emplace_back(static_cast<Id>(i), static_cast<Id>(k));
         }
       }
-      // Steps of the round may share a region: its volume is checked again as it is now.
-      this->Changed(u, outcomes[i].Chosen, serial.Fresh);
-      if (!this->KeepsRegions(u, outcomes[i].Chosen, serial) ||
-        !this->StaysApart(u, outcomes[i].Chosen, true, serial))
+    }
+    this->RoundGrid.Shape(this->GridBounds, this->GridCellSize, 2 * roundTriangles.size() + 1);
+    this->RoundGrid.Fill(roundTriangles.size(),
+      [&](std::size_t i, double box[6])
+      {
+        BoxOf(outcomes[roundTriangles[i].first].Fresh[roundTriangles[i].second], 0.0, box);
+        return true;
+      });
+    vtkSMPTools::For(0, outcomes.size(),
+      [&](std::size_t first, std::size_t past)
+      {
+        Scratch& s = scratch.Local();
+        for (std::size_t i = first; i < past; ++i)
+        {
+          outcomes[i].Conflict =
+            outcomes[i].Valid && this->MeetsEarlierStep(i, outcomes, roundTriangles, s);
+        }
+      });
+    // In order: a merge is refused next to the target of an earlier one (both change the
+    // triangles between them), and steps of the round may share a region, whose volume
+    // is checked as it is after the earlier ones. Steps refused here try again next round;
+    // the first valid step always passes, so rounds make progress.
+    for (std::size_t i = 0; i < outcomes.size() && alive > target; ++i)
+    {
+      Outcome& outcome = outcomes[i];
+      if (!outcome.Valid)
+      {
+        this->Stuck[outcome.Node] = 1;
+        continue;
+      }
+      const bool merge = outcome.Chosen.Merge;
+      if (outcome.Conflict || (merge && this->Near(this->MovedRound, outcome.Chosen.Keep)) ||
+        !this->KeepVolume(outcome.VolumeChanges))
       {
         continue;
       }
-      for (const auto& [region, change] : serial.VolumeChanges)
+      if (merge)
+      {
+        this->MovedRound[outcome.Chosen.Keep] = this->Round;
+      }
+      for (const auto& [region, change] : outcome.VolumeChanges)
       {
         this->RegionVolume[region] += change;
       }
-      alive -= this->Apply(u, outcomes[i].Chosen, outcomes[i].Error, round, touched);
+      alive -= outcome.Removed;
+      outcome.Accepted = true;
       appliedSinceReset = true;
     }
-    for (const Id p : touched)
-    {
-      if (this->Alive[p])
+    vtkSMPTools::For(0, outcomes.size(),
+      [&](std::size_t first, std::size_t past)
       {
-        this->Stuck[p] = 0;
-        if (!isDirty[p] && !this->Corner[p])
+        std::vector<Id>& mine = touched.Local();
+        for (std::size_t i = first; i < past; ++i)
         {
-          isDirty[p] = 1;
-          dirty.push_back(p);
+          if (outcomes[i].Accepted)
+          {
+            this->Apply(outcomes[i], mine);
+          }
+        }
+      });
+    if (getenv("DECDBG"))
+    {
+      long v = 0, c = 0, a = 0, mg = 0;
+      for (auto& o : outcomes)
+      {
+        v += o.Valid;
+        c += o.Conflict;
+        a += o.Accepted;
+        mg += o.Valid && o.Chosen.Merge;
+      }
+      fprintf(stderr,
+        "round %d alive %zu cand %zu considered %zu budget %zu chosen %zu valid %ld conflict %ld "
+        "accepted %ld merges %ld\n",
+        this->Round, alive, candidates.size(), considered, budget, chosen.size(), v, c, a, mg);
+    }
+    for (std::vector<Id>& list : touched)
+    {
+      for (const Id p : list)
+      {
+        if (this->Alive[p])
+        {
+          this->Stuck[p] = 0;
+          if (!isDirty[p] && !this->Corner[p])
+          {
+            isDirty[p] = 1;
+            dirty.push_back(p);
+          }
         }
       }
+      list.clear();
     }
     if (this->Settings.Progress && toRemove > 0)
     {

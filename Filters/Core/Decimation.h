@@ -25,8 +25,10 @@
 // the volume it encloses in the input.
 //
 // Steps run in rounds: costs of changed nodes are computed in parallel, the cheapest
-// nodes with disjoint neighbourhoods are chosen in (cost, id) order, checked in parallel
-// and applied serially in that order, so the result does not depend on the thread count.
+// nodes with disjoint neighbourhoods are chosen in (cost, id) order and checked in
+// parallel against the mesh before the round; a serial pass in that order refuses the
+// few that would meet an earlier step of the round, and the rest are applied in
+// parallel. The result does not depend on the thread count.
 // Plain C++ (vtkSMPTools for threads), no pipeline.
 #ifndef m3c_Decimation_h
 #define m3c_Decimation_h

@@ -1,11 +1,13 @@
-// Small 3D vector arithmetic and segment distances shared by the core's geometry
-// (crossing search, decimation, volume-mesh export, measures). Plain C++, header only.
+// Small 3D vector arithmetic, segment distances and float rounding shared by the core's
+// geometry (crossing search, decimation, volume-mesh export, measures). Plain C++,
+// header only.
 #ifndef m3c_Vector3_h
 #define m3c_Vector3_h
 
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 
 namespace m3c
 {
@@ -91,6 +93,21 @@ inline double SegmentDistance(
     }
   }
   return Norm((p + u * d1) - (r + v * d2));
+}
+
+// The largest float not above x, and the smallest not below it, for float boxes that
+// hold their double ones (a libm call per coordinate would cost more than the rest).
+inline float FloatBelow(double x)
+{
+  const float f = static_cast<float>(x);
+  return static_cast<double>(f) <= x ? f
+                                     : std::nextafter(f, -std::numeric_limits<float>::infinity());
+}
+inline float FloatAbove(double x)
+{
+  const float f = static_cast<float>(x);
+  return static_cast<double>(f) >= x ? f
+                                     : std::nextafter(f, std::numeric_limits<float>::infinity());
 }
 }
 
