@@ -326,9 +326,11 @@ struct Quadric
   }
 };
 
-// Items (triangles, or the round's new triangles) bucketed by the cells of a uniform grid
+// Items (triangles, or the round's steps) bucketed by the cells of a uniform grid
 // that their bounding boxes overlap, in compressed rows. Built at once and in parallel:
 // rebuilding it each round costs less than keeping a changing one up to date.
+using FloatBox = std::array<float, 6>; // xmin xmax ymin ymax zmin zmax
+
 class BoxGrid
 {
 public:
@@ -359,41 +361,33 @@ public:
     }
   }
 
-  // Fills the grid with items 0 to count - 1; boxOf(i, box) gives item i's box or false
-  // for an item left out. A cell lists its items in no particular order: whoever reads
-  // them must not depend on it.
-  template <typename BoxOf>
-  void Fill(std::size_t count, BoxOf&& boxOf)
+  // A box of floats that holds the given one (what Fill takes), or with `keep` false, the
+  // box of an item left out.
+  static FloatBox Rounded(const double box[6], bool keep = true)
   {
-    this->ItemBoxes.resize(6 * count);
-    vtkSMPTools::For(0, count,
-      [&](std::size_t first, std::size_t past)
-      {
-        for (std::size_t i = first; i < past; ++i)
-        {
-          double box[6];
-          float* rounded = &this->ItemBoxes[6 * i];
-          if (!boxOf(i, box))
-          {
-            std::fill(rounded, rounded + 6, std::numeric_limits<float>::quiet_NaN());
-            continue;
-          }
-          for (int k = 0; k < 6; k += 2)
-          {
-            rounded[k] = FloatBelow(box[k]);
-            rounded[k + 1] = FloatAbove(box[k + 1]);
-          }
-        }
-      });
+    FloatBox rounded;
+    for (int k = 0; k < 6; k += 2)
+    {
+      rounded[k] = keep ? FloatBelow(box[k]) : std::numeric_limits<float>::quiet_NaN();
+      rounded[k + 1] = keep ? FloatAbove(box[k + 1]) : rounded[k];
+    }
+    return rounded;
+  }
+
+  // Fills the grid with items 0 to count - 1 and their boxes (see Rounded), which must
+  // stay in place while the grid is used. A cell lists its items in no particular order:
+  // whoever reads them must not depend on it.
+  void Fill(std::size_t count, const FloatBox* boxes)
+  {
+    this->ItemBoxes = boxes;
     ListByKeyInParallel(
       this->Start.size() - 1, count,
       [&](std::size_t i, auto&& visit)
       {
-        const float* rounded = &this->ItemBoxes[6 * i];
-        if (!std::isnan(rounded[0]))
+        const FloatBox& b = boxes[i];
+        if (!std::isnan(b[0]))
         {
-          const double box[6] = { rounded[0], rounded[1], rounded[2], rounded[3], rounded[4],
-            rounded[5] };
+          const double box[6] = { b[0], b[1], b[2], b[3], b[4], b[5] };
           this->ForCells(box, visit);
         }
       },
@@ -420,7 +414,7 @@ public:
 
   bool Overlaps(Id item, const double box[6]) const
   {
-    const float* b = &this->ItemBoxes[6 * static_cast<std::size_t>(item)];
+    const FloatBox& b = this->ItemBoxes[item];
     return b[0] <= box[1] && b[1] >= box[0] && b[2] <= box[3] && b[3] >= box[2] && b[4] <= box[5] &&
       b[5] >= box[4];
   }
@@ -449,7 +443,7 @@ private:
 
   std::vector<std::size_t> Start; // the items of cell c: Items[Start[c]] to Items[Start[c+1]]
   std::vector<std::uint32_t> Items;
-  std::vector<float> ItemBoxes; // 6 per item, rounded outwards; NaN for one left out
+  const FloatBox* ItemBoxes = nullptr; // see Fill
   double Origin[3] = {};
   double Size = 1;
   long long Dims[3] = { 1, 1, 1 };
@@ -602,15 +596,17 @@ private:
     return this->Tri[t][0] == p || this->Tri[t][1] == p || this->Tri[t][2] == p;
   }
 
-  // Keeps Boxes[t] the bounding box of t's current corners.
+  // Keeps Boxes[t] the bounding box of t's current corners, or a left-out one when t is
+  // dead.
   void UpdateBox(Id t)
   {
     const V3& a = this->X[this->Tri[t][0]];
     const V3& b = this->X[this->Tri[t][1]];
     const V3& c = this->X[this->Tri[t][2]];
-    this->Boxes[t] = { std::min({ a[0], b[0], c[0] }), std::max({ a[0], b[0], c[0] }),
+    const double box[6] = { std::min({ a[0], b[0], c[0] }), std::max({ a[0], b[0], c[0] }),
       std::min({ a[1], b[1], c[1] }), std::max({ a[1], b[1], c[1] }),
       std::min({ a[2], b[2], c[2] }), std::max({ a[2], b[2], c[2] }) };
+    this->Boxes[t] = BoxGrid::Rounded(box, this->TriAlive[t] != 0);
   }
 
   // The grid's cells: about twice the mean edge of the live triangles, so that a triangle
@@ -643,16 +639,6 @@ private:
     std::copy(bounds, bounds + 6, this->GridBounds);
     this->GridCellSize = cellSize;
     this->GridTriangles = liveTriangles;
-  }
-
-  void FillGrid()
-  {
-    this->Grid.Fill(this->Tri.size(),
-      [this](std::size_t t, double box[6])
-      {
-        std::copy(this->Boxes[t].begin(), this->Boxes[t].end(), box);
-        return this->TriAlive[t] != 0;
-      });
   }
 
   // The sorted distinct pairs of the triangles around u (all of them, or with `through`
@@ -1141,6 +1127,26 @@ private:
     box[5] = std::max({ n.Corners[0][2], n.Corners[1][2], n.Corners[2][2] }) + margin;
   }
 
+  // The union of the triangles' boxes, widened by margin.
+  static void RegionOf(const std::vector<NewTriangle>& triangles, double margin, double region[6])
+  {
+    std::fill(region, region + 6, Infinity);
+    for (int k = 1; k < 6; k += 2)
+    {
+      region[k] = -Infinity;
+    }
+    for (const NewTriangle& n : triangles)
+    {
+      double box[6];
+      BoxOf(n, margin, box);
+      for (int k = 0; k < 3; ++k)
+      {
+        region[2 * k] = std::min(region[2 * k], box[2 * k]);
+        region[2 * k + 1] = std::max(region[2 * k + 1], box[2 * k + 1]);
+      }
+    }
+  }
+
   // True when no new triangle touches another new one or a current triangle near it
   // (other than those the step replaces).
   bool StaysApart(Id u, const Option& option, Scratch& s) const
@@ -1149,17 +1155,8 @@ private:
     {
       return true; // nothing new can touch anything (and the region below would stay +-inf)
     }
-    double region[6] = { Infinity, -Infinity, Infinity, -Infinity, Infinity, -Infinity };
-    for (const NewTriangle& n : s.Fresh)
-    {
-      double box[6];
-      BoxOf(n, this->Tolerance, box);
-      for (int k = 0; k < 3; ++k)
-      {
-        region[2 * k] = std::min(region[2 * k], box[2 * k]);
-        region[2 * k + 1] = std::max(region[2 * k + 1], box[2 * k + 1]);
-      }
-    }
+    double region[6];
+    RegionOf(s.Fresh, this->Tolerance, region);
     s.Nearby.clear();
     this->Grid.Find(region, [&](Id t) { s.Nearby.push_back(t); });
     std::sort(s.Nearby.begin(), s.Nearby.end());
@@ -1475,27 +1472,39 @@ private:
 
   // Steps of a round are checked against the mesh before the round: a new triangle of a
   // valid step may still touch a new triangle of an earlier one (their points differ).
-  bool MeetsEarlierStep(std::size_t step, const std::vector<Outcome>& outcomes,
-    const std::vector<std::pair<Id, Id>>& roundTriangles, Scratch& s) const
+  bool MeetsEarlierStep(std::size_t step, const std::vector<Outcome>& outcomes, Scratch& s) const
   {
-    for (const NewTriangle& n : outcomes[step].Fresh)
-    {
-      double box[6];
-      BoxOf(n, this->Tolerance, box);
-      bool meets = false;
-      this->RoundGrid.Find(box,
-        [&](Id item)
-        {
-          const auto [other, k] = roundTriangles[item];
-          if (!meets && static_cast<std::size_t>(other) < step)
-          {
-            const NewTriangle& m = outcomes[other].Fresh[k];
-            meets = Touch(n.Corners, n.Ids, m.Corners, m.Ids, this->Tolerance);
-          }
-        });
-      if (meets)
+    const std::vector<NewTriangle>& mine = outcomes[step].Fresh;
+    double region[6];
+    RegionOf(mine, this->Tolerance, region);
+    s.Nearby.clear();
+    this->RoundGrid.Find(region,
+      [&](Id other)
       {
-        return true;
+        if (static_cast<std::size_t>(other) < step)
+        {
+          s.Nearby.push_back(other);
+        }
+      });
+    std::sort(s.Nearby.begin(), s.Nearby.end());
+    s.Nearby.erase(std::unique(s.Nearby.begin(), s.Nearby.end()), s.Nearby.end());
+    for (const Id other : s.Nearby)
+    {
+      for (const NewTriangle& n : mine)
+      {
+        double box[6];
+        BoxOf(n, this->Tolerance, box);
+        for (const NewTriangle& m : outcomes[other].Fresh)
+        {
+          double theirs[6];
+          BoxOf(m, 0.0, theirs);
+          const bool overlap = box[0] <= theirs[1] && theirs[0] <= box[1] && box[2] <= theirs[3] &&
+            theirs[2] <= box[3] && box[4] <= theirs[5] && theirs[4] <= box[5];
+          if (overlap && Touch(n.Corners, n.Ids, m.Corners, m.Ids, this->Tolerance))
+          {
+            return true;
+          }
+        }
       }
     }
     return false;
@@ -1516,6 +1525,7 @@ private:
       if (this->Contains(t, v))
       {
         this->TriAlive[t] = 0;
+        this->UpdateBox(t);
         for (const Id p : this->Tri[t])
         {
           if (p != u)
@@ -1568,18 +1578,18 @@ private:
   std::vector<std::vector<Id>> Around;
   std::vector<Id> NodeMaterialStart, NodeMaterials; // see MaterialsOf
   std::vector<Quadric> Quadrics;
-  std::vector<std::uint8_t> OutOfFirst;     // t's normal points out of material Keys[t][0]
-  std::vector<std::array<Id, 2>> Regions;   // see NumberRegions
-  std::vector<char> RegionOpen;             // has a border, see NumberRegions
-  std::vector<double> RegionVolume;         // enclosed, as now
-  std::vector<double> RegionInitialVolume;  // as in the input; 0 for open regions
-  V3 VolumeOrigin{ 0, 0, 0 };               // near the surface, for fewer cancellations
-  std::vector<std::array<double, 6>> Boxes; // see UpdateBox
-  BoxGrid Grid;                             // the live triangles, filled each round
-  BoxGrid RoundGrid;                        // the new triangles of the current round's valid steps
-  std::size_t GridTriangles = 0;            // live triangles when the grids were shaped
-  double GridBounds[6] = {};                // the points' bounds then
-  double GridCellSize = 1;                  // and the cell size
+  std::vector<std::uint8_t> OutOfFirst;    // t's normal points out of material Keys[t][0]
+  std::vector<std::array<Id, 2>> Regions;  // see NumberRegions
+  std::vector<char> RegionOpen;            // has a border, see NumberRegions
+  std::vector<double> RegionVolume;        // enclosed, as now
+  std::vector<double> RegionInitialVolume; // as in the input; 0 for open regions
+  V3 VolumeOrigin{ 0, 0, 0 };              // near the surface, for fewer cancellations
+  std::vector<FloatBox> Boxes;             // see UpdateBox
+  BoxGrid Grid;                            // the live triangles, filled each round
+  BoxGrid RoundGrid;             // the valid steps of the round, by their new triangles' region
+  std::size_t GridTriangles = 0; // live triangles when the grids were shaped
+  double GridBounds[6] = {};     // the points' bounds then
+  double GridCellSize = 1;       // and the cell size
   double Tolerance = 0;
 };
 
@@ -1690,8 +1700,8 @@ DecimatedSurface Decimator::Run()
   std::vector<std::pair<double, Id>> candidates;
   std::vector<Id> chosen;
   std::vector<Outcome> outcomes;
-  std::vector<std::pair<Id, Id>> roundTriangles; // (step, index in its Fresh)
-  std::vector<std::pair<Id, Id>> byNode;         // (node, step), checked in that order
+  std::vector<std::pair<Id, Id>> byNode; // (node, step), checked in that order
+  std::vector<FloatBox> roundRegions;    // of the steps' new triangles
   int resets = 0;
   bool appliedSinceReset = false;
   const std::size_t toRemove = numberOfTriangles - std::min(target, numberOfTriangles);
@@ -1707,7 +1717,7 @@ DecimatedSurface Decimator::Run()
     {
       this->ShapeGrid(alive);
     }
-    this->FillGrid();
+    this->Grid.Fill(this->Tri.size(), this->Boxes.data());
     // Nodes in id order, which keeps the memory they read close together.
     vtkSMPTools::Sort(dirty.begin(), dirty.end());
     vtkSMPTools::For(0, dirty.size(),
@@ -1789,32 +1799,27 @@ DecimatedSurface Decimator::Run()
           this->Check(s, outcomes[byNode[i].second]);
         }
       });
-    roundTriangles.clear();
-    for (std::size_t i = 0; i < outcomes.size(); ++i)
-    {
-      if (outcomes[i].Valid)
+    this->RoundGrid.Shape(this->GridBounds, this->GridCellSize, 2 * outcomes.size() + 1);
+    roundRegions.resize(outcomes.size());
+    vtkSMPTools::For(0, outcomes.size(),
+      [&](std::size_t first, std::size_t past)
       {
-        for (std::size_t k = 0; k < outcomes[i].Fresh.size(); ++k)
+        for (std::size_t i = first; i < past; ++i)
         {
-          roundTriangles.emplace_back(static_cast<Id>(i), static_cast<Id>(k));
+          double region[6];
+          RegionOf(outcomes[i].Fresh, 0.0, region);
+          roundRegions[i] =
+            BoxGrid::Rounded(region, outcomes[i].Valid && !outcomes[i].Fresh.empty());
         }
-      }
-    }
-    this->RoundGrid.Shape(this->GridBounds, this->GridCellSize, 2 * roundTriangles.size() + 1);
-    this->RoundGrid.Fill(roundTriangles.size(),
-      [&](std::size_t i, double box[6])
-      {
-        BoxOf(outcomes[roundTriangles[i].first].Fresh[roundTriangles[i].second], 0.0, box);
-        return true;
       });
+    this->RoundGrid.Fill(outcomes.size(), roundRegions.data());
     vtkSMPTools::For(0, outcomes.size(),
       [&](std::size_t first, std::size_t past)
       {
         Scratch& s = scratch.Local();
         for (std::size_t i = first; i < past; ++i)
         {
-          outcomes[i].Conflict =
-            outcomes[i].Valid && this->MeetsEarlierStep(i, outcomes, roundTriangles, s);
+          outcomes[i].Conflict = outcomes[i].Valid && this->MeetsEarlierStep(i, outcomes, s);
         }
       });
     // In order: a merge is refused next to the target of an earlier one (both change the
