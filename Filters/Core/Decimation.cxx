@@ -1864,21 +1864,6 @@ DecimatedSurface Decimator::Run()
           }
         }
       });
-    if (getenv("DECDBG"))
-    {
-      long v = 0, c = 0, a = 0, mg = 0;
-      for (auto& o : outcomes)
-      {
-        v += o.Valid;
-        c += o.Conflict;
-        a += o.Accepted;
-        mg += o.Valid && o.Chosen.Merge;
-      }
-      fprintf(stderr,
-        "round %d alive %zu cand %zu considered %zu budget %zu chosen %zu valid %ld conflict %ld "
-        "accepted %ld merges %ld\n",
-        this->Round, alive, candidates.size(), considered, budget, chosen.size(), v, c, a, mg);
-    }
     for (std::vector<Id>& list : touched)
     {
       for (const Id p : list)
