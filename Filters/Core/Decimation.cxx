@@ -1475,6 +1475,10 @@ private:
   bool MeetsEarlierStep(std::size_t step, const std::vector<Outcome>& outcomes, Scratch& s) const
   {
     const std::vector<NewTriangle>& mine = outcomes[step].Fresh;
+    if (mine.empty())
+    {
+      return false; // only triangles go: nothing new can touch anything
+    }
     double region[6];
     RegionOf(mine, this->Tolerance, region);
     s.Nearby.clear();
