@@ -326,10 +326,11 @@ struct Quadric
   }
 };
 
+using FloatBox = std::array<float, 6>; // xmin xmax ymin ymax zmin zmax
+
 // Items (triangles, or the round's steps) bucketed by the cells of a uniform grid
 // that their bounding boxes overlap, in compressed rows. Built at once and in parallel:
 // rebuilding it each round costs less than keeping a changing one up to date.
-using FloatBox = std::array<float, 6>; // xmin xmax ymin ymax zmin zmax
 
 class BoxGrid
 {
@@ -363,7 +364,7 @@ public:
 
   // A box of floats that holds the given one (what Fill takes), or with `keep` false, the
   // box of an item left out.
-  static FloatBox Rounded(const double box[6], bool keep = true)
+  static FloatBox Rounded(const double box[6], bool keep)
   {
     FloatBox rounded;
     for (int k = 0; k < 6; k += 2)
@@ -385,11 +386,8 @@ public:
       [&](std::size_t i, auto&& visit)
       {
         const FloatBox& b = boxes[i];
-        if (!std::isnan(b[0]))
-        {
-          const double box[6] = { b[0], b[1], b[2], b[3], b[4], b[5] };
-          this->ForCells(box, visit);
-        }
+        const double box[6] = { b[0], b[1], b[2], b[3], b[4], b[5] };
+        this->ForCells(box, visit);
       },
       this->Start, this->Items);
   }
@@ -426,12 +424,16 @@ private:
     long long low[3], high[3];
     for (int k = 0; k < 3; ++k)
     {
-      low[k] =
-        std::clamp(static_cast<long long>(std::floor((box[2 * k] - this->Origin[k]) / this->Size)),
-          0LL, this->Dims[k] - 1);
-      high[k] = std::clamp(
-        static_cast<long long>(std::floor((box[2 * k + 1] - this->Origin[k]) / this->Size)), 0LL,
-        this->Dims[k] - 1);
+      if (!(box[2 * k] <= box[2 * k + 1]))
+      {
+        return; // an empty box (the union of none) or a left-out item (NaN): no cell
+      }
+      // Clamped before the conversion, which far or infinite sides would overflow.
+      const double last = static_cast<double>(this->Dims[k] - 1);
+      low[k] = static_cast<long long>(
+        std::clamp(std::floor((box[2 * k] - this->Origin[k]) / this->Size), 0.0, last));
+      high[k] = static_cast<long long>(
+        std::clamp(std::floor((box[2 * k + 1] - this->Origin[k]) / this->Size), 0.0, last));
     }
     for (long long z = low[2]; z <= high[2]; ++z)
       for (long long y = low[1]; y <= high[1]; ++y)
@@ -1151,11 +1153,7 @@ private:
   // (other than those the step replaces).
   bool StaysApart(Id u, const Option& option, Scratch& s) const
   {
-    if (s.Fresh.empty())
-    {
-      return true; // nothing new can touch anything (and the region below would stay +-inf)
-    }
-    double region[6];
+    double region[6]; // empty when only triangles go: then nothing is near
     RegionOf(s.Fresh, this->Tolerance, region);
     s.Nearby.clear();
     this->Grid.Find(region, [&](Id t) { s.Nearby.push_back(t); });
@@ -1475,11 +1473,7 @@ private:
   bool MeetsEarlierStep(std::size_t step, const std::vector<Outcome>& outcomes, Scratch& s) const
   {
     const std::vector<NewTriangle>& mine = outcomes[step].Fresh;
-    if (mine.empty())
-    {
-      return false; // only triangles go: nothing new can touch anything
-    }
-    double region[6];
+    double region[6]; // empty when only triangles go: then no step is near
     RegionOf(mine, this->Tolerance, region);
     s.Nearby.clear();
     this->RoundGrid.Find(region,
@@ -1515,9 +1509,9 @@ private:
   }
 
   // Removes outcome.Node by the chosen option. It changes only the step's locked points
-  // and their triangles, so steps of a round may be applied in parallel; the changed
-  // triangles (outcome.Fresh) still have to go into the grid. The nodes whose cost may
-  // change are appended to `touched`.
+  // and their triangles (boxes included: the next round's grid reads them), so steps of
+  // a round may be applied in parallel. The nodes whose cost may change are appended to
+  // `touched`.
   void Apply(const Outcome& outcome, std::vector<Id>& touched)
   {
     const Id u = outcome.Node;
@@ -1812,8 +1806,7 @@ DecimatedSurface Decimator::Run()
         {
           double region[6];
           RegionOf(outcomes[i].Fresh, 0.0, region);
-          roundRegions[i] =
-            BoxGrid::Rounded(region, outcomes[i].Valid && !outcomes[i].Fresh.empty());
+          roundRegions[i] = BoxGrid::Rounded(region, outcomes[i].Valid);
         }
       });
     this->RoundGrid.Fill(outcomes.size(), roundRegions.data());
