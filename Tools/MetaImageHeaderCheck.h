@@ -17,7 +17,10 @@
 // 255 characters (blanks before the separator included), and NDims a whole number from
 // 1 to 10, MetaIO's limit. Compressed data must come with its CompressedDataSize:
 // without it MetaIO measures the file, and on a stream that failed it gets a size near
-// 2^63 and allocates it. Returns the problem, or "" for a header MetaIO can take.
+// 2^63 and allocates it. An ElementDataFile with a '%' is a file name pattern, which
+// MetaIO hands to its printf-style formatting unchecked: a malformed one throws out of the
+// reader or reads garbage, and m3c reads one data file anyway, so a '%' is refused.
+// Returns the problem, or "" for a header MetaIO can take.
 inline std::string MetaImageHeaderProblem(const std::string& path)
 {
   std::ifstream in(path, std::ios::binary);
@@ -71,6 +74,11 @@ inline std::string MetaImageHeaderProblem(const std::string& path)
         rest.find_first_not_of("0123456789") == std::string::npos);
     if (name == "ElementDataFile")
     {
+      if (rest.find('%') != std::string::npos)
+      {
+        return "MetaImage ElementDataFile is a file name pattern (several files are not "
+               "supported)";
+      }
       return compressed && !compressedSize ? "compressed MetaImage data without CompressedDataSize"
                                            : "";
     }

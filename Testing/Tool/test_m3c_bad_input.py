@@ -266,20 +266,22 @@ class UnreadableInputs(BadInputCase):
                 self.assert_error([path, "-o", "OUT"], 1, mentions=mentions)
 
     def test_metaimage_headers_metaio_overflows_on(self):
-        # MetaIO copies a field name of up to 500 characters into 255 bytes and reads
-        # NDims values per array field into 255 slots; m3c checks the header first
-        # (Tools/MetaImageHeaderCheck.h).
+        # MetaIO copies a field name of up to 500 characters into 255 bytes, reads
+        # NDims values per array field into 255 slots and formats a data file name
+        # pattern unchecked; m3c checks the header first (Tools/MetaImageHeaderCheck.h).
         data = bytes(10 * 10 * 10)
         cases = {
-            "long-name": (b"X" * 300 + b" = 1\nNDims = 3\n", "254 characters"),
-            "many-dimensions": (b"NDims = 300\n", "NDims"),
+            "long-name": (b"X" * 300 + b" = 1\nNDims = 3\n", b"LOCAL", "254 characters"),
+            "many-dimensions": (b"NDims = 300\n", b"LOCAL", "NDims"),
+            "data-file-pattern": (b"NDims = 3\n", b"slice%\x01.raw 1 10 1", "pattern"),
         }
-        for name, (fields, mentions) in cases.items():
+        for name, (fields, data_file, mentions) in cases.items():
             with self.subTest(input=name):
                 path = self.input_path(name + ".mha")
                 with open(path, "wb") as stream:
                     stream.write(b"ObjectType = Image\n" + fields + b"DimSize = 10 10 10\n"
-                                 b"ElementType = MET_UCHAR\nElementDataFile = LOCAL\n" + data)
+                                 b"ElementType = MET_UCHAR\nElementDataFile = " + data_file +
+                                 b"\n" + data)
                 self.assert_error([path, "-o", "OUT"], 1, mentions=mentions)
 
     def test_directory_as_input(self):
