@@ -699,13 +699,22 @@ private:
     s.Neighbours.resize(kept);
   }
 
+  // Each coordinate goes through a float in memory: GCC 12 at -O2 and -O3 vectorized a
+  // plain round trip in OptionsOf and dropped it for two of the three coordinates
+  // (DecimationCore.MovedPointsOfASinglePrecisionRunAreFloats).
   V3 Rounded(V3 p) const
   {
     if (!this->Settings.SinglePrecision)
     {
       return p;
     }
-    return { static_cast<float>(p[0]), static_cast<float>(p[1]), static_cast<float>(p[2]) };
+    V3 rounded;
+    for (int k = 0; k < 3; ++k)
+    {
+      const volatile float stored = static_cast<float>(p[k]);
+      rounded[k] = stored;
+    }
+    return rounded;
   }
 
   // The ways to remove u, best first (ties by target id).

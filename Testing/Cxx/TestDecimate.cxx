@@ -259,6 +259,25 @@ TEST(Decimate, NoRegionCollapses)
   }
 }
 
+TEST(Decimate, StepsOfOneRoundDoNotCross)
+{
+  // Steps of a round are checked against the mesh before the round, so two of them may
+  // pass while their new triangles cross each other (their points differ). On this
+  // smoothed noisy Voronoi volume, found by a search over random volumes, a 50% edge
+  // collapse without the round-conflict check leaves 3 crossing pairs.
+  const int dims[3] = { 23, 24, 25 };
+  const auto image =
+    mmtest::MakeImage<vtkTypeInt32Array>(dims, mmtest::RandomLabels(dims, 9, 0.12, 258), {});
+  vtkNew<vtkMultiMaterialSmooth> smooth;
+  smooth->SetInputData(Extract(image));
+  smooth->Update();
+  double achieved = 0;
+  const auto output =
+    Decimate(smooth->GetOutput(), { vtkMultiMaterialDecimate::EDGE_COLLAPSE, 0.5 }, &achieved);
+  ExpectKept(Reference(smooth->GetOutput()), output, achieved);
+  EXPECT_NEAR(achieved, 0.5, 0.005);
+}
+
 TEST(Decimate, SameOutputForOneAndTwoThreads)
 {
   const auto input = Extract(BallVolume(32, 6, 0.005, 11));
@@ -498,6 +517,44 @@ TEST(DecimationCore, EarOfAnOpenSurfaceGoesOnlyWithoutABound)
   }
 }
 
+TEST(DecimationCore, MovedPointsOfASinglePrecisionRunAreFloats)
+{
+  // The checks must see the points the filter writes. GCC 12's vectorizer once dropped
+  // the rounding of two of a merged point's three coordinates, so that float output
+  // differed from what had been checked.
+  const auto mesh = Extract(BallVolume(20, 4, 0.0, 3));
+  ASSERT_EQ(mesh->GetPoints()->GetDataType(), VTK_FLOAT);
+  std::vector<double> points(3 * mesh->GetNumberOfPoints());
+  for (vtkIdType p = 0; p < mesh->GetNumberOfPoints(); ++p)
+  {
+    mesh->GetPoint(p, &points[3 * p]);
+  }
+  std::vector<long long> triangles, materials;
+  vtkDataArray* labels = mesh->GetCellData()->GetArray("BoundaryLabels");
+  for (vtkIdType c = 0; c < mesh->GetNumberOfCells(); ++c)
+  {
+    vtkIdType count;
+    const vtkIdType* ids;
+    mesh->GetPolys()->GetCellAtId(c, count, ids);
+    triangles.insert(triangles.end(), ids, ids + count);
+    materials.push_back(static_cast<long long>(labels->GetComponent(c, 0)));
+    materials.push_back(static_cast<long long>(labels->GetComponent(c, 1)));
+  }
+  m3c::DecimationSettings settings;
+  settings.SinglePrecision = true;
+  const auto result = m3c::DecimateSurface(points.data(), points.size() / 3, triangles.data(),
+    triangles.size() / 3, materials.data(), settings);
+  ASSERT_LT(result.Triangles.size(), triangles.size() / 5);
+  std::size_t moved = 0;
+  for (std::size_t i = 0; i < result.Points.size(); ++i)
+  {
+    const double x = result.Points[i];
+    EXPECT_EQ(x, static_cast<double>(static_cast<float>(x))) << "coordinate " << i;
+    moved += x != points[3 * result.KeptPoints[i / 3] + i % 3];
+  }
+  EXPECT_GT(moved, 0u);
+}
+
 // ---- Regression baselines of the phantoms (Data/make_phantoms.py) ------------------------
 
 class DecimationBaseline : public ::testing::TestWithParam<std::tuple<std::string, int>>
@@ -606,11 +663,13 @@ TEST_P(AtlasDecimation, KeepsEveryInvariant)
   ExpectKept(*atlas, output, achieved);
   EXPECT_NEAR(achieved, target, 0.005);
   // Close to the input everywhere, and each material's volume kept. The extractor's
-  // stair steps are the input here: measured on 2026-12-13, AAL stays within 2 voxels up
-  // to 95%, Harvard-Oxford's thin cortical parcels reach 2.08 voxels at 90% and 3.77 at
-  // 95% (the smoothed AAL of the benchmark: 1.42 at 95%). MaximumError bounds it when it
-  // matters (Decimate.MaximumErrorBoundsTheDistanceToTheInput).
-  EXPECT_LT(mmtest::SampledHausdorff(input, output, 50000), target < 0.92 ? 2.5 : 4.0);
+  // stair steps are the input here. Measured on 2026-12-13 (after merged points were
+  // rounded to floats in all three coordinates): AAL 0.86, 1.54 and 2.76 voxels at 50, 90
+  // and 95%, Harvard-Oxford's thin cortical parcels 0.61, 2.59 and 2.95. A sampled
+  // maximum moves by half a voxel when the steps change slightly (before the rounding
+  // fix: HO 2.08 and 3.77 at 90 and 95%). MaximumError bounds it when it matters
+  // (Decimate.MaximumErrorBoundsTheDistanceToTheInput).
+  EXPECT_LT(mmtest::SampledHausdorff(input, output, 50000), target < 0.92 ? 3.0 : 4.0);
   const auto& before = atlas->Materials;
   const auto after = mmtest::CheckInvariants(output, 0, { false }).materials;
   ASSERT_EQ(before.size(), after.size());
