@@ -263,19 +263,19 @@ TEST(Decimate, StepsOfOneRoundDoNotCross)
 {
   // Steps of a round are checked against the mesh before the round, so two of them may
   // pass while their new triangles cross each other (their points differ). On this
-  // smoothed noisy Voronoi volume, found by a search over random volumes, a 50% edge
-  // collapse without the round-conflict check leaves 3 crossing pairs.
-  const int dims[3] = { 23, 24, 25 };
+  // smoothed noisy Voronoi volume, found by a search over random volumes, a 95% edge
+  // collapse without the round-conflict check (MeetsEarlierStep) leaves crossing pairs.
+  const int dims[3] = { 24, 25, 26 };
   const auto image =
-    mmtest::MakeImage<vtkTypeInt32Array>(dims, mmtest::RandomLabels(dims, 9, 0.12, 258), {});
+    mmtest::MakeImage<vtkTypeInt32Array>(dims, mmtest::RandomLabels(dims, 3, 0.08, 207), {});
   vtkNew<vtkMultiMaterialSmooth> smooth;
   smooth->SetInputData(Extract(image));
   smooth->Update();
   double achieved = 0;
   const auto output =
-    Decimate(smooth->GetOutput(), { vtkMultiMaterialDecimate::EDGE_COLLAPSE, 0.5 }, &achieved);
+    Decimate(smooth->GetOutput(), { vtkMultiMaterialDecimate::EDGE_COLLAPSE, 0.95 }, &achieved);
   ExpectKept(Reference(smooth->GetOutput()), output, achieved);
-  EXPECT_NEAR(achieved, 0.5, 0.005);
+  EXPECT_GT(achieved, 0.8); // the constraints stop it short of 95% here
 }
 
 TEST(Decimate, SameOutputForOneAndTwoThreads)
