@@ -331,7 +331,6 @@ using FloatBox = std::array<float, 6>; // xmin xmax ymin ymax zmin zmax
 // Items (triangles, or the round's steps) bucketed by the cells of a uniform grid
 // that their bounding boxes overlap, in compressed rows. Built at once and in parallel:
 // rebuilding it each round costs less than keeping a changing one up to date.
-
 class BoxGrid
 {
 public:
@@ -477,6 +476,7 @@ struct Scratch
   std::vector<std::pair<Id, Id>> LinkU, LinkV, Apexes;
   std::vector<Option> Options;
   std::vector<NewTriangle> Fresh;
+  std::vector<std::array<double, 6>> FreshBoxes;    // see MeetsEarlierStep
   std::vector<std::pair<Id, double>> VolumeChanges; // (region, change), see RegionChanges
 };
 
@@ -1495,19 +1495,23 @@ private:
       });
     std::sort(s.Nearby.begin(), s.Nearby.end());
     s.Nearby.erase(std::unique(s.Nearby.begin(), s.Nearby.end()), s.Nearby.end());
+    s.FreshBoxes.resize(mine.size());
+    for (std::size_t i = 0; i < mine.size(); ++i)
+    {
+      BoxOf(mine[i], this->Tolerance, s.FreshBoxes[i].data());
+    }
     for (const Id other : s.Nearby)
     {
-      for (const NewTriangle& n : mine)
+      for (const NewTriangle& m : outcomes[other].Fresh)
       {
-        double box[6];
-        BoxOf(n, this->Tolerance, box);
-        for (const NewTriangle& m : outcomes[other].Fresh)
+        double theirs[6];
+        BoxOf(m, 0.0, theirs);
+        for (std::size_t i = 0; i < mine.size(); ++i)
         {
-          double theirs[6];
-          BoxOf(m, 0.0, theirs);
+          const double* box = s.FreshBoxes[i].data();
           const bool overlap = box[0] <= theirs[1] && theirs[0] <= box[1] && box[2] <= theirs[3] &&
             theirs[2] <= box[3] && box[4] <= theirs[5] && theirs[4] <= box[5];
-          if (overlap && Touch(n.Corners, n.Ids, m.Corners, m.Ids, this->Tolerance))
+          if (overlap && Touch(mine[i].Corners, mine[i].Ids, m.Corners, m.Ids, this->Tolerance))
           {
             return true;
           }

@@ -26,9 +26,11 @@
 //
 // Steps run in rounds: costs of changed nodes are computed in parallel, the cheapest
 // nodes with disjoint neighbourhoods are chosen in (cost, id) order and checked in
-// parallel against the mesh before the round; a serial pass in that order refuses the
-// few that would meet an earlier step of the round, and the rest are applied in
-// parallel. The result does not depend on the thread count.
+// parallel against the mesh before the round, then (in parallel too) against the new
+// triangles of the earlier steps of the round; a serial pass in that order puts off
+// merges next to an earlier merge's target and steps that would shrink a region too
+// far, and the rest are applied in parallel. Steps put off try again next round. The
+// result does not depend on the thread count.
 // Plain C++ (vtkSMPTools for threads), no pipeline.
 #ifndef m3c_Decimation_h
 #define m3c_Decimation_h
