@@ -12,6 +12,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <memory>
 #include <stdexcept>
 #include <utility>
 
@@ -203,20 +204,34 @@ bool SeparatedInPlane(
   return false;
 }
 
-bool Touch(const V3 a[3], const int aIds[3], const V3 b[3], const int bIds[3], double tolerance)
+// A triangle's unit normal; Flat when it has no area (or no finite one).
+struct Facet
+{
+  V3 Normal;
+  bool Flat;
+};
+
+Facet FacetOf(const V3 c[3])
+{
+  const V3 n = Cross(c[1] - c[0], c[2] - c[0]);
+  const double length = Norm(n);
+  return { (1.0 / length) * n, !(length > 0) };
+}
+
+// Touch, with each triangle's facet given: a triangle meeting many others has it
+// computed once.
+bool FacetsTouch(const V3 a[3], const int aIds[3], const Facet& fa, const V3 b[3],
+  const int bIds[3], const Facet& fb, double tolerance)
 {
   if (HasId(bIds, aIds[0]) && HasId(bIds, aIds[1]) && HasId(bIds, aIds[2]))
   {
     return true;
   }
-  V3 na = Cross(a[1] - a[0], a[2] - a[0]), nb = Cross(b[1] - b[0], b[2] - b[0]);
-  const double la = Norm(na), lb = Norm(nb);
-  if (!(la > 0) || !(lb > 0))
+  if (fa.Flat || fb.Flat)
   {
     return true;
   }
-  na = (1.0 / la) * na;
-  nb = (1.0 / lb) * nb;
+  const V3 na = fa.Normal, nb = fb.Normal;
   if (OffPlane(b, bIds, aIds, na, a[0], tolerance) || OffPlane(a, aIds, bIds, nb, b[0], tolerance))
   {
     return false;
@@ -251,6 +266,11 @@ bool Touch(const V3 a[3], const int aIds[3], const V3 b[3], const int bIds[3], d
     }
   }
   return false;
+}
+
+bool Touch(const V3 a[3], const int aIds[3], const V3 b[3], const int bIds[3], double tolerance)
+{
+  return FacetsTouch(a, aIds, FacetOf(a), b, bIds, FacetOf(b), tolerance);
 }
 
 // Error quadric of squared distances to planes (Garland-Heckbert): p^T A p + 2 b.p + c.
@@ -386,22 +406,34 @@ public:
       {
         const FloatBox& b = boxes[i];
         const double box[6] = { b[0], b[1], b[2], b[3], b[4], b[5] };
-        this->ForCells(box, visit);
+        this->ForCells(
+          box, [&](std::size_t cell, const long long*, const long long*) { visit(cell); });
       },
       this->Start, this->Items);
   }
 
-  // Calls visit(item) for each item whose box overlaps `box`, once per cell it shares.
+  // Calls visit(item) once for each item whose box overlaps `box`, in the first cell
+  // (along each axis) that both cover.
   template <typename Visit>
   void Find(const double box[6], Visit&& visit) const
   {
     this->ForCells(box,
-      [&](std::size_t cell)
+      [&](std::size_t cell, const long long at[3], const long long low[3])
       {
         for (std::size_t k = this->Start[cell]; k < this->Start[cell + 1]; ++k)
         {
           const std::uint32_t item = this->Items[k];
-          if (this->Overlaps(item, box))
+          if (!this->Overlaps(item, box))
+          {
+            continue;
+          }
+          // An item is listed from its own first cell on: unless the search starts later
+          // along an axis, this must be that cell.
+          const FloatBox& b = this->ItemBoxes[item];
+          auto firstAlong = [&](int axis)
+          { return at[axis] == low[axis] || this->CellOf(axis, b[2 * axis]) == at[axis]; };
+          const bool first = firstAlong(0) && firstAlong(1) && firstAlong(2);
+          if (first)
           {
             visit(static_cast<Id>(item));
           }
@@ -417,28 +449,49 @@ public:
   }
 
 private:
-  template <typename Function>
-  void ForCells(const double box[6], Function&& function) const
+  // The cell holding `coordinate` along `axis`, clamped to the grid before the conversion,
+  // which far or infinite coordinates would overflow.
+  long long CellOf(int axis, double coordinate) const
   {
-    long long low[3], high[3];
+    const double last = static_cast<double>(this->Dims[axis] - 1);
+    return static_cast<long long>(
+      std::clamp(std::floor((coordinate - this->Origin[axis]) / this->Size), 0.0, last));
+  }
+
+  // The cells the box covers along each axis; false for an empty box (the union of none)
+  // or a left-out item (NaN), which cover none.
+  bool CellRange(const double box[6], long long low[3], long long high[3]) const
+  {
     for (int k = 0; k < 3; ++k)
     {
       if (!(box[2 * k] <= box[2 * k + 1]))
       {
-        return; // an empty box (the union of none) or a left-out item (NaN): no cell
+        return false;
       }
-      // Clamped before the conversion, which far or infinite sides would overflow.
-      const double last = static_cast<double>(this->Dims[k] - 1);
-      low[k] = static_cast<long long>(
-        std::clamp(std::floor((box[2 * k] - this->Origin[k]) / this->Size), 0.0, last));
-      high[k] = static_cast<long long>(
-        std::clamp(std::floor((box[2 * k + 1] - this->Origin[k]) / this->Size), 0.0, last));
+      low[k] = this->CellOf(k, box[2 * k]);
+      high[k] = this->CellOf(k, box[2 * k + 1]);
     }
-    for (long long z = low[2]; z <= high[2]; ++z)
-      for (long long y = low[1]; y <= high[1]; ++y)
-        for (long long x = low[0]; x <= high[0]; ++x)
+    return true;
+  }
+
+  // Calls function(cell, at, low) for every cell the box covers: `at` is the cell's
+  // position along each axis, `low` the box's first cell.
+  template <typename Function>
+  void ForCells(const double box[6], Function&& function) const
+  {
+    long long low[3], high[3];
+    if (!this->CellRange(box, low, high))
+    {
+      return;
+    }
+    long long at[3];
+    for (at[2] = low[2]; at[2] <= high[2]; ++at[2])
+      for (at[1] = low[1]; at[1] <= high[1]; ++at[1])
+        for (at[0] = low[0]; at[0] <= high[0]; ++at[0])
         {
-          function(static_cast<std::size_t>((z * this->Dims[1] + y) * this->Dims[0] + x));
+          function(
+            static_cast<std::size_t>((at[2] * this->Dims[1] + at[1]) * this->Dims[0] + at[0]), at,
+            low);
         }
   }
 
@@ -448,6 +501,62 @@ private:
   double Origin[3] = {};
   double Size = 1;
   long long Dims[3] = { 1, 1, 1 };
+};
+
+// The triangles around a point, in the order they were added. A point has few (about
+// six, rarely more than twelve), so they are kept in the list's own cache line and go to
+// the heap only beyond that: the checks read the lists of a dozen points per step.
+class alignas(64) TriangleList
+{
+public:
+  static constexpr std::uint32_t InlineCapacity = 12;
+
+  const Id* begin() const { return this->Data(); }
+  const Id* end() const { return this->Data() + this->Count; }
+  Id* begin() { return this->Data(); }
+  Id* end() { return this->Data() + this->Count; }
+  std::size_t size() const { return this->Count; }
+  bool empty() const { return this->Count == 0; }
+  Id front() const { return this->Data()[0]; }
+
+  void push_back(Id t)
+  {
+    if (this->Count == this->Capacity)
+    {
+      std::unique_ptr<Id[]> larger(new Id[2 * this->Capacity]);
+      std::copy(this->begin(), this->end(), larger.get());
+      this->Heap = std::move(larger);
+      this->Capacity *= 2;
+    }
+    this->Data()[this->Count++] = t;
+  }
+
+  // Removes the entry at `at`; the others keep their order.
+  void erase(Id* at)
+  {
+    std::copy(at + 1, this->end(), at);
+    --this->Count;
+  }
+
+  // Empties the list and gives back its heap memory.
+  void clear()
+  {
+    this->Count = 0;
+    this->Capacity = InlineCapacity;
+    this->Heap.reset();
+  }
+
+private:
+  const Id* Data() const
+  {
+    return this->Capacity > InlineCapacity ? this->Heap.get() : this->Local;
+  }
+  Id* Data() { return this->Capacity > InlineCapacity ? this->Heap.get() : this->Local; }
+
+  std::uint32_t Count = 0;
+  std::uint32_t Capacity = InlineCapacity;
+  std::unique_ptr<Id[]> Heap;
+  Id Local[InlineCapacity];
 };
 
 // One way to remove node Remove: move it onto Keep (a half-edge collapse) or, with Merge,
@@ -468,10 +577,21 @@ struct NewTriangle
   V3 Corners[3];
 };
 
+// A current triangle near a step, as its checks read it.
+struct NearbyTriangle
+{
+  Id Triangle;
+  int Ids[3];
+  V3 Corners[3];
+  Facet Plane;
+};
+
 struct Scratch
 {
   std::vector<Id> Neighbours, Pairs, EdgePairs;
-  std::vector<Id> Nearby;
+  std::vector<Id> Nearby;           // see MeetsEarlierStep
+  std::vector<NearbyTriangle> Near; // see StaysApart
+  std::vector<Facet> FreshFacets;   // of Fresh, see StaysApart
   std::vector<Id> RingU, RingW;
   std::vector<std::pair<Id, Id>> LinkU, LinkV, Apexes;
   std::vector<Option> Options;
@@ -866,15 +986,17 @@ private:
     }
   }
 
-  // (key, neighbour, triangles) entries: for each key of the triangles around u, the
-  // neighbours reached through them; `count` entries repeat per triangle on that edge.
-  void LinkOf(Id u, std::vector<std::pair<Id, Id>>& link) const
+  // (key, neighbour) entries: for each key of the triangles around u, the neighbours
+  // reached through them, an entry per triangle on that edge. With `keys` 1, only each
+  // triangle's first key (see KeepsTopology).
+  void LinkOf(Id u, int keys, std::vector<std::pair<Id, Id>>& link) const
   {
     link.clear();
     for (const Id t : this->Around[u])
     {
-      for (const Id key : this->Keys[t])
+      for (int k = 0; k < keys; ++k)
       {
+        const Id key = this->Keys[t][k];
         for (const Id p : this->Tri[t])
         {
           if (p != u)
@@ -899,15 +1021,24 @@ private:
   bool KeepsTopology(Id u, const Option& option, Scratch& s) const
   {
     const Id v = option.Keep;
-    this->LinkOf(u, s.LinkU);
-    this->LinkOf(v, s.LinkV);
+    // Where all triangles around u and v carry the same keys (inside one sheet), the
+    // entries of the three keys are alike: one key decides for all.
+    const auto& keys = this->Keys[this->Around[u].front()];
+    auto sameKeys = [&](Id t) { return this->Keys[t] == keys; };
+    const int keyCount = std::all_of(this->Around[u].begin(), this->Around[u].end(), sameKeys) &&
+        std::all_of(this->Around[v].begin(), this->Around[v].end(), sameKeys)
+      ? 1
+      : 3;
+    this->LinkOf(u, keyCount, s.LinkU);
+    this->LinkOf(v, keyCount, s.LinkV);
     s.Apexes.clear();
     for (const Id t : this->Around[u])
     {
       if (this->Contains(t, v))
       {
-        for (const Id key : this->Keys[t])
+        for (int k = 0; k < keyCount; ++k)
         {
+          const Id key = this->Keys[t][k];
           for (const Id p : this->Tri[t])
           {
             if (p != u && p != v)
@@ -1159,37 +1290,53 @@ private:
   }
 
   // True when no new triangle touches another new one or a current triangle near it
-  // (other than those the step replaces).
+  // (other than those the step replaces). The triangles near the step are gathered once,
+  // with their corners and facets, for all the new ones.
   bool StaysApart(Id u, const Option& option, Scratch& s) const
   {
     double region[6]; // empty when only triangles go: then nothing is near
     RegionOf(s.Fresh, this->Tolerance, region);
-    s.Nearby.clear();
-    this->Grid.Find(region, [&](Id t) { s.Nearby.push_back(t); });
-    std::sort(s.Nearby.begin(), s.Nearby.end());
-    s.Nearby.erase(std::unique(s.Nearby.begin(), s.Nearby.end()), s.Nearby.end());
+    s.Near.clear();
+    this->Grid.Find(region,
+      [&](Id t)
+      {
+        if (this->Contains(t, u) || (option.Merge && this->Contains(t, option.Keep)))
+        {
+          return;
+        }
+        NearbyTriangle near;
+        near.Triangle = t;
+        for (int k = 0; k < 3; ++k)
+        {
+          near.Ids[k] = this->Tri[t][k];
+          near.Corners[k] = this->X[near.Ids[k]];
+        }
+        near.Plane = FacetOf(near.Corners);
+        s.Near.push_back(near);
+      });
+    s.FreshFacets.resize(s.Fresh.size());
+    for (std::size_t i = 0; i < s.Fresh.size(); ++i)
+    {
+      s.FreshFacets[i] = FacetOf(s.Fresh[i].Corners);
+    }
     for (std::size_t i = 0; i < s.Fresh.size(); ++i)
     {
       const NewTriangle& n = s.Fresh[i];
+      const Facet& plane = s.FreshFacets[i];
       double box[6];
       BoxOf(n, this->Tolerance, box);
-      for (const Id t : s.Nearby)
+      for (const NearbyTriangle& near : s.Near)
       {
-        if (!this->Grid.Overlaps(t, box) || this->Contains(t, u) ||
-          (option.Merge && this->Contains(t, option.Keep)))
-        {
-          continue;
-        }
-        const int ids[3] = { this->Tri[t][0], this->Tri[t][1], this->Tri[t][2] };
-        const V3 corners[3] = { this->X[ids[0]], this->X[ids[1]], this->X[ids[2]] };
-        if (Touch(n.Corners, n.Ids, corners, ids, this->Tolerance))
+        if (this->Grid.Overlaps(near.Triangle, box) &&
+          FacetsTouch(n.Corners, n.Ids, plane, near.Corners, near.Ids, near.Plane, this->Tolerance))
         {
           return false;
         }
       }
       for (std::size_t j = i + 1; j < s.Fresh.size(); ++j)
       {
-        if (Touch(n.Corners, n.Ids, s.Fresh[j].Corners, s.Fresh[j].Ids, this->Tolerance))
+        if (FacetsTouch(n.Corners, n.Ids, plane, s.Fresh[j].Corners, s.Fresh[j].Ids,
+              s.FreshFacets[j], this->Tolerance))
         {
           return false;
         }
@@ -1493,8 +1640,6 @@ private:
           s.Nearby.push_back(other);
         }
       });
-    std::sort(s.Nearby.begin(), s.Nearby.end());
-    s.Nearby.erase(std::unique(s.Nearby.begin(), s.Nearby.end()), s.Nearby.end());
     s.FreshBoxes.resize(mine.size());
     for (std::size_t i = 0; i < mine.size(); ++i)
     {
@@ -1530,7 +1675,7 @@ private:
     const Id u = outcome.Node;
     const Option& option = outcome.Chosen;
     const Id v = option.Keep;
-    std::vector<Id>& aroundV = this->Around[v];
+    TriangleList& aroundV = this->Around[v];
     for (const Id t : this->Around[u])
     {
       if (this->Contains(t, v))
@@ -1553,7 +1698,6 @@ private:
       }
     }
     this->Around[u].clear();
-    this->Around[u].shrink_to_fit();
     this->Alive[u] = 0;
     if (option.Merge)
     {
@@ -1586,7 +1730,7 @@ private:
   std::vector<int> MovedRound; // the last round in which a merge moved the point
   std::vector<Option> Best;    // see NodeCost
   std::vector<float> TriError;
-  std::vector<std::vector<Id>> Around;
+  std::vector<TriangleList> Around;
   std::vector<Id> NodeMaterialStart, NodeMaterials; // see MaterialsOf
   std::vector<Quadric> Quadrics;
   std::vector<std::uint8_t> OutOfFirst;    // t's normal points out of material Keys[t][0]
@@ -1611,26 +1755,12 @@ DecimatedSurface Decimator::Run()
   DecimatedSurface result;
 
   // Triangles around each point (in increasing triangle order).
-  this->Around.assign(numberOfPoints, {});
+  this->Around = std::vector<TriangleList>(numberOfPoints);
+  for (std::size_t t = 0; t < numberOfTriangles; ++t)
   {
-    std::vector<Id> counts(numberOfPoints, 0);
-    for (const auto& t : this->Tri)
+    for (const Id p : this->Tri[t])
     {
-      for (const Id p : t)
-      {
-        ++counts[p];
-      }
-    }
-    for (std::size_t p = 0; p < numberOfPoints; ++p)
-    {
-      this->Around[p].reserve(counts[p]);
-    }
-    for (std::size_t t = 0; t < numberOfTriangles; ++t)
-    {
-      for (const Id p : this->Tri[t])
-      {
-        this->Around[p].push_back(static_cast<Id>(t));
-      }
+      this->Around[p].push_back(static_cast<Id>(t));
     }
   }
   this->NumberNodeMaterials();
