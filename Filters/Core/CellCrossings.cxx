@@ -479,7 +479,8 @@ private:
           }
         }
       });
-    // Each bin's list is sorted, so that it is the same for any number of threads.
+    // A bin lists its cells in an order that depends on the threads: nothing read from
+    // it may depend on that order (see SearchBin).
     const std::size_t bins = static_cast<std::size_t>(binCount);
     ListByKeyInParallel(
       bins, this->NumberOfCells,
@@ -491,15 +492,6 @@ private:
         }
       },
       this->BinStart, this->BinCells);
-    vtkSMPTools::For(0, bins,
-      [&](std::size_t first, std::size_t past)
-      {
-        for (std::size_t b = first; b < past; ++b)
-        {
-          std::sort(this->BinCells.begin() + this->BinStart[b],
-            this->BinCells.begin() + this->BinStart[b + 1]);
-        }
-      });
   }
 
   void SetFirstBin(BoxEntry& box) const
@@ -654,13 +646,17 @@ private:
         order[step] = match;
       }
     }
+    // Corner i spans from rim vector i to rim vector i + 1 (the last back to the first).
     const Vector p = Load(this->Point(point));
-    Vector u[largestFan], v[largestFan], n{ 0, 0, 0 };
+    Vector rim[largestFan], corner[largestFan], n{ 0, 0, 0 };
     for (std::size_t i = 0; i < count; ++i)
     {
-      u[i] = Load(this->Point(from[order[i]])) - p;
-      v[i] = Load(this->Point(to[order[i]])) - p;
-      n = n + Cross(u[i], v[i]);
+      rim[i] = Load(this->Point(from[order[i]])) - p;
+    }
+    for (std::size_t i = 0; i < count; ++i)
+    {
+      corner[i] = Cross(rim[i], rim[(i + 1) % count]);
+      n = n + corner[i];
     }
     // Every corner's sine, seen along n, is above the margin, which keeps every wedge well
     // away from the tolerance of the pair tests.
@@ -668,18 +664,19 @@ private:
     const double scale = margin * margin * Dot(n, n);
     for (std::size_t i = 0; i < count; ++i)
     {
-      const double along = Dot(n, Cross(u[i], v[i]));
-      if (!(along > 0 && along * along > scale * Dot(u[i], u[i]) * Dot(v[i], v[i])))
+      const Vector& next = rim[(i + 1) % count];
+      const double along = Dot(n, corner[i]);
+      if (!(along > 0 && along * along > scale * Dot(rim[i], rim[i]) * Dot(next, next)))
       {
         return false;
       }
     }
     // The wedges turn k times around the point; the bisector of the first lies in k of
     // them. It must lie in no other (nor on its border).
-    const Vector ray = Unit(u[0]) + Unit(v[0]);
+    const Vector ray = Unit(rim[0]) + Unit(rim[1]);
     for (std::size_t i = 1; i < count; ++i)
     {
-      if (Dot(n, Cross(u[i], ray)) >= 0 && Dot(n, Cross(ray, v[i])) >= 0)
+      if (Dot(n, Cross(rim[i], ray)) >= 0 && Dot(n, Cross(ray, rim[(i + 1) % count])) >= 0)
       {
         return false;
       }
@@ -734,7 +731,9 @@ private:
       members.MarkPartners(i, position);
       for (std::size_t j = i + 1; j < members.Cells.size(); ++j)
       {
-        const std::size_t a = members.Cells[i], b = members.Cells[j];
+        // In id order: the bin lists its cells in the order the threads filled it.
+        const std::size_t a = std::min(members.Cells[i], members.Cells[j]);
+        const std::size_t b = std::max(members.Cells[i], members.Cells[j]);
         if (members.Judge[j] && this->Touch(a, b, 0, this->Shape(a), this->Shape(b)))
         {
           found.push_back(a);
