@@ -5,6 +5,7 @@
 // never leave a partial output file: everything is written to a temporary file next to
 // the target and renamed over it only when complete.
 
+#include "KeepFreedMemory.h"
 #include "MetaImageHeaderCheck.h"
 #include "NiftiHeaderCheck.h"
 #include "NrrdHeaderCheck.h"
@@ -2045,6 +2046,9 @@ int Run(int argc, char* argv[])
 
 int main(int argc, char* argv[])
 {
+  // One job per process: freed arrays are better kept than faulted in again.
+  m3c::KeepFreedMemory();
+
   // Our own window, not GlobalWarningDisplayOff(): that would also mute the observers
   // whose messages make the error line.
   vtkNew<CapturingOutputWindow> outputWindow;

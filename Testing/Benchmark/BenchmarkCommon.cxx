@@ -8,7 +8,6 @@
 #include "vtkVersion.h"
 #include "vtkXMLImageDataReader.h"
 
-#include <malloc.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -97,11 +96,6 @@ vtkSmartPointer<vtkImageData> ReadLabelImage(const std::string& path)
   auto image = vtkSmartPointer<vtkImageData>::New();
   image->ShallowCopy(output);
   return image;
-}
-
-bool KeepFreedMemory()
-{
-  return mallopt(M_MMAP_THRESHOLD, 1 << 30) == 1 && mallopt(M_TRIM_THRESHOLD, 1 << 30) == 1;
 }
 
 std::vector<double> TimeRepeats(const std::function<void()>& work, int repeats, int warmup)

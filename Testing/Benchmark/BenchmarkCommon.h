@@ -3,6 +3,7 @@
 #ifndef mmbench_BenchmarkCommon_h
 #define mmbench_BenchmarkCommon_h
 
+#include "KeepFreedMemory.h" // m3c::KeepFreedMemory, called by every benchmark
 #include "vtkImageData.h"
 #include "vtkSmartPointer.h"
 
@@ -27,11 +28,6 @@ std::string BaseName(const std::string& path);
 /// NIfTI (.nii, .nii.gz, .hdr/.img), MetaImage (.mha, .mhd) or VTK XML (.vti); null
 /// (with a message on stderr) when it cannot be read.
 vtkSmartPointer<vtkImageData> ReadLabelImage(const std::string& path);
-
-/// Makes malloc keep freed memory (no unmapping, no trimming): repeated runs then reuse
-/// warm pages, and on these virtual machines first-touch page faults otherwise cost more
-/// than the work timed. True when malloc accepted it.
-bool KeepFreedMemory();
 
 /// Runs `work` warmup + repeats times and returns the repeats' wall times in seconds.
 std::vector<double> TimeRepeats(const std::function<void()>& work, int repeats, int warmup);

@@ -169,7 +169,7 @@ int main(int argc, char* argv[])
     }
   }
   std::cout << std::unitbuf; // progress shows while the long runs go
-  KeepFreedMemory();
+  m3c::KeepFreedMemory();
   vtkSMPTools::Initialize(threads);
   const MachineInfo machine = GetMachineInfo();
   std::cout << "machine: " << machine.CpuModel << ", " << machine.ProcessorCount

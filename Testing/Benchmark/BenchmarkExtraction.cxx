@@ -723,7 +723,7 @@ int main(int argc, char* argv[])
   // Keep freed memory in the process: every method frees and reallocates large arrays on
   // each run, and on these virtual machines first-touch page faults cost more than the
   // meshing itself. Timed warm runs then measure computation, alike for all methods.
-  const bool keptFreedMemory = KeepFreedMemory();
+  const bool keptFreedMemory = m3c::KeepFreedMemory();
 
   std::cout << "BenchmarkExtraction: vtkMultiMaterialMarchingCubes vs vtkDiscreteFlyingEdges3D\n"
             << "machine: nproc " << machine.ProcessorCount << ", CPU " << machine.CpuModel << "\n"

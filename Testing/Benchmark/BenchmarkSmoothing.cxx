@@ -188,7 +188,7 @@ int main(int argc, char* argv[])
     return 2;
   }
   vtkSMPTools::Initialize(options.Threads);
-  const bool keptFreedMemory = KeepFreedMemory();
+  const bool keptFreedMemory = m3c::KeepFreedMemory();
   const MachineInfo machine = GetMachineInfo();
   std::printf("machine: %d processors (%s), VTK %s, SMP %s with %d threads, %d repeats (median)\n",
     machine.ProcessorCount, machine.CpuModel.c_str(), machine.VTKVersion.c_str(),

@@ -3,6 +3,7 @@
 # BenchmarkSmoothing the smoothing filter with VTK's windowed-sinc smoother,
 # BenchmarkDecimation the decimation filter with vtkQuadricDecimation.
 add_library(BenchmarkCommon STATIC BenchmarkCommon.cxx)
+target_include_directories(BenchmarkCommon PUBLIC ${PROJECT_SOURCE_DIR}/Tools) # KeepFreedMemory.h
 target_link_libraries(BenchmarkCommon
   PUBLIC
     VTK::CommonCore
