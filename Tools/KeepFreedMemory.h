@@ -1,4 +1,5 @@
-// Shared by m3c and the benchmark programs: whole programs that mesh one input and exit.
+// For whole programs (m3c, the benchmarks), which may choose how malloc behaves; the
+// library leaves that to them.
 #ifndef m3c_KeepFreedMemory_h
 #define m3c_KeepFreedMemory_h
 
