@@ -1669,5 +1669,26 @@ std::set<long long> MaterialsOf(vtkPolyData* mesh)
   return std::set<long long>(labels.begin(), labels.end());
 }
 
+CoreArrays CoreArraysOf(vtkPolyData* mesh)
+{
+  CoreArrays arrays;
+  arrays.Points.resize(3 * static_cast<std::size_t>(mesh->GetNumberOfPoints()));
+  for (vtkIdType p = 0; p < mesh->GetNumberOfPoints(); ++p)
+  {
+    mesh->GetPoint(p, &arrays.Points[3 * p]);
+  }
+  vtkDataArray* labels = mesh->GetCellData()->GetArray("BoundaryLabels");
+  for (vtkIdType c = 0; c < mesh->GetNumberOfCells(); ++c)
+  {
+    vtkIdType count;
+    const vtkIdType* ids;
+    mesh->GetPolys()->GetCellAtId(c, count, ids);
+    arrays.Triangles.insert(arrays.Triangles.end(), ids, ids + count);
+    arrays.Labels.push_back(static_cast<long long>(labels->GetComponent(c, 0)));
+    arrays.Labels.push_back(static_cast<long long>(labels->GetComponent(c, 1)));
+  }
+  return arrays;
+}
+
 vtkStandardNewMacro(SilentOutputWindow);
 }

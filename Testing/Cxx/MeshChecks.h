@@ -81,6 +81,15 @@ std::string Describe(const InvariantReport& report);
 /// The labels that appear in a mesh's BoundaryLabels.
 std::set<long long> MaterialsOf(vtkPolyData* mesh);
 
+/// A triangle mesh as the core functions take it: 3 coordinates per point, 3 point ids
+/// and the 2 BoundaryLabels per triangle.
+struct CoreArrays
+{
+  std::vector<double> Points;
+  std::vector<long long> Triangles, Labels;
+};
+CoreArrays CoreArraysOf(vtkPolyData* mesh);
+
 /// An output window that prints nothing and counts errors: tests and fuzzers install it
 /// so that expected errors stay quiet while unexpected ones are still counted.
 class SilentOutputWindow : public vtkOutputWindow

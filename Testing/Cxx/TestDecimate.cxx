@@ -524,26 +524,13 @@ TEST(DecimationCore, MovedPointsOfASinglePrecisionRunAreFloats)
   // differed from what had been checked.
   const auto mesh = Extract(BallVolume(20, 4, 0.0, 3));
   ASSERT_EQ(mesh->GetPoints()->GetDataType(), VTK_FLOAT);
-  std::vector<double> points(3 * mesh->GetNumberOfPoints());
-  for (vtkIdType p = 0; p < mesh->GetNumberOfPoints(); ++p)
-  {
-    mesh->GetPoint(p, &points[3 * p]);
-  }
-  std::vector<long long> triangles, materials;
-  vtkDataArray* labels = mesh->GetCellData()->GetArray("BoundaryLabels");
-  for (vtkIdType c = 0; c < mesh->GetNumberOfCells(); ++c)
-  {
-    vtkIdType count;
-    const vtkIdType* ids;
-    mesh->GetPolys()->GetCellAtId(c, count, ids);
-    triangles.insert(triangles.end(), ids, ids + count);
-    materials.push_back(static_cast<long long>(labels->GetComponent(c, 0)));
-    materials.push_back(static_cast<long long>(labels->GetComponent(c, 1)));
-  }
+  const mmtest::CoreArrays arrays = mmtest::CoreArraysOf(mesh);
+  const std::vector<double>& points = arrays.Points;
+  const std::vector<long long>& triangles = arrays.Triangles;
   m3c::DecimationSettings settings;
   settings.SinglePrecision = true;
   const auto result = m3c::DecimateSurface(points.data(), points.size() / 3, triangles.data(),
-    triangles.size() / 3, materials.data(), settings);
+    triangles.size() / 3, arrays.Labels.data(), settings);
   ASSERT_LT(result.Triangles.size(), triangles.size() / 5);
   std::size_t moved = 0;
   for (std::size_t i = 0; i < result.Points.size(); ++i)

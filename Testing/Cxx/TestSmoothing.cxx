@@ -6,6 +6,7 @@
 #include "DecimationChecks.h"
 #include "MeshChecks.h"
 #include "NodeClassification.h"
+#include "SurfaceSmoothing.h"
 #include "TestImages.h"
 #include "vtkMultiMaterialMarchingCubes.h"
 #include "vtkMultiMaterialSmooth.h"
@@ -433,6 +434,41 @@ TEST(Smoothing, OutputDoesNotDependOnThreads)
   vtkSMPTools::Initialize(0);
   EXPECT_GT(one->GetNumberOfCells(), 1000);
   EXPECT_EQ(mmtest::CompareMeshes(two, one, 0.0, { "BoundaryLabels" }, { "NodeType" }), "");
+}
+
+TEST(SmoothingCore, PointsOfAFloatRunAreFloatsWithinTheBound)
+{
+  // The guards must judge the points the filter writes: with RoundToFloat every
+  // coordinate the core hands back is a float already, and rounding keeps the distance
+  // bound (GCC's vectorizer once dropped such a round trip in the decimation core).
+  const int dims[3] = { 20, 18, 16 };
+  const auto mesh =
+    Extract(mmtest::MakeImage<vtkTypeInt32Array>(dims, mmtest::RandomLabels(dims, 5, 0.1, 11)));
+  ASSERT_EQ(mesh->GetPoints()->GetDataType(), VTK_FLOAT);
+  mmtest::CoreArrays arrays = mmtest::CoreArraysOf(mesh);
+  std::vector<double>& points = arrays.Points;
+  const std::vector<double> start = points;
+  m3c::SmoothingSettings settings;
+  settings.RoundToFloat = true;
+  settings.MaximumDisplacement = 0.25;
+  m3c::SmoothSurface(points.data(), points.size() / 3, arrays.Triangles.data(), 3,
+    arrays.Triangles.size() / 3, arrays.Labels.data(), settings);
+  std::size_t moved = 0, atTheBound = 0;
+  for (std::size_t p = 0; p < points.size() / 3; ++p)
+  {
+    double squared = 0;
+    for (int k = 0; k < 3; ++k)
+    {
+      const double x = points[3 * p + k];
+      EXPECT_EQ(x, static_cast<double>(static_cast<float>(x))) << "point " << p;
+      squared += (x - start[3 * p + k]) * (x - start[3 * p + k]);
+    }
+    EXPECT_LE(std::sqrt(squared), settings.MaximumDisplacement) << "point " << p;
+    moved += squared > 0;
+    atTheBound += std::sqrt(squared) > 0.99 * settings.MaximumDisplacement;
+  }
+  EXPECT_GT(moved, points.size() / 6);
+  EXPECT_GT(atTheBound, 0u); // the bound was reached, so its margin was needed
 }
 
 TEST(Smoothing, ZeroIterationsPassTheInputThrough)
