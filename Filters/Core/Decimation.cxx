@@ -569,12 +569,13 @@ struct Option
   double Cost;
 };
 
-// A triangle after a step: its ids and corners.
+// A triangle after a step: its ids, corners and facet.
 struct NewTriangle
 {
   Id Triangle;
   int Ids[3];
   V3 Corners[3];
+  Facet Plane;
 };
 
 // A current triangle near a step, as its checks read it.
@@ -591,7 +592,6 @@ struct Scratch
   std::vector<Id> Neighbours, Pairs, EdgePairs;
   std::vector<Id> Nearby;           // see MeetsEarlierStep
   std::vector<NearbyTriangle> Near; // see StaysApart
-  std::vector<Facet> FreshFacets;   // of Fresh, see StaysApart
   std::vector<Id> RingU, RingW;
   std::vector<std::pair<Id, Id>> LinkU, LinkV, Apexes;
   std::vector<Option> Options;
@@ -965,6 +965,7 @@ private:
         n.Ids[k] = p;
         n.Corners[k] = p == v ? option.Position : this->X[p];
       }
+      n.Plane = FacetOf(n.Corners);
       fresh.push_back(n);
     };
     for (const Id t : this->Around[u])
@@ -1314,29 +1315,24 @@ private:
         near.Plane = FacetOf(near.Corners);
         s.Near.push_back(near);
       });
-    s.FreshFacets.resize(s.Fresh.size());
-    for (std::size_t i = 0; i < s.Fresh.size(); ++i)
-    {
-      s.FreshFacets[i] = FacetOf(s.Fresh[i].Corners);
-    }
     for (std::size_t i = 0; i < s.Fresh.size(); ++i)
     {
       const NewTriangle& n = s.Fresh[i];
-      const Facet& plane = s.FreshFacets[i];
       double box[6];
       BoxOf(n, this->Tolerance, box);
       for (const NearbyTriangle& near : s.Near)
       {
         if (this->Grid.Overlaps(near.Triangle, box) &&
-          FacetsTouch(n.Corners, n.Ids, plane, near.Corners, near.Ids, near.Plane, this->Tolerance))
+          FacetsTouch(
+            n.Corners, n.Ids, n.Plane, near.Corners, near.Ids, near.Plane, this->Tolerance))
         {
           return false;
         }
       }
       for (std::size_t j = i + 1; j < s.Fresh.size(); ++j)
       {
-        if (FacetsTouch(n.Corners, n.Ids, plane, s.Fresh[j].Corners, s.Fresh[j].Ids,
-              s.FreshFacets[j], this->Tolerance))
+        if (FacetsTouch(n.Corners, n.Ids, n.Plane, s.Fresh[j].Corners, s.Fresh[j].Ids,
+              s.Fresh[j].Plane, this->Tolerance))
         {
           return false;
         }
@@ -1656,7 +1652,9 @@ private:
           const double* box = s.FreshBoxes[i].data();
           const bool overlap = box[0] <= theirs[1] && theirs[0] <= box[1] && box[2] <= theirs[3] &&
             theirs[2] <= box[3] && box[4] <= theirs[5] && theirs[4] <= box[5];
-          if (overlap && Touch(mine[i].Corners, mine[i].Ids, m.Corners, m.Ids, this->Tolerance))
+          if (overlap &&
+            FacetsTouch(mine[i].Corners, mine[i].Ids, mine[i].Plane, m.Corners, m.Ids, m.Plane,
+              this->Tolerance))
           {
             return true;
           }
