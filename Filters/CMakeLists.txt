@@ -24,6 +24,7 @@ set(core_headers
   Core/CubeCases.h
   Core/Decimation.h
   Core/LabelGrid.h
+  Core/LargeArrays.h
   Core/MaterialClosure.h
   Core/MaterialRegions.h
   Core/MeshMeasures.h

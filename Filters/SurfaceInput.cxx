@@ -16,7 +16,7 @@ namespace m3c
 namespace
 {
 // The connectivity of `cells` if every cell has `size` points, else an explanation.
-std::string ReadCells(vtkCellArray* cells, int size, std::vector<long long>& ids)
+std::string ReadCells(vtkCellArray* cells, int size, LargeArray<long long>& ids)
 {
   const vtkIdType count = cells->GetNumberOfCells();
   for (vtkIdType c = 0; c < count; ++c)
@@ -35,7 +35,7 @@ std::string ReadCells(vtkCellArray* cells, int size, std::vector<long long>& ids
 
 // Labels of any type as long long; floating-point ones must be integral.
 template <typename Value>
-std::string CopyLabels(const Value* values, std::vector<long long>& labels)
+std::string CopyLabels(const Value* values, LargeArray<long long>& labels)
 {
   for (std::size_t i = 0; i < labels.size(); ++i)
   {

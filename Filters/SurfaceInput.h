@@ -4,8 +4,9 @@
 #ifndef m3c_SurfaceInput_h
 #define m3c_SurfaceInput_h
 
+#include "LargeArrays.h"
+
 #include <string>
-#include <vector>
 
 class vtkDataArray;
 class vtkPolyData;
@@ -14,10 +15,10 @@ namespace m3c
 {
 struct SurfaceArrays
 {
-  int CellSize = 3;                  // 3 for triangles, 2 for segments
-  std::vector<long long> CellPoints; // CellSize ids per cell
-  std::vector<long long> Pairs;      // BoundaryLabels, 2 per cell
-  std::vector<double> Points;        // 3 per point
+  int CellSize = 3;                 // 3 for triangles, 2 for segments
+  LargeArray<long long> CellPoints; // CellSize ids per cell
+  LargeArray<long long> Pairs;      // BoundaryLabels, 2 per cell
+  LargeArray<double> Points;        // 3 per point
 };
 
 /// Fills `surface` from `input`: triangles only (Polys) or segments only (Lines of two

@@ -13,6 +13,7 @@ add_executable(MultiMaterialTests
   Cxx/TestDecimate.cxx
   Cxx/TestExtraction.cxx
   Cxx/TestImages.cxx
+  Cxx/TestLargeArrays.cxx
   Cxx/TestMaterialRegions.cxx
   Cxx/TestMeshChecks.cxx
   Cxx/TestRegression.cxx

@@ -1,6 +1,7 @@
 #include "CellCrossings.h"
 
 #include "CompressedLists.h"
+#include "LargeArrays.h"
 #include "Vector3.h"
 
 #include <vtkSMPThreadLocal.h>
@@ -922,13 +923,13 @@ private:
   std::size_t NumberOfCells;
   double Tolerance;
   const std::vector<char>* Candidates = nullptr; // FindAmong's flags
-  std::vector<BoxEntry> Boxes;                   // per cell
-  std::vector<char> Moved;                       // per cell: flagged since the grid was built
+  LargeArray<BoxEntry> Boxes;                    // per cell
+  LargeArray<char> Moved;                        // per cell: flagged since the grid was built
   std::vector<std::size_t> MovedCells;
   CompressedLists Around; // the non-degenerate cells around each point
   double Low[3], High[3], BinSize = 1;
   long long Dims[3] = { 1, 1, 1 };
-  std::vector<std::size_t> BinStart, BinCells;
+  LargeArray<std::size_t> BinStart, BinCells;
   bool NarrowIds = true; // point ids fit in 32 bits
 };
 

@@ -3,11 +3,12 @@
 #ifndef m3c_CompressedLists_h
 #define m3c_CompressedLists_h
 
+#include "LargeArrays.h"
+
 #include <vtkSMPTools.h>
 
 #include <atomic>
 #include <cstddef>
-#include <memory>
 #include <vector>
 
 namespace m3c
@@ -15,8 +16,8 @@ namespace m3c
 /// The items of entry i are Items[Start[i] .. Start[i + 1]).
 struct CompressedLists
 {
-  std::vector<std::size_t> Start;
-  std::vector<long long> Items;
+  LargeArray<std::size_t> Start;
+  LargeArray<long long> Items;
 };
 
 /// The cells around each of numberOfPoints points, each list in increasing order (a
@@ -39,7 +40,7 @@ CompressedLists CellsAroundPoints(std::size_t numberOfPoints, const long long* c
     around.Start[p + 1] += around.Start[p];
   }
   around.Items.resize(around.Start.back());
-  std::vector<std::size_t> fill(around.Start.begin(), around.Start.end() - 1);
+  LargeArray<std::size_t> fill(around.Start.begin(), around.Start.end() - 1);
   for (std::size_t c = 0; c < numberOfCells; ++c)
   {
     for (int k = 0; k < cellSize && !leaveOut(c); ++k)
@@ -53,20 +54,13 @@ CompressedLists CellsAroundPoints(std::size_t numberOfPoints, const long long* c
 /// Lists items 0 to numberOfItems - 1 under keys 0 to numberOfKeys - 1, in parallel:
 /// forKeysOf(i, visit) calls visit(key) once for each key of item i. A counting sort in
 /// which the threads count and fill at once, so each list comes in no particular order.
-/// Item is the integer type stored in `items`.
-template <typename Item, typename ForKeysOf>
+/// `items` holds integers (any type); `start` and `items` are vectors (any allocator).
+template <typename ForKeysOf, typename Starts, typename Items>
 void ListByKeyInParallel(std::size_t numberOfKeys, std::size_t numberOfItems, ForKeysOf&& forKeysOf,
-  std::vector<std::size_t>& start, std::vector<Item>& items)
+  Starts& start, Items& items)
 {
-  std::unique_ptr<std::atomic<std::size_t>[]> fill(new std::atomic<std::size_t>[numberOfKeys]);
-  vtkSMPTools::For(0, numberOfKeys,
-    [&](std::size_t first, std::size_t past)
-    {
-      for (std::size_t k = first; k < past; ++k)
-      {
-        fill[k].store(0, std::memory_order_relaxed);
-      }
-    });
+  using Item = typename Items::value_type;
+  LargeArray<std::atomic<std::size_t>> fill(numberOfKeys); // all zero
   auto forEachEntry = [&](auto&& visit)
   {
     vtkSMPTools::For(0, numberOfItems,

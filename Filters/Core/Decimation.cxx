@@ -1,6 +1,7 @@
 #include "Decimation.h"
 
 #include "CompressedLists.h"
+#include "LargeArrays.h"
 #include "MaterialRegions.h"
 #include "NodeClassification.h"
 #include "Vector3.h"
@@ -495,8 +496,8 @@ private:
         }
   }
 
-  std::vector<std::size_t> Start; // the items of cell c: Items[Start[c]] to Items[Start[c+1]]
-  std::vector<std::uint32_t> Items;
+  LargeArray<std::size_t> Start; // the items of cell c: Items[Start[c]] to Items[Start[c+1]]
+  LargeArray<std::uint32_t> Items;
   const FloatBox* ItemBoxes = nullptr; // see Fill
   double Origin[3] = {};
   double Size = 1;
@@ -664,15 +665,15 @@ private:
   void NumberKeys(const long long* materials)
   {
     const std::size_t n = this->Tri.size();
-    std::vector<long long> labels(materials, materials + 2 * n);
+    LargeArray<long long> labels(materials, materials + 2 * n);
     std::sort(labels.begin(), labels.end());
     labels.erase(std::unique(labels.begin(), labels.end()), labels.end());
-    std::vector<std::pair<long long, long long>> pairs(n);
+    LargeArray<std::pair<long long, long long>> pairs(n);
     for (std::size_t t = 0; t < n; ++t)
     {
       pairs[t] = std::minmax(materials[2 * t], materials[2 * t + 1]);
     }
-    std::vector<std::pair<long long, long long>> distinct(pairs);
+    LargeArray<std::pair<long long, long long>> distinct(pairs);
     std::sort(distinct.begin(), distinct.end());
     distinct.erase(std::unique(distinct.begin(), distinct.end()), distinct.end());
     const Id materialCount = static_cast<Id>(labels.size());
@@ -694,8 +695,8 @@ private:
 
   void ClassifyCorners(const long long* triangles, const long long* materials)
   {
-    std::vector<std::uint8_t> types(this->X.size());
-    std::vector<long long> ordered(2 * this->Tri.size());
+    LargeArray<std::uint8_t> types(this->X.size());
+    LargeArray<long long> ordered(2 * this->Tri.size());
     for (std::size_t t = 0; t < this->Tri.size(); ++t)
     {
       // ClassifyNodes needs the same order for the same two materials.
@@ -1551,7 +1552,7 @@ private:
   }
 
   // True when some point of the triangles around p was marked in this round.
-  bool Near(const std::vector<int>& marks, Id p) const
+  bool Near(const LargeArray<int>& marks, Id p) const
   {
     for (const Id t : this->Around[p])
     {
@@ -1718,26 +1719,26 @@ private:
   }
 
   const DecimationSettings Settings;
-  std::vector<V3> X;
-  std::vector<std::array<Id, 3>> Tri;
-  std::vector<std::array<Id, 3>> Keys;
-  std::vector<std::uint8_t> Corner;
-  std::vector<std::uint8_t> TriAlive, Alive, Stuck;
+  LargeArray<V3> X;
+  LargeArray<std::array<Id, 3>> Tri;
+  LargeArray<std::array<Id, 3>> Keys;
+  LargeArray<std::uint8_t> Corner;
+  LargeArray<std::uint8_t> TriAlive, Alive, Stuck;
   int Round = 0;
-  std::vector<int> LockRound;  // the last round in which a step locked the point (see Run)
-  std::vector<int> MovedRound; // the last round in which a merge moved the point
-  std::vector<Option> Best;    // see NodeCost
-  std::vector<float> TriError;
-  std::vector<TriangleList> Around;
-  std::vector<Id> NodeMaterialStart, NodeMaterials; // see MaterialsOf
-  std::vector<Quadric> Quadrics;
-  std::vector<std::uint8_t> OutOfFirst;    // t's normal points out of material Keys[t][0]
-  std::vector<std::array<Id, 2>> Regions;  // see NumberRegions
+  LargeArray<int> LockRound;  // the last round in which a step locked the point (see Run)
+  LargeArray<int> MovedRound; // the last round in which a merge moved the point
+  LargeArray<Option> Best;    // see NodeCost
+  LargeArray<float> TriError;
+  LargeArray<TriangleList> Around;
+  LargeArray<Id> NodeMaterialStart, NodeMaterials; // see MaterialsOf
+  LargeArray<Quadric> Quadrics;
+  LargeArray<std::uint8_t> OutOfFirst;     // t's normal points out of material Keys[t][0]
+  LargeArray<std::array<Id, 2>> Regions;   // see NumberRegions
   std::vector<char> RegionOpen;            // has a border, see NumberRegions
   std::vector<double> RegionVolume;        // enclosed, as now
   std::vector<double> RegionInitialVolume; // as in the input; 0 for open regions
   V3 VolumeOrigin{ 0, 0, 0 };              // near the surface, for fewer cancellations
-  std::vector<FloatBox> Boxes;             // see UpdateBox
+  LargeArray<FloatBox> Boxes;              // see UpdateBox
   BoxGrid Grid;                            // the live triangles, filled each round
   BoxGrid RoundGrid;             // the valid steps of the round, by their new triangles' region
   std::size_t GridTriangles = 0; // live triangles when the grids were shaped
@@ -1753,7 +1754,7 @@ DecimatedSurface Decimator::Run()
   DecimatedSurface result;
 
   // Triangles around each point (in increasing triangle order).
-  this->Around = std::vector<TriangleList>(numberOfPoints);
+  this->Around = LargeArray<TriangleList>(numberOfPoints);
   for (std::size_t t = 0; t < numberOfTriangles; ++t)
   {
     for (const Id p : this->Tri[t])
@@ -1824,8 +1825,8 @@ DecimatedSurface Decimator::Run()
     }
   }
 
-  std::vector<double> cost(numberOfPoints, Infinity);
-  std::vector<Id> dirty;
+  LargeArray<double> cost(numberOfPoints, Infinity);
+  LargeArray<Id> dirty;
   for (std::size_t p = 0; p < numberOfPoints; ++p)
   {
     if (this->Alive[p] && !this->Corner[p])
@@ -1833,10 +1834,10 @@ DecimatedSurface Decimator::Run()
       dirty.push_back(static_cast<Id>(p));
     }
   }
-  std::vector<std::uint8_t> isDirty(numberOfPoints, 0);
+  LargeArray<std::uint8_t> isDirty(numberOfPoints, 0);
   vtkSMPThreadLocal<Scratch> scratch;
   vtkSMPThreadLocal<std::vector<Id>> touched;
-  std::vector<std::pair<double, Id>> candidates;
+  LargeArray<std::pair<double, Id>> candidates;
   std::vector<Id> chosen;
   std::vector<Outcome> outcomes;
   std::vector<std::pair<Id, Id>> byNode; // (node, step), checked in that order
@@ -2026,7 +2027,7 @@ DecimatedSurface Decimator::Run()
   }
 
   // Output in input order.
-  std::vector<long long> newId(numberOfPoints, -1);
+  LargeArray<long long> newId(numberOfPoints, -1);
   for (std::size_t p = 0; p < numberOfPoints; ++p)
   {
     if (this->Alive[p])

@@ -8,7 +8,6 @@
 #include <algorithm>
 #include <array>
 #include <atomic>
-#include <memory>
 #include <utility>
 
 namespace m3c
@@ -22,7 +21,7 @@ class ConcurrentSets
 {
 public:
   explicit ConcurrentSets(std::size_t size)
-    : Parent(new std::atomic<std::size_t>[size])
+    : Parent(size)
   {
     for (std::size_t i = 0; i < size; ++i)
     {
@@ -73,7 +72,7 @@ public:
   }
 
 private:
-  std::unique_ptr<std::atomic<std::size_t>[]> Parent;
+  mutable LargeArray<std::atomic<std::size_t>> Parent;
 };
 }
 
@@ -88,16 +87,9 @@ MaterialRegions NumberRegions(std::size_t numberOfPoints, const long long* cellP
   }
   const CompressedLists& around = cellsAround ? *cellsAround : built;
   ConcurrentSets sides(2 * numberOfCells);
-  // Written by several threads (a cell's facets are met at different points), rarely.
-  std::unique_ptr<std::atomic<char>[]> open(new std::atomic<char>[2 * numberOfCells]);
-  vtkSMPTools::For(0, 2 * numberOfCells,
-    [&](std::size_t first, std::size_t past)
-    {
-      for (std::size_t side = first; side < past; ++side)
-      {
-        open[side].store(0, std::memory_order_relaxed);
-      }
-    });
+  // Written by several threads (a cell's facets are met at different points), rarely;
+  // all zero to begin with.
+  LargeArray<std::atomic<char>> open(2 * numberOfCells);
   // Each facet (a triangle's edge, a segment's end) is met once, at its smallest point:
   // there the cells around the point are grouped by the facet's other end. Within a
   // group the sides facing one material are joined; a side whose material no other cell
@@ -174,7 +166,7 @@ MaterialRegions NumberRegions(std::size_t numberOfPoints, const long long* cellP
         regions.OfSide[side] = static_cast<long long>(sides.Root(side));
       }
     });
-  std::vector<long long> number(2 * numberOfCells);
+  LargeArray<long long> number(2 * numberOfCells);
   long long count = 0;
   for (std::size_t side = 0; side < 2 * numberOfCells; ++side)
   {

@@ -5,6 +5,7 @@
 #define m3c_MaterialRegions_h
 
 #include "CompressedLists.h"
+#include "LargeArrays.h"
 #include "vtkFiltersMultiMaterialModule.h" // For export macro
 
 #include <cstddef>
@@ -16,7 +17,7 @@ struct MaterialRegions
 {
   /// Two per cell: the region on the side of its first material (pairs[2 c]), then on the
   /// side of its second.
-  std::vector<long long> OfSide;
+  LargeArray<long long> OfSide;
   /// Per region: some facet of it has no other cell that goes on with its material (a
   /// surface with a border); the volume of such a region means nothing.
   std::vector<char> Open;

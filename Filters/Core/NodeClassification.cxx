@@ -1,5 +1,7 @@
 #include "NodeClassification.h"
 
+#include "LargeArrays.h"
+
 #include <vtkSMPTools.h>
 
 #include <algorithm>
@@ -15,7 +17,7 @@ void ClassifyNodes(std::size_t numberOfPoints, const long long* cellPoints, int 
   // Most nodes see one pair only: remember the first cell met at each point and mark the
   // points that meet another pair; only those junction candidates need their full sets.
   // mark[p]: -1 unseen, c >= 0 first cell, <= -2 junction candidate number -(mark + 2).
-  std::vector<long long> mark(numberOfPoints, -1);
+  LargeArray<long long> mark(numberOfPoints, -1);
   std::vector<long long> junctions;
   for (std::size_t c = 0; c < numberOfCells; ++c)
   {

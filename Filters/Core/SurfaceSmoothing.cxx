@@ -2,6 +2,7 @@
 
 #include "CellCrossings.h"
 #include "CompressedLists.h"
+#include "LargeArrays.h"
 #include "MaterialRegions.h"
 #include "NodeClassification.h"
 
@@ -23,16 +24,16 @@ using Lists = CompressedLists;
 template <typename Index>
 struct StencilLists
 {
-  std::vector<std::size_t> Start;
-  std::vector<Index> Items;
+  LargeArray<std::size_t> Start;
+  LargeArray<Index> Items;
 };
 
 // The points each point averages over: simple nodes their neighbours, edge nodes their
 // two curve neighbours, everything else none (it stays).
 template <typename Index>
 StencilLists<Index> Stencils(std::size_t numberOfPoints, const long long* cellPoints, int cellSize,
-  const Lists& around, const std::vector<std::uint8_t>& types,
-  const std::vector<long long>& curveNeighbours, const std::vector<bool>& pinned)
+  const Lists& around, const LargeArray<std::uint8_t>& types,
+  const LargeArray<long long>& curveNeighbours, const std::vector<bool>& pinned)
 {
   StencilLists<Index> stencil;
   stencil.Start.assign(numberOfPoints + 1, 0);
@@ -49,7 +50,7 @@ StencilLists<Index> Stencils(std::size_t numberOfPoints, const long long* cellPo
     stencil.Start[p + 1] = stencil.Start[p] + upperBound(p);
   }
   stencil.Items.resize(stencil.Start.back());
-  std::vector<std::size_t> size(numberOfPoints, 0);
+  LargeArray<std::size_t> size(numberOfPoints, 0);
   vtkSMPTools::For(0, numberOfPoints,
     [&](std::size_t first, std::size_t past)
     {
@@ -117,8 +118,8 @@ public:
     this->Start.assign(points, points + 3 * numberOfPoints);
     this->Around = CellsAroundPoints(
       numberOfPoints, cellPoints, cellSize, numberOfCells, [](std::size_t) { return false; });
-    std::vector<std::uint8_t> types(numberOfPoints);
-    std::vector<long long> curveNeighbours(2 * numberOfPoints);
+    LargeArray<std::uint8_t> types(numberOfPoints);
+    LargeArray<long long> curveNeighbours(2 * numberOfPoints);
     ClassifyNodes<long long>(numberOfPoints, cellPoints, cellSize, numberOfCells, pairs,
       types.data(), curveNeighbours.data());
     this->FindPlanes();
@@ -346,7 +347,7 @@ private:
   bool Laplacian(int passes, SmoothingReport& report)
   {
     const double lambda = this->Settings.Relaxation;
-    std::vector<double> averaged(3 * this->NumberOfPoints);
+    LargeArray<double> averaged(3 * this->NumberOfPoints);
     for (int pass = 0; pass < passes; ++pass)
     {
       this->Average(this->Points,
@@ -393,7 +394,7 @@ private:
     // The recurrence T_j+1 = 2 W T_j - T_j-1 and the running sum in one sweep per term.
     // A point's T_j-1 is read by that point only, so T_j+1 takes its place.
     const std::size_t size = 3 * this->NumberOfPoints;
-    std::vector<double> previous(this->Start), current(size), result(size);
+    LargeArray<double> previous(this->Start), current(size), result(size);
     this->Average(previous.data(),
       [&](std::size_t p, const double* value)
       {
@@ -613,13 +614,13 @@ private:
   std::size_t NumberOfCells;
   const long long* Pairs;
   const SmoothingSettings& Settings;
-  std::vector<double> Start;
-  std::vector<double> StartOrientation; // per cell: normal (triangles) or direction
+  LargeArray<double> Start;
+  LargeArray<double> StartOrientation;  // per cell: normal (triangles) or direction
   Lists Around;                         // cells around each point
   StencilLists<Index> Stencil;          // points each point averages over
   std::vector<bool> Pinned;             // on three fixed planes
   std::vector<std::uint8_t> PlaneCount; // fixed planes through each point (at most 2 kept)
-  std::vector<double> PlaneNormals;     // 2 normals per point
+  LargeArray<double> PlaneNormals;      // 2 normals per point
 };
 }
 

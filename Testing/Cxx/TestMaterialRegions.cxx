@@ -147,7 +147,7 @@ TEST(MaterialRegions, AgreeWithAFacetMapForAnyThreadCount)
     }
     const Partition expected = Oracle(s);
     // The numbering the oracle's partition implies: by first side.
-    std::vector<long long> expectedNumber(s.Pairs.size());
+    m3c::LargeArray<long long> expectedNumber(s.Pairs.size());
     std::map<std::size_t, long long> numberOf;
     for (std::size_t side = 0; side < s.Pairs.size(); ++side)
     {
