@@ -51,6 +51,13 @@ std::string CopyLabels(const Value* values, LargeArray<long long>& labels)
 }
 }
 
+void ResizeInHugePages(vtkDataArray* array, vtkIdType tuples)
+{
+  array->SetNumberOfTuples(tuples);
+  AdviseHugePages(array->GetVoidPointer(0),
+    static_cast<std::size_t>(tuples) * array->GetNumberOfComponents() * array->GetDataTypeSize());
+}
+
 vtkDataArray* FieldArray(vtkPolyData* input, const char* name, int components)
 {
   vtkDataArray* array = input->GetFieldData()->GetArray(name);

@@ -1,10 +1,13 @@
-// The VTK side of reading a multi-material surface (an extractor, smoother or decimator
-// output) into the plain arrays the core works on, with the checks every surface filter
-// makes on its input. Private to the module.
+// The VTK side shared by the filters: reading a multi-material surface (an extractor,
+// smoother or decimator output) into the plain arrays the core works on, with the checks
+// every surface filter makes on its input, and sizing their output arrays. Private to
+// the module.
 #ifndef m3c_SurfaceInput_h
 #define m3c_SurfaceInput_h
 
 #include "LargeArrays.h"
+
+#include "vtkType.h" // For vtkIdType
 
 #include <string>
 
@@ -25,6 +28,10 @@ struct SurfaceArrays
 /// points), a 2-component "BoundaryLabels" cell array of integral values, finite points.
 /// Returns an empty string on success, else what is wrong (for an error message).
 std::string ReadSurface(vtkPolyData* input, SurfaceArrays& surface);
+
+/// Sizes `array` to `tuples` tuples, its storage in huge pages where it is large
+/// (LargeArrays.h): for the filters' output arrays, before their values are written.
+void ResizeInHugePages(vtkDataArray* array, vtkIdType tuples);
 
 /// The field-data array `name` of `input` with `components` components, or null.
 vtkDataArray* FieldArray(vtkPolyData* input, const char* name, int components);

@@ -55,7 +55,7 @@ void Classify(vtkPolyData* mesh, vtkCellArray* cells, int cellSize, vtkDataArray
     });
   auto types = vtkSmartPointer<vtkUnsignedCharArray>::New();
   types->SetName("NodeType");
-  types->SetNumberOfValues(mesh->GetNumberOfPoints());
+  m3c::ResizeInHugePages(types, mesh->GetNumberOfPoints());
   m3c::ClassifyNodes<long long>(static_cast<std::size_t>(mesh->GetNumberOfPoints()),
     connectivity.data(), cellSize, static_cast<std::size_t>(count), pairs.data(),
     types->GetPointer(0));
@@ -129,15 +129,15 @@ int vtkMultiMaterialDecimate::RequestData(
   const vtkIdType keptTriangles = static_cast<vtkIdType>(surface.KeptTriangles.size());
   auto outPoints = vtkSmartPointer<vtkPoints>::New();
   outPoints->SetDataType(input->GetPoints()->GetDataType());
-  outPoints->SetNumberOfPoints(keptPoints);
+  m3c::ResizeInHugePages(outPoints->GetData(), keptPoints);
   for (vtkIdType p = 0; p < keptPoints; ++p)
   {
     outPoints->SetPoint(p, &surface.Points[3 * p]);
   }
   auto offsets = vtkSmartPointer<vtkIdTypeArray>::New();
-  offsets->SetNumberOfValues(keptTriangles + 1);
+  m3c::ResizeInHugePages(offsets, keptTriangles + 1);
   auto outIds = vtkSmartPointer<vtkIdTypeArray>::New();
-  outIds->SetNumberOfValues(3 * keptTriangles);
+  m3c::ResizeInHugePages(outIds, 3 * keptTriangles);
   for (vtkIdType c = 0; c <= keptTriangles; ++c)
   {
     offsets->SetValue(c, 3 * c);

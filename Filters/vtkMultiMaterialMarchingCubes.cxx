@@ -3,6 +3,7 @@
 #include "LabelGrid.h"
 #include "NodeClassification.h"
 #include "SurfaceExtraction.h"
+#include "SurfaceInput.h"
 
 #include "vtkAOSDataArrayTemplate.h"
 #include "vtkCellArray.h"
@@ -100,7 +101,7 @@ vtkSmartPointer<vtkDoubleArray> BorderPlanes(const Job& job, const int wholeExte
 vtkSmartPointer<vtkIdTypeArray> RegularOffsets(vtkIdType cells, vtkIdType cellSize)
 {
   auto offsets = vtkSmartPointer<vtkIdTypeArray>::New();
-  offsets->SetNumberOfValues(cells + 1);
+  m3c::ResizeInHugePages(offsets, cells + 1);
   vtkIdType* out = offsets->GetPointer(0);
   vtkSMPTools::For(0, cells + 1,
     [&](vtkIdType first, vtkIdType past)
@@ -212,6 +213,7 @@ private:
     }
     // Not value-initialised: FillMaterialGrid writes every element.
     std::unique_ptr<Material[]> grid(new Material[gridSize]);
+    m3c::AdviseHugePages(grid.get(), gridSize * sizeof(Material));
     m3c::FillMaterialGrid(block, this->Table, padLow, padHigh, grid.get());
     this->Filter->UpdateProgress(0.15);
 
@@ -247,9 +249,9 @@ private:
     settings.Progress = [filter](double done) { filter->UpdateProgress(0.15 + 0.7 * done); };
     settings.AbortRequested = [filter]() { return filter->GetAbortExecute() != 0; };
 
-    std::vector<Material> pairs;
+    m3c::LargeArray<Material> pairs;
     vtkIdType cellSize;
-    std::vector<std::size_t> junctionCells; // 3D: the cells around possible junction nodes
+    m3c::LargeArray<std::size_t> junctionCells; // 3D: the cells around possible junction nodes
     vtkSmartPointer<vtkIdTypeArray> connectivity = vtkSmartPointer<vtkIdTypeArray>::New();
     vtkSmartPointer<vtkPoints> points = vtkSmartPointer<vtkPoints>::New();
     points->SetDataType(this->Work.PointsType);
@@ -278,8 +280,9 @@ private:
           " MiB allowed";
         return false;
       }
-      points->SetNumberOfPoints(static_cast<vtkIdType>(surface.GetNumberOfPoints()));
-      connectivity->SetNumberOfValues(3 * numberOfTriangles);
+      m3c::ResizeInHugePages(
+        points->GetData(), static_cast<vtkIdType>(surface.GetNumberOfPoints()));
+      m3c::ResizeInHugePages(connectivity, 3 * numberOfTriangles);
       pairs.resize(2 * numberOfTriangles);
       bool written;
       if (this->Work.PointsType == VTK_DOUBLE)
@@ -313,7 +316,7 @@ private:
       }
       connectivity->SetNumberOfValues(static_cast<vtkIdType>(contours.Segments.size()));
       std::copy(contours.Segments.begin(), contours.Segments.end(), connectivity->GetPointer(0));
-      pairs = std::move(contours.BoundaryMaterials);
+      pairs.assign(contours.BoundaryMaterials.begin(), contours.BoundaryMaterials.end());
     }
     this->Filter->UpdateProgress(0.85);
 
@@ -324,7 +327,7 @@ private:
     auto boundaryLabels = vtkSmartPointer<vtkAOSDataArrayTemplate<Value>>::New();
     boundaryLabels->SetName("BoundaryLabels");
     boundaryLabels->SetNumberOfComponents(2);
-    boundaryLabels->SetNumberOfTuples(numberOfCells);
+    m3c::ResizeInHugePages(boundaryLabels, numberOfCells);
     Value* labelsOut = boundaryLabels->GetPointer(0);
     const std::vector<long long>& labelOf = this->Table.Labels;
     vtkSMPTools::For(0, 2 * numberOfCells,
@@ -338,12 +341,12 @@ private:
 
     auto nodeTypes = vtkSmartPointer<vtkUnsignedCharArray>::New();
     nodeTypes->SetName("NodeType");
-    nodeTypes->SetNumberOfValues(points->GetNumberOfPoints());
+    m3c::ResizeInHugePages(nodeTypes, points->GetNumberOfPoints());
     if (cellSize == 3)
     {
       // Only face and cube centres can be junction nodes: classify the cells around them.
-      std::vector<long long> junctionPoints;
-      std::vector<Material> junctionPairs;
+      m3c::LargeArray<long long> junctionPoints;
+      m3c::LargeArray<Material> junctionPairs;
       junctionPoints.reserve(3 * junctionCells.size());
       junctionPairs.reserve(2 * junctionCells.size());
       const vtkIdType* triangles = connectivity->GetPointer(0);

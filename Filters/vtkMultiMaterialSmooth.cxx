@@ -132,8 +132,8 @@ int vtkMultiMaterialSmooth::RequestData(
   output->ShallowCopy(input);
   auto points = vtkSmartPointer<vtkPoints>::New();
   points->SetDataType(input->GetPoints()->GetDataType());
-  points->SetNumberOfPoints(static_cast<vtkIdType>(numberOfPoints));
   vtkDataArray* coordinates = points->GetData();
+  m3c::ResizeInHugePages(coordinates, static_cast<vtkIdType>(numberOfPoints));
   if (auto* floats = vtkFloatArray::SafeDownCast(coordinates))
   {
     std::copy(surface.Points.begin(), surface.Points.end(), floats->GetPointer(0));
@@ -157,7 +157,7 @@ int vtkMultiMaterialSmooth::RequestData(
   {
     auto computed = vtkSmartPointer<vtkUnsignedCharArray>::New();
     computed->SetName("NodeType");
-    computed->SetNumberOfValues(static_cast<vtkIdType>(numberOfPoints));
+    m3c::ResizeInHugePages(computed, static_cast<vtkIdType>(numberOfPoints));
     m3c::ClassifyNodes<long long>(numberOfPoints, surface.CellPoints.data(), surface.CellSize,
       numberOfCells, surface.Pairs.data(), computed->GetPointer(0));
     output->GetPointData()->RemoveArray("NodeType");

@@ -12,6 +12,7 @@
 #define m3c_LargeArrays_h
 
 #include <cstddef>
+#include <cstdint>
 #include <limits>
 #include <memory>
 #include <new>
@@ -28,10 +29,27 @@ constexpr std::size_t HugePageSize = std::size_t(2) << 20;
 /// pages would waste more than a third of them.
 constexpr std::size_t LargeAllocatorThreshold = 2 * HugePageSize;
 
+/// Asks the kernel to back the whole huge pages within [data, data + bytes) with huge
+/// pages when they are first touched (Linux: madvise MADV_HUGEPAGE; elsewhere, or with
+/// huge pages off, nothing). Only advice: pages touched already stay as they are.
+inline void AdviseHugePages(void* data, std::size_t bytes)
+{
+#if defined(__linux__) && defined(MADV_HUGEPAGE)
+  const std::uintptr_t begin = reinterpret_cast<std::uintptr_t>(data);
+  const std::uintptr_t first = (begin + HugePageSize - 1) / HugePageSize * HugePageSize;
+  const std::uintptr_t past = (begin + bytes) / HugePageSize * HugePageSize;
+  if (bytes >= LargeAllocatorThreshold && first < past)
+  {
+    madvise(reinterpret_cast<void*>(first), past - first, MADV_HUGEPAGE);
+  }
+#else
+  (void)data;
+  (void)bytes;
+#endif
+}
+
 /// std::allocator, except that blocks of LargeAllocatorThreshold bytes or more are
-/// aligned to and rounded up to whole huge pages, which the kernel is asked to use for
-/// them (Linux: madvise MADV_HUGEPAGE; elsewhere, or with huge pages off, the advice
-/// does nothing).
+/// aligned to and rounded up to whole huge pages, advised as such (AdviseHugePages).
 template <typename T>
 struct LargeAllocator
 {
@@ -58,9 +76,7 @@ struct LargeAllocator
     }
     const std::size_t rounded = RoundedUp(bytes);
     void* block = ::operator new(rounded, std::align_val_t(HugePageSize));
-#if defined(__linux__) && defined(MADV_HUGEPAGE)
-    madvise(block, rounded, MADV_HUGEPAGE); // only advice: failure changes nothing
-#endif
+    AdviseHugePages(block, rounded);
     return static_cast<T*>(block);
   }
 

@@ -566,9 +566,15 @@ bool VolumeSurface<Material>::Write(Real* points, long long* triangles, Material
 }
 
 template <typename Material>
-std::vector<std::size_t> VolumeSurface<Material>::GetJunctionTriangles() const
+LargeArray<std::size_t> VolumeSurface<Material>::GetJunctionTriangles() const
 {
-  std::vector<std::size_t> all;
+  std::size_t count = 0;
+  for (const auto& block : this->Impl->Blocks)
+  {
+    count += block.JunctionTriangles.size();
+  }
+  LargeArray<std::size_t> all;
+  all.reserve(count);
   for (const auto& block : this->Impl->Blocks)
   {
     all.insert(all.end(), block.JunctionTriangles.begin(), block.JunctionTriangles.end());

@@ -11,6 +11,7 @@
 #ifndef m3c_SurfaceExtraction_h
 #define m3c_SurfaceExtraction_h
 
+#include "LargeArrays.h"
 #include "vtkFiltersMultiMaterialModule.h" // For export macro
 
 #include <cstddef>
@@ -62,7 +63,7 @@ public:
   /// After Write(): the triangles with a face-centre or cube-centre node, in order. Only
   /// those nodes can lie on junctions (a mid-edge node always separates the two materials
   /// of its edge), and these triangles are all the cells around them.
-  std::vector<std::size_t> GetJunctionTriangles() const;
+  LargeArray<std::size_t> GetJunctionTriangles() const;
 
 private:
   struct Internals;
