@@ -25,8 +25,8 @@
 namespace m3c
 {
 constexpr std::size_t HugePageSize = std::size_t(2) << 20;
-/// Blocks below this size are left to std::allocator: rounding them up to whole huge
-/// pages would waste more than a third of them.
+/// Blocks below this size are left to std::allocator: from it on, rounding a block up to
+/// whole huge pages adds less than half of what it holds.
 constexpr std::size_t LargeAllocatorThreshold = 2 * HugePageSize;
 
 /// Asks the kernel to back the whole huge pages within [data, data + bytes) with huge
