@@ -309,12 +309,12 @@ private:
       m3c::PlaneContours<Material> contours =
         m3c::ExtractPlaneContours(grid.get(), planeDims, settings);
       const vtkIdType numberOfPoints = static_cast<vtkIdType>(contours.Points.size() / 3);
-      points->SetNumberOfPoints(numberOfPoints);
+      m3c::ResizeInHugePages(points->GetData(), numberOfPoints);
       for (vtkIdType p = 0; p < numberOfPoints; ++p)
       {
         points->SetPoint(p, &contours.Points[3 * p]);
       }
-      connectivity->SetNumberOfValues(static_cast<vtkIdType>(contours.Segments.size()));
+      m3c::ResizeInHugePages(connectivity, static_cast<vtkIdType>(contours.Segments.size()));
       std::copy(contours.Segments.begin(), contours.Segments.end(), connectivity->GetPointer(0));
       pairs.assign(contours.BoundaryMaterials.begin(), contours.BoundaryMaterials.end());
     }

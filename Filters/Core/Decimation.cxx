@@ -570,17 +570,9 @@ struct Option
   double Cost;
 };
 
-// A triangle after a step: its ids, corners and facet.
-struct NewTriangle
-{
-  Id Triangle;
-  int Ids[3];
-  V3 Corners[3];
-  Facet Plane;
-};
-
-// A current triangle near a step, as its checks read it.
-struct NearbyTriangle
+// A triangle as the checks read it: its ids, corners and facet, either after a step (a
+// new triangle) or as it is (a triangle near the step).
+struct PlacedTriangle
 {
   Id Triangle;
   int Ids[3];
@@ -592,11 +584,11 @@ struct Scratch
 {
   std::vector<Id> Neighbours, Pairs, EdgePairs;
   std::vector<Id> Nearby;           // see MeetsEarlierStep
-  std::vector<NearbyTriangle> Near; // see StaysApart
+  std::vector<PlacedTriangle> Near; // see StaysApart
   std::vector<Id> RingU, RingW;
   std::vector<std::pair<Id, Id>> LinkU, LinkV, Apexes;
   std::vector<Option> Options;
-  std::vector<NewTriangle> Fresh;
+  std::vector<PlacedTriangle> Fresh;
   std::vector<std::array<double, 6>> FreshBoxes;    // see MeetsEarlierStep
   std::vector<std::pair<Id, double>> VolumeChanges; // (region, change), see RegionChanges
 };
@@ -612,7 +604,7 @@ struct Outcome
   Option Chosen{};
   float Error = 0;
   std::size_t Removed = 0;                          // triangles the step removes
-  std::vector<NewTriangle> Fresh;                   // see Changed
+  std::vector<PlacedTriangle> Fresh;                // see Changed
   std::vector<std::pair<Id, double>> VolumeChanges; // see RegionChanges
 };
 
@@ -952,13 +944,13 @@ private:
   }
 
   // The triangles that change when u goes by `option`, with their new corners.
-  void Changed(Id u, const Option& option, std::vector<NewTriangle>& fresh) const
+  void Changed(Id u, const Option& option, std::vector<PlacedTriangle>& fresh) const
   {
     fresh.clear();
     const Id v = option.Keep;
     auto add = [&](Id t)
     {
-      NewTriangle n;
+      PlacedTriangle n;
       n.Triangle = t;
       for (int k = 0; k < 3; ++k)
       {
@@ -1116,7 +1108,7 @@ private:
       return false;
     }
     // No new triangle may repeat one that stays around v.
-    for (const NewTriangle& n : s.Fresh)
+    for (const PlacedTriangle& n : s.Fresh)
     {
       std::array<int, 3> mine{ n.Ids[0], n.Ids[1], n.Ids[2] };
       std::sort(mine.begin(), mine.end());
@@ -1133,7 +1125,7 @@ private:
           return false;
         }
       }
-      for (const NewTriangle& m : s.Fresh)
+      for (const PlacedTriangle& m : s.Fresh)
       {
         std::array<int, 3> other{ m.Ids[0], m.Ids[1], m.Ids[2] };
         std::sort(other.begin(), other.end());
@@ -1245,7 +1237,7 @@ private:
 
   bool KeepsShape(Scratch& s) const
   {
-    for (const NewTriangle& n : s.Fresh)
+    for (const PlacedTriangle& n : s.Fresh)
     {
       const auto& ids = this->Tri[n.Triangle];
       const V3 a = this->X[ids[0]], b = this->X[ids[1]], c = this->X[ids[2]];
@@ -1261,7 +1253,7 @@ private:
     return true;
   }
 
-  static void BoxOf(const NewTriangle& n, double margin, double box[6])
+  static void BoxOf(const PlacedTriangle& n, double margin, double box[6])
   {
     box[0] = std::min({ n.Corners[0][0], n.Corners[1][0], n.Corners[2][0] }) - margin;
     box[1] = std::max({ n.Corners[0][0], n.Corners[1][0], n.Corners[2][0] }) + margin;
@@ -1272,14 +1264,15 @@ private:
   }
 
   // The union of the triangles' boxes, widened by margin.
-  static void RegionOf(const std::vector<NewTriangle>& triangles, double margin, double region[6])
+  static void RegionOf(
+    const std::vector<PlacedTriangle>& triangles, double margin, double region[6])
   {
     std::fill(region, region + 6, Infinity);
     for (int k = 1; k < 6; k += 2)
     {
       region[k] = -Infinity;
     }
-    for (const NewTriangle& n : triangles)
+    for (const PlacedTriangle& n : triangles)
     {
       double box[6];
       BoxOf(n, margin, box);
@@ -1306,7 +1299,7 @@ private:
         {
           return;
         }
-        NearbyTriangle near;
+        PlacedTriangle near;
         near.Triangle = t;
         for (int k = 0; k < 3; ++k)
         {
@@ -1318,10 +1311,10 @@ private:
       });
     for (std::size_t i = 0; i < s.Fresh.size(); ++i)
     {
-      const NewTriangle& n = s.Fresh[i];
+      const PlacedTriangle& n = s.Fresh[i];
       double box[6];
       BoxOf(n, this->Tolerance, box);
-      for (const NearbyTriangle& near : s.Near)
+      for (const PlacedTriangle& near : s.Near)
       {
         if (this->Grid.Overlaps(near.Triangle, box) &&
           FacetsTouch(
@@ -1369,7 +1362,7 @@ private:
     auto toNew = [&](V3 p)
     {
       double d = Infinity;
-      for (const NewTriangle& n : s.Fresh)
+      for (const PlacedTriangle& n : s.Fresh)
       {
         d = std::min(d, TriangleDistance(p, n.Corners[0], n.Corners[1], n.Corners[2]));
       }
@@ -1424,7 +1417,7 @@ private:
           this->X[this->Tri[t][2]] };
         distance = std::max(distance, samples(c, toNew));
       });
-    for (const NewTriangle& n : s.Fresh)
+    for (const PlacedTriangle& n : s.Fresh)
     {
       distance = std::max(distance, samples(n.Corners, toOld));
     }
@@ -1506,7 +1499,7 @@ private:
         addOld(t);
       }
     }
-    for (const NewTriangle& n : s.Fresh)
+    for (const PlacedTriangle& n : s.Fresh)
     {
       addOld(n.Triangle);
       add(n.Triangle, n.Corners, 1.0);
@@ -1625,7 +1618,7 @@ private:
   // valid step may still touch a new triangle of an earlier one (their points differ).
   bool MeetsEarlierStep(std::size_t step, const std::vector<Outcome>& outcomes, Scratch& s) const
   {
-    const std::vector<NewTriangle>& mine = outcomes[step].Fresh;
+    const std::vector<PlacedTriangle>& mine = outcomes[step].Fresh;
     double region[6]; // empty when only triangles go: then no step is near
     RegionOf(mine, this->Tolerance, region);
     s.Nearby.clear();
@@ -1644,7 +1637,7 @@ private:
     }
     for (const Id other : s.Nearby)
     {
-      for (const NewTriangle& m : outcomes[other].Fresh)
+      for (const PlacedTriangle& m : outcomes[other].Fresh)
       {
         double theirs[6];
         BoxOf(m, 0.0, theirs);
@@ -1703,7 +1696,7 @@ private:
       this->Quadrics[v] += this->Quadrics[u];
     }
     this->X[v] = option.Position;
-    for (const NewTriangle& n : outcome.Fresh)
+    for (const PlacedTriangle& n : outcome.Fresh)
     {
       this->UpdateBox(n.Triangle);
       this->TriError[n.Triangle] = outcome.Error;

@@ -1,7 +1,17 @@
 // The allocator of the core's per-point and per-cell arrays (LargeArrays.h): large blocks
 // are whole, aligned huge pages that the kernel was asked to back with them; small ones
-// behave as std::allocator's, over-aligned types included; contents survive growth.
+// behave as std::allocator's, over-aligned types included; contents survive growth. The
+// filters' large output arrays carry the same advice.
 #include "LargeArrays.h"
+#include "TestImages.h"
+#include "vtkMultiMaterialMarchingCubes.h"
+
+#include <vtkCellArray.h>
+#include <vtkDataArray.h>
+#include <vtkNew.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkUnsignedCharArray.h>
 
 #include <gtest/gtest.h>
 
@@ -43,6 +53,24 @@ std::string MappingFlags(const void* p)
   return "";
 }
 
+// Whether the huge pages of a block are advised: read at its first whole huge page (the
+// part before it shares a mapping with whatever lies in front).
+bool HugePagesAdvised(const void* data)
+{
+  const std::uintptr_t first =
+    (Address(data) + m3c::HugePageSize - 1) / m3c::HugePageSize * m3c::HugePageSize;
+  return MappingFlags(reinterpret_cast<const void*>(first)).find(" hg") != std::string::npos;
+}
+
+bool HugePagesOff()
+{
+#if defined(__linux__)
+  return !std::ifstream("/sys/kernel/mm/transparent_hugepage/enabled");
+#else
+  return true;
+#endif
+}
+
 struct alignas(64) CacheLine
 {
   char Bytes[64];
@@ -53,15 +81,38 @@ TEST(LargeArrays, LargeBlocksAreWholeHugePagesAdvisedAsSuch)
 {
   m3c::LargeArray<double> values(m3c::LargeAllocatorThreshold / sizeof(double) + 1, 1.0);
   EXPECT_EQ(Address(values.data()) % m3c::HugePageSize, 0u);
-#if defined(__linux__)
-  if (!std::ifstream("/sys/kernel/mm/transparent_hugepage/enabled"))
+  if (HugePagesOff())
   {
-    GTEST_SKIP() << "this kernel has no transparent huge pages";
+    GTEST_SKIP() << "no transparent huge pages here";
   }
   // "hg": the mapping carries MADV_HUGEPAGE, so faults fill it in 2 MiB pages.
-  EXPECT_NE(MappingFlags(values.data()).find(" hg"), std::string::npos)
-    << MappingFlags(values.data());
-#endif
+  EXPECT_TRUE(HugePagesAdvised(values.data())) << MappingFlags(values.data());
+}
+
+TEST(LargeArrays, TheExtractorsLargeOutputArraysAreAdvised)
+{
+  if (HugePagesOff())
+  {
+    GTEST_SKIP() << "no transparent huge pages here";
+  }
+  // Connectivity, offsets and points of several MiB each.
+  const int dims[3] = { 60, 60, 60 };
+  vtkNew<vtkMultiMaterialMarchingCubes> extractor;
+  extractor->SetInputData(
+    mmtest::MakeImage<vtkUnsignedCharArray>(dims, mmtest::RandomLabels(dims, 5, 0.3, 7)));
+  extractor->Update();
+  vtkPolyData* surface = extractor->GetOutput();
+  vtkCellArray* polys = surface->GetPolys();
+  vtkDataArray* arrays[] = { polys->GetConnectivityArray(), polys->GetOffsetsArray(),
+    surface->GetPoints()->GetData() };
+  for (vtkDataArray* array : arrays)
+  {
+    const std::size_t bytes =
+      static_cast<std::size_t>(array->GetNumberOfValues()) * array->GetDataTypeSize();
+    ASSERT_GE(bytes, m3c::LargeAllocatorThreshold) << "the test volume is too small";
+    void* data = array->GetVoidPointer(0);
+    EXPECT_TRUE(HugePagesAdvised(data)) << bytes << " bytes: " << MappingFlags(data);
+  }
 }
 
 TEST(LargeArrays, OverAlignedTypesKeepTheirAlignmentAtEverySize)
