@@ -9,6 +9,7 @@ add_executable(MultiMaterialTests
   Cxx/TestAtlases.cxx
   Cxx/TestBadInput.cxx
   Cxx/TestCellCrossings.cxx
+  Cxx/TestCompressedLists.cxx
   Cxx/TestCubeCases.cxx
   Cxx/TestDecimate.cxx
   Cxx/TestExtraction.cxx

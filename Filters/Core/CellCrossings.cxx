@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -209,12 +210,13 @@ class CrossingSearch::Internals
 {
 public:
   Internals(const double* points, const long long* cellPoints, int cellSize,
-    std::size_t numberOfCells, double tolerance)
+    std::size_t numberOfCells, double tolerance, const CompressedLists* cellsAround)
     : Points(points)
     , CellPoints(cellPoints)
     , CellSize(cellSize)
     , NumberOfCells(numberOfCells)
     , Tolerance(tolerance)
+    , GivenAround(cellsAround)
   {
   }
 
@@ -225,7 +227,7 @@ public:
     vtkSMPThreadLocal<std::vector<std::size_t>> found;
     // Pairs sharing points, around each point; pairs sharing none, in each bin.
     vtkSMPThreadLocal<std::vector<CellShape>> shapes;
-    vtkSMPTools::For(0, static_cast<long long>(this->Around.Start.size() - 1),
+    vtkSMPTools::For(0, static_cast<long long>(this->Around->Start.size() - 1),
       [&](long long first, long long past)
       {
         std::vector<std::size_t>& local = found.Local();
@@ -247,7 +249,7 @@ public:
 
   std::vector<std::size_t> FindAmong(const std::vector<char>& flagged)
   {
-    if (this->BinStart.empty())
+    if (!this->Built)
     {
       this->Build();
     }
@@ -313,11 +315,12 @@ private:
 
   void Build()
   {
-    this->BuildIncidence();
-    this->BuildBoxes();
+    const bool degenerateCells = this->BuildBoxes();
+    this->BuildIncidence(degenerateCells);
     this->BuildGrid();
     this->Moved.assign(this->NumberOfCells, 0);
     this->MovedCells.clear();
+    this->Built = true;
   }
 
   const double* Point(long long id) const { return this->Points + 3 * id; }
@@ -385,33 +388,51 @@ private:
     return Unit(Cross(Load(this->Point(ids[1])) - a, Load(this->Point(ids[2])) - a));
   }
 
-  // The boxes of the cells (degenerate ones stay out of the grid).
-  void BuildBoxes()
+  // The boxes of the cells (degenerate ones stay out of the grid); true when some cell is
+  // degenerate.
+  bool BuildBoxes()
   {
     this->Boxes.resize(this->NumberOfCells);
+    std::atomic<bool> degenerate{ false };
     vtkSMPTools::For(0, this->NumberOfCells,
       [&](std::size_t first, std::size_t past)
       {
         for (std::size_t c = first; c < past; ++c)
         {
-          if (!this->Degenerate(c))
+          if (this->Degenerate(c))
+          {
+            degenerate.store(true, std::memory_order_relaxed);
+          }
+          else
           {
             this->Boxes[c] = this->Box(c);
           }
         }
       });
+    return degenerate.load();
   }
 
-  void BuildIncidence()
+  // The non-degenerate cells around each point: the caller's lists when no cell is
+  // degenerate, else the search's own.
+  void BuildIncidence(bool degenerateCells)
   {
-    long long points = 0;
-    for (std::size_t i = 0; i < this->NumberOfCells * this->CellSize; ++i)
+    std::size_t points = 0;
+    if (this->GivenAround && !degenerateCells)
     {
-      points = std::max(points, this->CellPoints[i] + 1);
+      this->Around = this->GivenAround;
+      points = this->Around->Start.size() - 1;
     }
-    this->Around = CellsAroundPoints(static_cast<std::size_t>(points), this->CellPoints,
-      this->CellSize, this->NumberOfCells, [this](std::size_t c) { return this->Degenerate(c); });
-    this->NarrowIds = points <= static_cast<long long>(std::numeric_limits<std::uint32_t>::max());
+    else
+    {
+      for (std::size_t i = 0; i < this->NumberOfCells * this->CellSize; ++i)
+      {
+        points = std::max(points, static_cast<std::size_t>(this->CellPoints[i]) + 1);
+      }
+      this->OwnAround = CellsAroundPoints(points, this->CellPoints, this->CellSize,
+        this->NumberOfCells, [this](std::size_t c) { return this->Degenerate(c); });
+      this->Around = &this->OwnAround;
+    }
+    this->NarrowIds = points <= std::numeric_limits<std::uint32_t>::max();
   }
 
   // A uniform grid over the cells' boxes, bins of about their mean size, at most a few
@@ -443,7 +464,7 @@ private:
     }
     if (gridded == 0)
     {
-      this->BinStart.assign(1, 0);
+      this->Bins.Build(0, 0, [](std::size_t, auto&&) {});
       return;
     }
     const double cells = static_cast<double>(gridded);
@@ -482,17 +503,14 @@ private:
       });
     // A bin lists its cells in an order that depends on the threads: nothing read from
     // it may depend on that order (see SearchBin).
-    const std::size_t bins = static_cast<std::size_t>(binCount);
-    ListByKeyInParallel(
-      bins, this->NumberOfCells,
+    this->Bins.Build(static_cast<std::size_t>(binCount), this->NumberOfCells,
       [&](std::size_t c, auto&& visit)
       {
         if (!this->Degenerate(c))
         {
           this->ForEachBin(this->Boxes[c], visit);
         }
-      },
-      this->BinStart, this->BinCells);
+      });
   }
 
   void SetFirstBin(BoxEntry& box) const
@@ -561,9 +579,9 @@ private:
   void SearchAround(
     long long point, std::vector<CellShape>& shapes, std::vector<std::size_t>& found) const
   {
-    const std::size_t first = this->Around.Start[point], past = this->Around.Start[point + 1];
+    const std::size_t first = this->Around->Start[point], past = this->Around->Start[point + 1];
     if (this->Candidates &&
-      std::none_of(this->Around.Items.begin() + first, this->Around.Items.begin() + past,
+      std::none_of(this->Around->Items.begin() + first, this->Around->Items.begin() + past,
         [this](std::size_t c) { return (*this->Candidates)[c] != 0; }))
     {
       return;
@@ -575,13 +593,13 @@ private:
     shapes.resize(past - first);
     for (std::size_t i = first; i < past; ++i)
     {
-      shapes[i - first] = this->Shape(this->Around.Items[i]);
+      shapes[i - first] = this->Shape(this->Around->Items[i]);
     }
     for (std::size_t i = first; i < past; ++i)
     {
       for (std::size_t j = i + 1; j < past; ++j)
       {
-        const std::size_t a = this->Around.Items[i], b = this->Around.Items[j];
+        const std::size_t a = this->Around->Items[i], b = this->Around->Items[j];
         if (!this->Wanted(a, b))
         {
           continue;
@@ -605,8 +623,8 @@ private:
   bool EmbeddedFan(long long point) const
   {
     constexpr std::size_t largestFan = 24;
-    const std::size_t first = this->Around.Start[point];
-    const std::size_t count = this->Around.Start[point + 1] - first;
+    const std::size_t first = this->Around->Start[point];
+    const std::size_t count = this->Around->Start[point + 1] - first;
     if (this->CellSize != 3 || count < 3 || count > largestFan)
     {
       return false;
@@ -615,7 +633,7 @@ private:
     long long from[largestFan], to[largestFan];
     for (std::size_t i = 0; i < count; ++i)
     {
-      const long long* ids = this->Cell(this->Around.Items[first + i]);
+      const long long* ids = this->Cell(this->Around->Items[first + i]);
       const int at = ids[0] == point ? 0 : ids[1] == point ? 1 : 2;
       from[i] = ids[(at + 1) % 3];
       to[i] = ids[(at + 2) % 3];
@@ -689,7 +707,7 @@ private:
   void SearchBins(vtkSMPThreadLocal<std::vector<std::size_t>>& found) const
   {
     vtkSMPThreadLocal<BinMembers<Index>> scratch;
-    vtkSMPTools::For(0, static_cast<long long>(this->BinStart.size() - 1),
+    vtkSMPTools::For(0, static_cast<long long>(this->Bins.NumberOfKeys()),
       [&](long long first, long long past)
       {
         std::vector<std::size_t>& local = found.Local();
@@ -706,7 +724,7 @@ private:
   template <typename Index>
   void SearchBin(long long bin, BinMembers<Index>& members, std::vector<std::size_t>& found) const
   {
-    const std::size_t begin = this->BinStart[bin], end = this->BinStart[bin + 1];
+    const std::size_t begin = this->Bins.Begin(bin), end = this->Bins.Begin(bin + 1);
     if (end - begin < 2)
     {
       return;
@@ -715,7 +733,7 @@ private:
     members.Resize(end - begin);
     for (std::size_t i = begin; i < end; ++i)
     {
-      const std::size_t m = i - begin, cell = this->BinCells[i];
+      const std::size_t m = i - begin, cell = this->Bins.Item(i);
       const BoxEntry& box = this->Boxes[cell];
       const long long* ids = this->Cell(cell);
       for (int k = 0; k < 3; ++k)
@@ -753,9 +771,9 @@ private:
       [&](std::size_t bin)
       {
         const std::array<std::int32_t, 3> position = this->BinPosition(bin);
-        for (std::size_t i = this->BinStart[bin]; i < this->BinStart[bin + 1]; ++i)
+        for (std::size_t i = this->Bins.Begin(bin), past = this->Bins.Begin(bin + 1); i < past; ++i)
         {
-          const std::size_t other = this->BinCells[i];
+          const std::size_t other = this->Bins.Item(i);
           if (!this->Moved[other] && FirstCommonBin(box, this->Boxes[other], position))
           {
             this->JudgeUnshared(c, other, found);
@@ -926,17 +944,20 @@ private:
   LargeArray<BoxEntry> Boxes;                    // per cell
   LargeArray<char> Moved;                        // per cell: flagged since the grid was built
   std::vector<std::size_t> MovedCells;
-  CompressedLists Around; // the non-degenerate cells around each point
+  const CompressedLists* GivenAround;      // the caller's cells around each point, or null
+  const CompressedLists* Around = nullptr; // the non-degenerate cells around each point
+  CompressedLists OwnAround;               // built when the caller's lists will not do
   double Low[3], High[3], BinSize = 1;
   long long Dims[3] = { 1, 1, 1 };
-  LargeArray<std::size_t> BinStart, BinCells;
+  bool Built = false;
+  KeyedLists Bins;       // the cells of each bin of the grid
   bool NarrowIds = true; // point ids fit in 32 bits
 };
 
 CrossingSearch::CrossingSearch(const double* points, const long long* cellPoints, int cellSize,
-  std::size_t numberOfCells, double tolerance)
+  std::size_t numberOfCells, double tolerance, const CompressedLists* cellsAround)
   : Impl(numberOfCells > 0 && (cellSize == 2 || cellSize == 3)
-        ? new Internals(points, cellPoints, cellSize, numberOfCells, tolerance)
+        ? new Internals(points, cellPoints, cellSize, numberOfCells, tolerance, cellsAround)
         : nullptr)
 {
 }

@@ -17,6 +17,11 @@
 
 namespace m3c
 {
+struct CompressedLists;
+
+/// Near-contacts within this share of the pair's longest box side count as contacts.
+constexpr double DefaultCrossingTolerance = 1e-8;
+
 /// points: 3 coordinates per point, read on every search (they may change in between);
 /// cellPoints: cellSize (2 or 3) ids per cell. Each search returns the ids of every cell
 /// that takes part in an improper contact, sorted, each once. Pairs sharing points are
@@ -28,8 +33,12 @@ namespace m3c
 class VTKFILTERSMULTIMATERIAL_EXPORT CrossingSearch
 {
 public:
+  /// cellsAround: the cells around each point (CompressedLists.h), if the caller has
+  /// them, to be used while the search lives; the search lists them itself when some cell
+  /// is degenerate.
   CrossingSearch(const double* points, const long long* cellPoints, int cellSize,
-    std::size_t numberOfCells, double tolerance = 1e-8);
+    std::size_t numberOfCells, double tolerance = DefaultCrossingTolerance,
+    const CompressedLists* cellsAround = nullptr);
   ~CrossingSearch();
   CrossingSearch(const CrossingSearch&) = delete;
   CrossingSearch& operator=(const CrossingSearch&) = delete;
@@ -50,8 +59,8 @@ private:
 
 /// A single search: every pair, or with `candidates` the pairs with a flagged cell.
 VTKFILTERSMULTIMATERIAL_EXPORT std::vector<std::size_t> FindCrossingCells(const double* points,
-  const long long* cellPoints, int cellSize, std::size_t numberOfCells, double tolerance = 1e-8,
-  const std::vector<char>* candidates = nullptr);
+  const long long* cellPoints, int cellSize, std::size_t numberOfCells,
+  double tolerance = DefaultCrossingTolerance, const std::vector<char>* candidates = nullptr);
 }
 
 #endif

@@ -9,6 +9,8 @@
 
 #include <atomic>
 #include <cstddef>
+#include <cstdint>
+#include <limits>
 #include <vector>
 
 namespace m3c
@@ -52,15 +54,19 @@ CompressedLists CellsAroundPoints(std::size_t numberOfPoints, const long long* c
 }
 
 /// Lists items 0 to numberOfItems - 1 under keys 0 to numberOfKeys - 1, in parallel:
-/// forKeysOf(i, visit) calls visit(key) once for each key of item i. A counting sort in
-/// which the threads count and fill at once, so each list comes in no particular order.
-/// `items` holds integers (any type); `start` and `items` are vectors (any allocator).
+/// forKeysOf(i, visit) calls visit(key) at most once for each key of item i. A counting
+/// sort in which the threads count and fill at once, so each list comes in no particular
+/// order. `items` holds integers (any type); `start` and `items` are vectors (any
+/// allocator). The counts are kept in start's value type, which must hold numberOfItems;
+/// a narrow one halves the memory the sort goes through. Returns false, start and items
+/// then unspecified, when that type cannot hold the number of entries.
 template <typename ForKeysOf, typename Starts, typename Items>
-void ListByKeyInParallel(std::size_t numberOfKeys, std::size_t numberOfItems, ForKeysOf&& forKeysOf,
+bool ListByKeyInParallel(std::size_t numberOfKeys, std::size_t numberOfItems, ForKeysOf&& forKeysOf,
   Starts& start, Items& items)
 {
   using Item = typename Items::value_type;
-  LargeArray<std::atomic<std::size_t>> fill(numberOfKeys); // all zero
+  using Count = typename Starts::value_type;
+  LargeArray<std::atomic<Count>> fill(numberOfKeys); // all zero
   auto forEachEntry = [&](auto&& visit)
   {
     vtkSMPTools::For(0, numberOfItems,
@@ -78,15 +84,74 @@ void ListByKeyInParallel(std::size_t numberOfKeys, std::size_t numberOfItems, Fo
   std::size_t entries = 0;
   for (std::size_t k = 0; k < numberOfKeys; ++k)
   {
-    start[k] = entries;
+    start[k] = static_cast<Count>(entries);
     entries += fill[k].load(std::memory_order_relaxed);
     fill[k].store(start[k], std::memory_order_relaxed);
   }
-  start[numberOfKeys] = entries;
+  start[numberOfKeys] = static_cast<Count>(entries);
+  if (entries > static_cast<std::size_t>(std::numeric_limits<Count>::max()))
+  {
+    return false;
+  }
   items.resize(entries);
   forEachEntry([&](std::size_t key, std::size_t i)
     { items[fill[key].fetch_add(1, std::memory_order_relaxed)] = static_cast<Item>(i); });
+  return true;
 }
+
+/// Items listed under keys by ListByKeyInParallel, in the Narrow integer type when they
+/// fit, else in 64-bit ones: what the uniform grids of the crossing search and the
+/// decimation build for every search or round (KeyedLists, 32-bit when it can).
+template <typename Narrow>
+class KeyedListsOf
+{
+public:
+  /// Lists items 0 to numberOfItems - 1 under keys 0 to numberOfKeys - 1 (see
+  /// ListByKeyInParallel), replacing what was listed before.
+  template <typename ForKeysOf>
+  void Build(std::size_t numberOfKeys, std::size_t numberOfItems, ForKeysOf&& forKeysOf)
+  {
+    this->Keys = numberOfKeys;
+    this->InNarrowType = numberOfItems <= std::numeric_limits<Narrow>::max() &&
+      ListByKeyInParallel(
+        numberOfKeys, numberOfItems, forKeysOf, this->NarrowStart, this->NarrowItems);
+    if (this->InNarrowType)
+    {
+      this->WideStart = {};
+      this->WideItems = {};
+    }
+    else
+    {
+      this->NarrowStart = {};
+      this->NarrowItems = {};
+      ListByKeyInParallel(numberOfKeys, numberOfItems, forKeysOf, this->WideStart, this->WideItems);
+    }
+  }
+
+  std::size_t NumberOfKeys() const { return this->Keys; }
+
+  /// Whether the lists are held in the narrow type.
+  bool IsNarrow() const { return this->InNarrowType; }
+
+  /// Where the items of `key` begin in the lists; they end where those of key + 1 begin.
+  std::size_t Begin(std::size_t key) const
+  {
+    return this->InNarrowType ? this->NarrowStart[key] : this->WideStart[key];
+  }
+
+  std::size_t Item(std::size_t at) const
+  {
+    return this->InNarrowType ? this->NarrowItems[at] : this->WideItems[at];
+  }
+
+private:
+  std::size_t Keys = 0;
+  bool InNarrowType = true;
+  LargeArray<Narrow> NarrowStart, NarrowItems;
+  LargeArray<std::size_t> WideStart, WideItems;
+};
+
+using KeyedLists = KeyedListsOf<std::uint32_t>;
 }
 
 #endif

@@ -370,7 +370,7 @@ public:
       }
       if (cells <= maxCells)
       {
-        this->Start.assign(cells + 1, 0);
+        this->Cells = cells;
         break;
       }
       size *= 1.26;
@@ -401,16 +401,14 @@ public:
   void Fill(std::size_t count, const FloatBox* boxes)
   {
     this->ItemBoxes = boxes;
-    ListByKeyInParallel(
-      this->Start.size() - 1, count,
+    this->Lists.Build(this->Cells, count,
       [&](std::size_t i, auto&& visit)
       {
         const FloatBox& b = boxes[i];
         const double box[6] = { b[0], b[1], b[2], b[3], b[4], b[5] };
         this->ForCells(
           box, [&](std::size_t cell, const long long*, const long long*) { visit(cell); });
-      },
-      this->Start, this->Items);
+      });
   }
 
   // Calls visit(item) once for each item whose box overlaps `box`, in the first cell
@@ -421,9 +419,10 @@ public:
     this->ForCells(box,
       [&](std::size_t cell, const long long at[3], const long long low[3])
       {
-        for (std::size_t k = this->Start[cell]; k < this->Start[cell + 1]; ++k)
+        for (std::size_t k = this->Lists.Begin(cell), past = this->Lists.Begin(cell + 1); k < past;
+             ++k)
         {
-          const std::uint32_t item = this->Items[k];
+          const Id item = static_cast<Id>(this->Lists.Item(k));
           if (!this->Overlaps(item, box))
           {
             continue;
@@ -436,7 +435,7 @@ public:
           const bool first = firstAlong(0) && firstAlong(1) && firstAlong(2);
           if (first)
           {
-            visit(static_cast<Id>(item));
+            visit(item);
           }
         }
       });
@@ -496,8 +495,8 @@ private:
         }
   }
 
-  LargeArray<std::size_t> Start; // the items of cell c: Items[Start[c]] to Items[Start[c+1]]
-  LargeArray<std::uint32_t> Items;
+  std::size_t Cells = 1;
+  KeyedLists Lists;                    // the items of each cell
   const FloatBox* ItemBoxes = nullptr; // see Fill
   double Origin[3] = {};
   double Size = 1;

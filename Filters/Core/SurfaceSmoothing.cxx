@@ -593,7 +593,8 @@ private:
     std::size_t restored = 0;
     // The first search covers the whole surface; later ones only the cells around the
     // points just restored, as nothing else changed.
-    CrossingSearch search(this->Points, this->CellPoints, this->CellSize, this->NumberOfCells);
+    CrossingSearch search(this->Points, this->CellPoints, this->CellSize, this->NumberOfCells,
+      DefaultCrossingTolerance, &this->Around);
     std::vector<char> changed;
     for (std::vector<std::size_t> found = search.FindAll(); !found.empty();
          found = search.FindAmong(changed))

@@ -2,6 +2,7 @@
 // and against the independent pair test of MeshChecks on random triangle sets and on
 // jittered extractor surfaces (whose closed fans take the search's certificate path).
 #include "CellCrossings.h"
+#include "CompressedLists.h"
 #include "MeshChecks.h"
 #include "TestImages.h"
 #include "vtkMultiMaterialMarchingCubes.h"
@@ -237,6 +238,47 @@ TEST(CellCrossings, RepeatedSearchAfterLocalMoves)
     roundsWithCrossings += !expected.empty();
   }
   EXPECT_GT(roundsWithCrossings, 1);
+}
+
+// The caller's lists of the cells around each point (the smoothing filter's) give the
+// answers the search's own give: on a jittered surface, in a first search and after local
+// moves; and with a degenerate cell, which the caller's lists hold and the search's own
+// leave out, so that the search builds its own.
+TEST(CellCrossings, CallersCellsAroundPointsGiveTheSameAnswers)
+{
+  std::vector<double> points;
+  std::vector<long long> cells;
+  ExtractRandomSurface(2, points, cells);
+  std::mt19937 random(5);
+  std::uniform_real_distribution<double> offset(-0.3, 0.3);
+  for (double& x : points)
+  {
+    x += offset(random);
+  }
+  for (const bool degenerate : { false, true })
+  {
+    if (degenerate)
+    {
+      // Repeats the first cell's first point: a cell the search ignores.
+      cells.insert(cells.end(), { cells[0], cells[0], cells[1] });
+    }
+    const std::size_t cellCount = cells.size() / 3;
+    const m3c::CompressedLists around = m3c::CellsAroundPoints(
+      points.size() / 3, cells.data(), 3, cellCount, [](std::size_t) { return false; });
+    m3c::CrossingSearch given(
+      points.data(), cells.data(), 3, cellCount, m3c::DefaultCrossingTolerance, &around);
+    m3c::CrossingSearch own(points.data(), cells.data(), 3, cellCount);
+    const std::vector<std::size_t> found = given.FindAll();
+    EXPECT_FALSE(found.empty());
+    EXPECT_EQ(found, own.FindAll()) << "degenerate " << degenerate;
+    std::vector<char> flagged(cellCount, 0);
+    for (std::size_t c = 0; c < cellCount; c += 5)
+    {
+      flagged[c] = 1;
+      points[3 * cells[3 * c]] += 0.2;
+    }
+    EXPECT_EQ(given.FindAmong(flagged), own.FindAmong(flagged)) << "degenerate " << degenerate;
+  }
 }
 
 // Random triangles over a few shared points: the grid search finds exactly the cells of
