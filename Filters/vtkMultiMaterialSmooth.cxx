@@ -29,6 +29,7 @@ int vtkMultiMaterialSmooth::RequestData(
   vtkPolyData* output = vtkPolyData::GetData(outputVector);
   this->NumberOfFoldsPrevented = 0;
   this->NumberOfPointsRestored = 0;
+  std::fill(this->PartTimes, this->PartTimes + 4, 0.0);
   output->Initialize();
 
   if (this->NumberOfIterations < 0)
@@ -128,6 +129,10 @@ int vtkMultiMaterialSmooth::RequestData(
   }
   this->NumberOfFoldsPrevented = static_cast<vtkIdType>(report.FoldsPrevented);
   this->NumberOfPointsRestored = static_cast<vtkIdType>(report.PointsRestored);
+  this->PartTimes[0] = report.SetUpSeconds;
+  this->PartTimes[1] = report.PassesSeconds;
+  this->PartTimes[2] = report.RegionGuardSeconds;
+  this->PartTimes[3] = report.CrossingGuardSeconds;
 
   output->ShallowCopy(input);
   auto points = vtkSmartPointer<vtkPoints>::New();
@@ -180,4 +185,6 @@ void vtkMultiMaterialSmooth::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "PreventIntersections: " << (this->PreventIntersections ? "On" : "Off") << "\n";
   os << indent << "NumberOfFoldsPrevented: " << this->NumberOfFoldsPrevented << "\n";
   os << indent << "NumberOfPointsRestored: " << this->NumberOfPointsRestored << "\n";
+  os << indent << "PartTimes: " << this->PartTimes[0] << " " << this->PartTimes[1] << " "
+     << this->PartTimes[2] << " " << this->PartTimes[3] << "\n";
 }

@@ -132,6 +132,14 @@ public:
   vtkGetMacro(NumberOfFoldsPrevented, vtkIdType);
   vtkGetMacro(NumberOfPointsRestored, vtkIdType);
 
+  /**
+   * After a run: its wall time in seconds, by part: the set-up (cells around points,
+   * node classes, stencils), the smoothing passes (with the displacement bound and the
+   * fold guard), the region guard and the crossing guard (0 when off). The benchmark
+   * prints them.
+   */
+  vtkGetVector4Macro(PartTimes, double);
+
 protected:
   vtkMultiMaterialSmooth() = default;
   ~vtkMultiMaterialSmooth() override = default;
@@ -147,6 +155,7 @@ protected:
   bool PreventIntersections = true;
   vtkIdType NumberOfFoldsPrevented = 0;
   vtkIdType NumberOfPointsRestored = 0;
+  double PartTimes[4] = { 0, 0, 0, 0 };
 
 private:
   vtkMultiMaterialSmooth(const vtkMultiMaterialSmooth&) = delete;

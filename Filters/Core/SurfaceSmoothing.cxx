@@ -10,6 +10,7 @@
 #include <vtkSMPTools.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -19,6 +20,11 @@ namespace m3c
 namespace
 {
 using Lists = CompressedLists;
+
+double SecondsSince(std::chrono::steady_clock::time_point start)
+{
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
 
 // Point ids as narrow as the mesh allows: the sweeps read the stencils every time.
 template <typename Index>
@@ -144,19 +150,25 @@ public:
     {
       return report;
     }
+    auto start = std::chrono::steady_clock::now();
     const bool finished = this->Settings.Method == SmoothingMethod::WindowedSinc
       ? this->WindowedSinc(iterations, report)
       : this->Laplacian(iterations, report);
+    report.PassesSeconds = SecondsSince(start);
     if (!finished)
     {
       report.Aborted = true;
       std::copy(this->Start.begin(), this->Start.end(), this->Points);
       return report;
     }
+    start = std::chrono::steady_clock::now();
     report.PointsRestored += this->KeepRegions();
+    report.RegionGuardSeconds = SecondsSince(start);
     if (this->Settings.PreventCrossings)
     {
+      start = std::chrono::steady_clock::now();
       report.PointsRestored += this->UndoCrossings();
+      report.CrossingGuardSeconds = SecondsSince(start);
     }
     return report;
   }
@@ -623,6 +635,20 @@ private:
   std::vector<std::uint8_t> PlaneCount; // fixed planes through each point (at most 2 kept)
   LargeArray<double> PlaneNormals;      // 2 normals per point
 };
+
+template <typename Index>
+SmoothingReport SmoothWith(double* points, std::size_t numberOfPoints, const long long* cellPoints,
+  int cellSize, std::size_t numberOfCells, const long long* pairs,
+  const SmoothingSettings& settings)
+{
+  const auto start = std::chrono::steady_clock::now();
+  Smoother<Index> smoother(
+    points, numberOfPoints, cellPoints, cellSize, numberOfCells, pairs, settings);
+  const double setUp = SecondsSince(start);
+  SmoothingReport report = smoother.Run();
+  report.SetUpSeconds = setUp;
+  return report;
+}
 }
 
 SmoothingReport SmoothSurface(double* points, std::size_t numberOfPoints,
@@ -633,14 +659,10 @@ SmoothingReport SmoothSurface(double* points, std::size_t numberOfPoints,
   {
     return {};
   }
-  if (numberOfPoints <= std::numeric_limits<std::uint32_t>::max())
-  {
-    return Smoother<std::uint32_t>(
-      points, numberOfPoints, cellPoints, cellSize, numberOfCells, pairs, settings)
-      .Run();
-  }
-  return Smoother<std::uint64_t>(
-    points, numberOfPoints, cellPoints, cellSize, numberOfCells, pairs, settings)
-    .Run();
+  return numberOfPoints <= std::numeric_limits<std::uint32_t>::max()
+    ? SmoothWith<std::uint32_t>(
+        points, numberOfPoints, cellPoints, cellSize, numberOfCells, pairs, settings)
+    : SmoothWith<std::uint64_t>(
+        points, numberOfPoints, cellPoints, cellSize, numberOfCells, pairs, settings);
 }
 }

@@ -67,6 +67,11 @@ struct SmoothingReport
   bool Aborted = false;
   std::size_t FoldsPrevented = 0; // point moves refused because a cell would flip
   std::size_t PointsRestored = 0; // points put back to their start to undo crossings
+  // Wall time of each part of the run, in seconds: where the time goes.
+  double SetUpSeconds = 0;         // cells around points, node classes, stencils
+  double PassesSeconds = 0;        // the passes, the displacement bound, the fold guard
+  double RegionGuardSeconds = 0;   // regions that lost half their volume go back
+  double CrossingGuardSeconds = 0; // the crossing search and its undoing
 };
 
 /// points: 3 coordinates per point, smoothed in place. cellPoints: cellSize (2 or 3) ids

@@ -160,7 +160,25 @@ void BenchmarkOneImage(const std::string& path, const Options& options)
       },
       options.Repeats, 1));
   };
-  const double m3cSeconds = time(sincM3C);
+  // The guarded run's parts (vtkMultiMaterialSmooth::GetPartTimes), medians of the repeats.
+  std::vector<double> parts[4];
+  const double m3cSeconds = Median(TimeRepeats(
+    [&]()
+    {
+      sincM3C->Modified();
+      sincM3C->Update();
+      for (int k = 0; k < 4; ++k)
+      {
+        parts[k].push_back(sincM3C->GetPartTimes()[k]);
+      }
+    },
+    options.Repeats, 1));
+  double part[4];
+  for (int k = 0; k < 4; ++k)
+  {
+    parts[k].erase(parts[k].begin()); // the warm-up run
+    part[k] = Median(parts[k]);
+  }
   const double unguardedSeconds = time(unguarded);
   const double laplacianSeconds = time(laplacian);
   const double sincSeconds = time(sinc);
@@ -168,12 +186,17 @@ void BenchmarkOneImage(const std::string& path, const Options& options)
     "M3C smooth, sinc", m3cSeconds, options.Iterations,
     static_cast<long long>(sincM3C->GetNumberOfFoldsPrevented()),
     static_cast<long long>(sincM3C->GetNumberOfPointsRestored()));
+  std::printf("  %-22s set-up %.3f s, passes %.3f s, region guard %.3f s, crossing guard %.3f s, "
+              "the rest %.3f s\n",
+    "  by part", part[0], part[1], part[2], part[3],
+    m3cSeconds - part[0] - part[1] - part[2] - part[3]);
   std::printf("  %-22s %8.3f s  (no crossing guard)   unguarded / VTK = %.2f\n", "M3C smooth, sinc",
     unguardedSeconds, unguardedSeconds / sincSeconds);
   std::printf("  %-22s %8.3f s  (%d passes)\n", "M3C smooth, Laplacian", laplacianSeconds,
     options.Iterations);
   std::printf("  %-22s %8.3f s  (%d iterations)   M3C / VTK = %.2f\n", "vtkWindowedSinc",
     sincSeconds, options.Iterations, m3cSeconds / sincSeconds);
+  std::printf("  %-22s %8.3f s  (half of vtkWindowedSinc's time)\n", "target", 0.5 * sincSeconds);
   PrintVolumeChange("M3C smooth, sinc", before, Volumes(sincM3C->GetOutput(), 0));
   PrintVolumeChange("M3C smooth, Laplacian", before, Volumes(laplacian->GetOutput(), 0));
   PrintVolumeChange("vtkWindowedSinc", before, Volumes(sinc->GetOutput(), 0));

@@ -31,6 +31,7 @@
 
 #include <algorithm>
 #include <array>
+#include <chrono>
 #include <cmath>
 #include <functional>
 #include <map>
@@ -480,13 +481,53 @@ TEST(Smoothing, ZeroIterationsPassTheInputThrough)
   EXPECT_EQ(mmtest::CompareMeshes(same, surface, 0.0, { "BoundaryLabels" }, { "NodeType" }), "");
 }
 
-TEST(Smoothing, ReportsProgress)
+// The surface of a small random volume of four materials.
+vtkSmartPointer<vtkPolyData> SmallRandomSurface()
 {
   const int dims[3] = { 12, 11, 10 };
-  auto surface =
-    Extract(mmtest::MakeImage<vtkTypeInt32Array>(dims, mmtest::RandomLabels(dims, 4, 0.1, 5)));
+  return Extract(mmtest::MakeImage<vtkTypeInt32Array>(dims, mmtest::RandomLabels(dims, 4, 0.1, 5)));
+}
+
+// The part times add up to no more than the run took, the crossing guard's only when it
+// is on, and a failed run reports none.
+TEST(Smoothing, ReportsItsPartTimes)
+{
   vtkNew<vtkMultiMaterialSmooth> smooth;
-  smooth->SetInputData(surface);
+  smooth->SetInputData(SmallRandomSurface());
+  for (const bool guard : { true, false })
+  {
+    smooth->SetPreventIntersections(guard);
+    const auto start = std::chrono::steady_clock::now();
+    smooth->Update();
+    const double wall =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const double* parts = smooth->GetPartTimes();
+    for (int k = 0; k < 3; ++k)
+    {
+      EXPECT_GT(parts[k], 0.0) << "part " << k;
+    }
+    EXPECT_EQ(parts[3] > 0.0, guard);
+    EXPECT_LE(parts[0] + parts[1] + parts[2] + parts[3], wall);
+  }
+  smooth->SetNumberOfIterations(-1);
+  int errors = 0;
+  vtkNew<vtkCallbackCommand> onError;
+  onError->SetClientData(&errors);
+  onError->SetCallback(
+    [](vtkObject*, unsigned long, void* clientData, void*) { ++*static_cast<int*>(clientData); });
+  smooth->AddObserver(vtkCommand::ErrorEvent, onError);
+  smooth->Update();
+  EXPECT_EQ(errors, 1);
+  for (int k = 0; k < 4; ++k)
+  {
+    EXPECT_EQ(smooth->GetPartTimes()[k], 0.0);
+  }
+}
+
+TEST(Smoothing, ReportsProgress)
+{
+  vtkNew<vtkMultiMaterialSmooth> smooth;
+  smooth->SetInputData(SmallRandomSurface());
   std::vector<double> progress;
   vtkNew<vtkCallbackCommand> onProgress;
   onProgress->SetClientData(&progress);
