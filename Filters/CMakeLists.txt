@@ -32,7 +32,8 @@ set(core_headers
   Core/SurfaceExtraction.h
   Core/SurfaceSmoothing.h
   Core/Vector3.h
-  Core/VolumeMeshExport.h)
+  Core/VolumeMeshExport.h
+  Core/WallClock.h)
 
 # VTK-side helpers shared by the surface filters.
 set(private_sources

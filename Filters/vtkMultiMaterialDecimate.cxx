@@ -18,6 +18,7 @@
 #include "vtkSmartPointer.h"
 #include "vtkUnsignedCharArray.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -69,6 +70,8 @@ int vtkMultiMaterialDecimate::RequestData(
   vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
   vtkPolyData* output = vtkPolyData::GetData(outputVector);
   this->AchievedReduction = 0.0;
+  this->NumberOfRounds = 0;
+  std::fill(this->PartTimes, this->PartTimes + 7, 0.0);
   if (!input || !output)
   {
     vtkErrorMacro("Needs a vtkPolyData input.");
@@ -124,6 +127,10 @@ int vtkMultiMaterialDecimate::RequestData(
   {
     return 1;
   }
+  this->NumberOfRounds = surface.Rounds;
+  const double parts[7] = { surface.SetUpSeconds, surface.GridSeconds, surface.CostingSeconds,
+    surface.SelectionSeconds, surface.CheckSeconds, surface.ConflictSeconds, surface.ApplySeconds };
+  std::copy(parts, parts + 7, this->PartTimes);
 
   const vtkIdType keptPoints = static_cast<vtkIdType>(surface.KeptPoints.size());
   const vtkIdType keptTriangles = static_cast<vtkIdType>(surface.KeptTriangles.size());
@@ -179,4 +186,11 @@ void vtkMultiMaterialDecimate::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "TargetReduction: " << this->TargetReduction << "\n";
   os << indent << "MaximumError: " << this->MaximumError << "\n";
   os << indent << "AchievedReduction: " << this->AchievedReduction << "\n";
+  os << indent << "NumberOfRounds: " << this->NumberOfRounds << "\n";
+  os << indent << "PartTimes:";
+  for (const double seconds : this->PartTimes)
+  {
+    os << " " << seconds;
+  }
+  os << "\n";
 }

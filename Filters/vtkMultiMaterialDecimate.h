@@ -99,6 +99,15 @@ public:
    */
   vtkGetMacro(AchievedReduction, double);
 
+  /**
+   * After a run: its number of rounds, and its wall time in seconds by part: the set-up,
+   * the grid of the triangles, the costing of changed nodes, the choice of each round's
+   * steps, the checks of the steps against the mesh, their checks against each other,
+   * and their application (each summed over the rounds). The benchmark prints them.
+   */
+  vtkGetMacro(NumberOfRounds, int);
+  vtkGetVectorMacro(PartTimes, double, 7);
+
 protected:
   vtkMultiMaterialDecimate();
   ~vtkMultiMaterialDecimate() override;
@@ -109,6 +118,8 @@ protected:
   double TargetReduction = 0.9;
   double MaximumError = VTK_DOUBLE_MAX;
   double AchievedReduction = 0.0;
+  int NumberOfRounds = 0;
+  double PartTimes[7] = { 0, 0, 0, 0, 0, 0, 0 };
 
 private:
   vtkMultiMaterialDecimate(const vtkMultiMaterialDecimate&) = delete;

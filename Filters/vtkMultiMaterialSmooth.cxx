@@ -185,6 +185,10 @@ void vtkMultiMaterialSmooth::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "PreventIntersections: " << (this->PreventIntersections ? "On" : "Off") << "\n";
   os << indent << "NumberOfFoldsPrevented: " << this->NumberOfFoldsPrevented << "\n";
   os << indent << "NumberOfPointsRestored: " << this->NumberOfPointsRestored << "\n";
-  os << indent << "PartTimes: " << this->PartTimes[0] << " " << this->PartTimes[1] << " "
-     << this->PartTimes[2] << " " << this->PartTimes[3] << "\n";
+  os << indent << "PartTimes:";
+  for (const double seconds : this->PartTimes)
+  {
+    os << " " << seconds;
+  }
+  os << "\n";
 }

@@ -5,12 +5,14 @@
 #include "MaterialRegions.h"
 #include "NodeClassification.h"
 #include "Vector3.h"
+#include "WallClock.h"
 
 #include <vtkSMPThreadLocal.h>
 #include <vtkSMPTools.h>
 
 #include <algorithm>
 #include <array>
+#include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <memory>
@@ -1741,6 +1743,7 @@ private:
 
 DecimatedSurface Decimator::Run()
 {
+  const auto runStart = std::chrono::steady_clock::now();
   const std::size_t numberOfPoints = this->X.size();
   const std::size_t numberOfTriangles = this->Tri.size();
   DecimatedSurface result;
@@ -1838,6 +1841,14 @@ DecimatedSurface Decimator::Run()
   bool appliedSinceReset = false;
   const std::size_t toRemove = numberOfTriangles - std::min(target, numberOfTriangles);
 
+  // Adds the time since the last call (or since here) to `part`.
+  auto clock = std::chrono::steady_clock::now();
+  auto lap = [&clock](double& part)
+  {
+    part += SecondsSince(clock);
+    clock = std::chrono::steady_clock::now();
+  };
+  result.SetUpSeconds = SecondsSince(runStart);
   for (this->Round = 0; alive > target; ++this->Round)
   {
     if (this->Settings.AbortRequested && this->Settings.AbortRequested())
@@ -1845,11 +1856,13 @@ DecimatedSurface Decimator::Run()
       result.Aborted = true;
       return result;
     }
+    result.Rounds = this->Round + 1;
     if (2 * alive <= this->GridTriangles)
     {
       this->ShapeGrid(alive);
     }
     this->Grid.Fill(this->Tri.size(), this->Boxes.data());
+    lap(result.GridSeconds);
     // Nodes in id order, which keeps the memory they read close together.
     vtkSMPTools::Sort(dirty.begin(), dirty.end());
     vtkSMPTools::For(0, dirty.size(),
@@ -1867,6 +1880,7 @@ DecimatedSurface Decimator::Run()
       isDirty[p] = 0;
     }
     dirty.clear();
+    lap(result.CostingSeconds);
 
     candidates.clear();
     for (std::size_t p = 0; p < numberOfPoints; ++p)
@@ -1879,6 +1893,7 @@ DecimatedSurface Decimator::Run()
     if (candidates.empty())
     {
       // Steps refused earlier may have become possible through changes farther away.
+      lap(result.SelectionSeconds);
       if (!appliedSinceReset || resets == 4)
       {
         break;
@@ -1914,6 +1929,7 @@ DecimatedSurface Decimator::Run()
       }
     }
 
+    lap(result.SelectionSeconds);
     outcomes.resize(chosen.size());
     byNode.resize(chosen.size());
     for (std::size_t i = 0; i < chosen.size(); ++i)
@@ -1931,6 +1947,7 @@ DecimatedSurface Decimator::Run()
           this->Check(s, outcomes[byNode[i].second]);
         }
       });
+    lap(result.CheckSeconds);
     this->RoundGrid.Shape(this->GridBounds, this->GridCellSize, 2 * outcomes.size() + 1);
     roundRegions.resize(outcomes.size());
     vtkSMPTools::For(0, outcomes.size(),
@@ -1953,6 +1970,7 @@ DecimatedSurface Decimator::Run()
           outcomes[i].Conflict = outcomes[i].Valid && this->MeetsEarlierStep(i, outcomes, s);
         }
       });
+    lap(result.ConflictSeconds);
     // In order: a merge is refused next to the target of an earlier one (both change the
     // triangles between them), and steps of the round may share a region, whose volume
     // is checked as it is after the earlier ones. Steps refused here try again next round;
@@ -2016,6 +2034,7 @@ DecimatedSurface Decimator::Run()
       this->Settings.Progress(
         static_cast<double>(numberOfTriangles - alive) / static_cast<double>(toRemove));
     }
+    lap(result.ApplySeconds);
   }
 
   // Output in input order.
@@ -2048,8 +2067,12 @@ DecimatedSurface DecimateSurface(const double* points, std::size_t numberOfPoint
   const long long* triangles, std::size_t numberOfTriangles, const long long* materials,
   const DecimationSettings& settings)
 {
+  const auto start = std::chrono::steady_clock::now();
   Decimator decimator(points, numberOfPoints, triangles, numberOfTriangles, materials, settings);
-  return decimator.Run();
+  const double prepared = SecondsSince(start);
+  DecimatedSurface result = decimator.Run();
+  result.SetUpSeconds += prepared;
+  return result;
 }
 
 bool TrianglesTouch(const double a[3][3], const int aIds[3], const double b[3][3],

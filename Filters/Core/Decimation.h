@@ -70,6 +70,15 @@ struct DecimatedSurface
   std::vector<long long> Triangles;     // 3 output point ids per output triangle
   std::vector<long long> KeptTriangles; // input id of each output triangle, increasing
   bool Aborted = false;
+  // Where the time went: wall seconds of each part, summed over the rounds.
+  int Rounds = 0;
+  double SetUpSeconds = 0;     // keys, node classes, regions, lists, quadrics
+  double GridSeconds = 0;      // the grid of the triangles, filled every round
+  double CostingSeconds = 0;   // costs of the changed nodes
+  double SelectionSeconds = 0; // the cheapest nodes with disjoint neighbourhoods
+  double CheckSeconds = 0;     // each chosen step against the mesh
+  double ConflictSeconds = 0;  // each valid step against the earlier ones of its round
+  double ApplySeconds = 0;     // accepting the steps in order and applying them
 };
 
 /// points: 3 doubles per point; triangles: 3 point ids each; materials: 2 material

@@ -5,6 +5,7 @@
 #include "LargeArrays.h"
 #include "MaterialRegions.h"
 #include "NodeClassification.h"
+#include "WallClock.h"
 
 #include <vtkSMPThreadLocal.h>
 #include <vtkSMPTools.h>
@@ -20,11 +21,6 @@ namespace m3c
 namespace
 {
 using Lists = CompressedLists;
-
-double SecondsSince(std::chrono::steady_clock::time_point start)
-{
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
 
 // Point ids as narrow as the mesh allows: the sweeps read the stencils every time.
 template <typename Index>

@@ -76,16 +76,39 @@ vtkSmartPointer<vtkPolyData> LoadSurface(const std::string& path, bool smooth)
   return surface;
 }
 
-vtkSmartPointer<vtkPolyData> Decimate(vtkPolyData* input, int method, double target)
+// A run's output, and where its time went (vtkMultiMaterialDecimate::GetPartTimes).
+struct Decimated
+{
+  vtkSmartPointer<vtkPolyData> Output;
+  int Rounds = 0;
+  double Parts[7] = {};
+};
+
+Decimated Decimate(vtkPolyData* input, int method, double target)
 {
   vtkNew<vtkMultiMaterialDecimate> decimate;
   decimate->SetInputData(input);
   decimate->SetDecimationMethod(method);
   decimate->SetTargetReduction(target);
   decimate->Update();
-  auto output = vtkSmartPointer<vtkPolyData>::New();
-  output->ShallowCopy(decimate->GetOutput());
-  return output;
+  Decimated result;
+  result.Output = vtkSmartPointer<vtkPolyData>::New();
+  result.Output->ShallowCopy(decimate->GetOutput());
+  result.Rounds = decimate->GetNumberOfRounds();
+  decimate->GetPartTimes(result.Parts);
+  return result;
+}
+
+void PrintParts(const Decimated& run)
+{
+  const char* names[7] = { "set-up", "grid", "costing", "choice", "checks", "conflicts",
+    "applying" };
+  std::cout << "    by part (" << run.Rounds << " rounds):" << std::fixed << std::setprecision(2);
+  for (int k = 0; k < 7; ++k)
+  {
+    std::cout << (k ? ", " : " ") << names[k] << " " << run.Parts[k] << " s";
+  }
+  std::cout << "\n";
 }
 
 // The contract after decimation; prints one line per check and returns the failures.
@@ -193,10 +216,11 @@ int main(int argc, char* argv[])
 
   if (once >= 0)
   {
-    vtkSmartPointer<vtkPolyData> output;
-    const double seconds = Seconds([&] { output = Decimate(surface, once, 0.9); });
-    std::cout << "one 90% run: " << seconds << " s, " << output->GetNumberOfCells()
+    Decimated run;
+    const double seconds = Seconds([&] { run = Decimate(surface, once, 0.9); });
+    std::cout << "one 90% run: " << seconds << " s, " << run.Output->GetNumberOfCells()
               << " triangles\n";
+    PrintParts(run);
     return 0;
   }
   std::cout << "\n90% target, median of " << repeats << " warm runs:\n";
@@ -205,17 +229,18 @@ int main(int argc, char* argv[])
     std::string name;
     double seconds;
     vtkIdType triangles;
+    Decimated last; // of the filter's runs; no output for VTK's
   };
   std::vector<Row> rows;
   for (const int method :
     { vtkMultiMaterialDecimate::EDGE_COLLAPSE, vtkMultiMaterialDecimate::VERTEX_REMOVAL })
   {
-    vtkSmartPointer<vtkPolyData> output;
-    const double seconds = MedianSeconds(repeats, [&] { output = Decimate(surface, method, 0.9); });
+    Decimated run;
+    const double seconds = MedianSeconds(repeats, [&] { run = Decimate(surface, method, 0.9); });
     rows.push_back({ method == vtkMultiMaterialDecimate::EDGE_COLLAPSE
         ? "vtkMultiMaterialDecimate edge collapse"
         : "vtkMultiMaterialDecimate vertex removal",
-      seconds, output->GetNumberOfCells() });
+      seconds, run.Output->GetNumberOfCells(), run });
   }
   if (quadric)
   {
@@ -229,7 +254,7 @@ int main(int argc, char* argv[])
         decimate->Update();
         triangles = decimate->GetOutput()->GetNumberOfCells();
       });
-    rows.push_back({ "vtkQuadricDecimation (no constraints)", seconds, triangles });
+    rows.push_back({ "vtkQuadricDecimation (no constraints)", seconds, triangles, {} });
   }
   for (const Row& row : rows)
   {
@@ -241,6 +266,10 @@ int main(int argc, char* argv[])
       std::cout << "  (" << std::setprecision(1) << rows.back().seconds / row.seconds << "x)";
     }
     std::cout << "\n";
+    if (row.last.Output)
+    {
+      PrintParts(row.last);
+    }
   }
 
   int failures = 0;
@@ -248,7 +277,7 @@ int main(int argc, char* argv[])
   for (const int method :
     { vtkMultiMaterialDecimate::EDGE_COLLAPSE, vtkMultiMaterialDecimate::VERTEX_REMOVAL })
   {
-    const auto output = Decimate(surface, method, auditTarget);
+    const auto output = Decimate(surface, method, auditTarget).Output;
     std::cout << "\n"
               << std::setprecision(0) << 100 * auditTarget << "% target, "
               << (method == vtkMultiMaterialDecimate::EDGE_COLLAPSE ? "edge collapse"

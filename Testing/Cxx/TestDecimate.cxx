@@ -33,6 +33,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -381,6 +382,29 @@ TEST(Decimate, ReportsProgressAndHonoursAbort)
   decimate->Modified();
   decimate->Update();
   EXPECT_EQ(decimate->GetOutput()->GetNumberOfCells(), 0);
+}
+
+// The part times of a run add up to no more than the run took; every part of a run with
+// rounds takes some time.
+TEST(Decimate, ReportsItsRoundsAndPartTimes)
+{
+  vtkNew<vtkMultiMaterialDecimate> decimate;
+  decimate->SetInputData(Extract(BallVolume(24, 4, 0.0, 9)));
+  const auto start = std::chrono::steady_clock::now();
+  decimate->Update();
+  const double wall =
+    std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  EXPECT_GT(decimate->GetNumberOfRounds(), 2);
+  double sum = 0;
+  for (int k = 0; k < 7; ++k)
+  {
+    EXPECT_GT(decimate->GetPartTimes()[k], 0.0) << "part " << k;
+    sum += decimate->GetPartTimes()[k];
+  }
+  EXPECT_LE(sum, wall);
+  decimate->SetTargetReduction(0.0); // nothing to do: no rounds
+  decimate->Update();
+  EXPECT_EQ(decimate->GetNumberOfRounds(), 0);
 }
 
 TEST(Decimate, BadInputGivesAnErrorAndEmptyOutput)
