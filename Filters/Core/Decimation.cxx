@@ -15,8 +15,11 @@
 #include <chrono>
 #include <cmath>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <stdexcept>
+#include <type_traits>
+#include <unordered_map>
 #include <utility>
 
 namespace m3c
@@ -654,35 +657,65 @@ public:
 
 private:
   // Keys of a triangle: its two materials and its pair, numbered densely so that the link
-  // condition can treat material surfaces and pair sheets alike.
+  // condition can treat material surfaces and pair sheets alike: materials by their rank
+  // among the labels, pairs after them by their rank among the pairs. An atlas has a few
+  // hundred of each, so they are gathered in hash tables and only those are sorted.
   void NumberKeys(const long long* materials)
   {
     const std::size_t n = this->Tri.size();
-    LargeArray<long long> labels(materials, materials + 2 * n);
-    std::sort(labels.begin(), labels.end());
-    labels.erase(std::unique(labels.begin(), labels.end()), labels.end());
-    LargeArray<std::pair<long long, long long>> pairs(n);
+    using Pair = std::pair<long long, long long>;
+    struct PairHash
+    {
+      std::size_t operator()(const Pair& p) const
+      {
+        return std::hash<long long>()(p.first) * 0x9E3779B97F4A7C15ULL ^
+          std::hash<long long>()(p.second);
+      }
+    };
+    std::unordered_map<long long, Id> labelRank;
+    std::unordered_map<Pair, Id, PairHash> pairRank;
+    Pair last{ 0, 0 };
     for (std::size_t t = 0; t < n; ++t)
     {
-      pairs[t] = std::minmax(materials[2 * t], materials[2 * t + 1]);
+      const Pair pair = std::minmax(materials[2 * t], materials[2 * t + 1]);
+      if (t == 0 || pair != last) // neighbouring triangles mostly share their pair
+      {
+        pairRank.emplace(pair, 0);
+        labelRank.emplace(pair.first, 0);
+        labelRank.emplace(pair.second, 0);
+        last = pair;
+      }
     }
-    LargeArray<std::pair<long long, long long>> distinct(pairs);
-    std::sort(distinct.begin(), distinct.end());
-    distinct.erase(std::unique(distinct.begin(), distinct.end()), distinct.end());
-    const Id materialCount = static_cast<Id>(labels.size());
+    auto rank = [](auto& table)
+    {
+      std::vector<typename std::decay_t<decltype(table)>::key_type> sorted;
+      for (const auto& entry : table)
+      {
+        sorted.push_back(entry.first);
+      }
+      std::sort(sorted.begin(), sorted.end());
+      for (std::size_t i = 0; i < sorted.size(); ++i)
+      {
+        table[sorted[i]] = static_cast<Id>(i);
+      }
+    };
+    rank(labelRank);
+    rank(pairRank);
+    const Id materialCount = static_cast<Id>(labelRank.size());
     this->Keys.resize(n);
     this->OutOfFirst.resize(n);
+    std::array<Id, 3> lastKeys{};
     for (std::size_t t = 0; t < n; ++t)
     {
       this->OutOfFirst[t] = materials[2 * t] <= materials[2 * t + 1];
-      auto index = [&](long long label) {
-        return static_cast<Id>(
-          std::lower_bound(labels.begin(), labels.end(), label) - labels.begin());
-      };
-      this->Keys[t] = { index(pairs[t].first), index(pairs[t].second),
-        materialCount +
-          static_cast<Id>(
-            std::lower_bound(distinct.begin(), distinct.end(), pairs[t]) - distinct.begin()) };
+      const Pair pair = std::minmax(materials[2 * t], materials[2 * t + 1]);
+      if (t == 0 || pair != last)
+      {
+        lastKeys = { labelRank.at(pair.first), labelRank.at(pair.second),
+          materialCount + pairRank.at(pair) };
+        last = pair;
+      }
+      this->Keys[t] = lastKeys;
     }
   }
 

@@ -541,6 +541,32 @@ TEST(DecimationCore, EarOfAnOpenSurfaceGoesOnlyWithoutABound)
   }
 }
 
+// Materials are numbered by rank: labels far apart, negative or near the ends of their
+// type, in the same order, give the same output, and so does a reversed order.
+TEST(DecimationCore, OnlyTheOrderOfTheLabelsMatters)
+{
+  const mmtest::CoreArrays arrays = mmtest::CoreArraysOf(Extract(BallVolume(16, 4, 0.2, 6)));
+  auto decimate = [&](const std::vector<long long>& labels)
+  {
+    const auto result = m3c::DecimateSurface(arrays.Points.data(), arrays.Points.size() / 3,
+      arrays.Triangles.data(), arrays.Triangles.size() / 3, labels.data(), {});
+    return std::make_pair(result.Points, result.Triangles);
+  };
+  const auto plain = decimate(arrays.Labels);
+  ASSERT_LT(plain.second.size(), arrays.Triangles.size() / 2);
+  std::vector<long long> spread = arrays.Labels, reversed = arrays.Labels;
+  for (long long& label : spread)
+  {
+    label = label * 1000000000000LL - 4000000000000000000LL;
+  }
+  for (long long& label : reversed)
+  {
+    label = -label;
+  }
+  EXPECT_EQ(decimate(spread), plain);
+  EXPECT_EQ(decimate(reversed), plain);
+}
+
 TEST(DecimationCore, MovedPointsOfASinglePrecisionRunAreFloats)
 {
   // The checks must see the points the filter writes. GCC 12's vectorizer once dropped
