@@ -249,7 +249,7 @@ public:
 
   std::vector<std::size_t> FindAmong(const std::vector<char>& flagged)
   {
-    if (!this->Built)
+    if (!this->Around) // not built yet
     {
       this->Build();
     }
@@ -320,7 +320,6 @@ private:
     this->BuildGrid();
     this->Moved.assign(this->NumberOfCells, 0);
     this->MovedCells.clear();
-    this->Built = true;
   }
 
   const double* Point(long long id) const { return this->Points + 3 * id; }
@@ -949,7 +948,6 @@ private:
   CompressedLists OwnAround;               // built when the caller's lists will not do
   double Low[3], High[3], BinSize = 1;
   long long Dims[3] = { 1, 1, 1 };
-  bool Built = false;
   KeyedLists Bins;       // the cells of each bin of the grid
   bool NarrowIds = true; // point ids fit in 32 bits
 };

@@ -111,7 +111,6 @@ public:
   template <typename ForKeysOf>
   void Build(std::size_t numberOfKeys, std::size_t numberOfItems, ForKeysOf&& forKeysOf)
   {
-    this->Keys = numberOfKeys;
     this->InNarrowType = numberOfItems <= std::numeric_limits<Narrow>::max() &&
       ListByKeyInParallel(
         numberOfKeys, numberOfItems, forKeysOf, this->NarrowStart, this->NarrowItems);
@@ -128,7 +127,12 @@ public:
     }
   }
 
-  std::size_t NumberOfKeys() const { return this->Keys; }
+  std::size_t NumberOfKeys() const
+  {
+    const std::size_t starts =
+      this->InNarrowType ? this->NarrowStart.size() : this->WideStart.size();
+    return starts > 0 ? starts - 1 : 0;
+  }
 
   /// Whether the lists are held in the narrow type.
   bool IsNarrow() const { return this->InNarrowType; }
@@ -145,7 +149,6 @@ public:
   }
 
 private:
-  std::size_t Keys = 0;
   bool InNarrowType = true;
   LargeArray<Narrow> NarrowStart, NarrowItems;
   LargeArray<std::size_t> WideStart, WideItems;

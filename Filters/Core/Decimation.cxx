@@ -672,19 +672,22 @@ private:
           std::hash<long long>()(p.second);
       }
     };
-    std::unordered_map<long long, Id> labelRank;
+    auto pairOf = [materials](std::size_t t) -> Pair
+    { return std::minmax(materials[2 * t], materials[2 * t + 1]); };
     std::unordered_map<Pair, Id, PairHash> pairRank;
-    Pair last{ 0, 0 };
     for (std::size_t t = 0; t < n; ++t)
     {
-      const Pair pair = std::minmax(materials[2 * t], materials[2 * t + 1]);
-      if (t == 0 || pair != last) // neighbouring triangles mostly share their pair
+      // Neighbouring triangles mostly share their pair: look up only a change.
+      if (t == 0 || pairOf(t) != pairOf(t - 1))
       {
-        pairRank.emplace(pair, 0);
-        labelRank.emplace(pair.first, 0);
-        labelRank.emplace(pair.second, 0);
-        last = pair;
+        pairRank.emplace(pairOf(t), 0);
       }
+    }
+    std::unordered_map<long long, Id> labelRank;
+    for (const auto& entry : pairRank)
+    {
+      labelRank.emplace(entry.first.first, 0);
+      labelRank.emplace(entry.first.second, 0);
     }
     auto rank = [](auto& table)
     {
@@ -708,12 +711,11 @@ private:
     for (std::size_t t = 0; t < n; ++t)
     {
       this->OutOfFirst[t] = materials[2 * t] <= materials[2 * t + 1];
-      const Pair pair = std::minmax(materials[2 * t], materials[2 * t + 1]);
-      if (t == 0 || pair != last)
+      const Pair pair = pairOf(t);
+      if (t == 0 || pair != pairOf(t - 1))
       {
         lastKeys = { labelRank.at(pair.first), labelRank.at(pair.second),
           materialCount + pairRank.at(pair) };
-        last = pair;
       }
       this->Keys[t] = lastKeys;
     }

@@ -26,6 +26,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <functional>
 #include <iostream>
 #include <map>
 #include <string>
@@ -150,46 +151,56 @@ void BenchmarkOneImage(const std::string& path, const Options& options)
   sinc->FeatureEdgeSmoothingOff();
   sinc->BoundarySmoothingOff();
 
-  auto time = [&](vtkPolyDataAlgorithm* filter)
+  // Wall times of the filter's timed runs (after one warm-up run); afterEach is called
+  // after each timed run.
+  auto time = [&](vtkPolyDataAlgorithm* filter, const std::function<void()>& afterEach = nullptr)
   {
-    return Median(TimeRepeats(
-      [filter]()
+    bool warm = false;
+    return TimeRepeats(
+      [&]()
       {
         filter->Modified();
         filter->Update();
+        if (afterEach && warm)
+        {
+          afterEach();
+        }
+        warm = true;
       },
-      options.Repeats, 1));
+      options.Repeats, 1);
   };
-  // The guarded run's parts (vtkMultiMaterialSmooth::GetPartTimes), medians of the repeats.
-  std::vector<double> parts[4];
-  const double m3cSeconds = Median(TimeRepeats(
+  // The guarded run's parts (vtkMultiMaterialSmooth::GetPartTimes) and what is left of
+  // each run's time, medians of the repeats.
+  std::vector<double> parts[5];
+  const std::vector<double> m3cRuns = time(sincM3C,
     [&]()
     {
-      sincM3C->Modified();
-      sincM3C->Update();
       for (int k = 0; k < 4; ++k)
       {
         parts[k].push_back(sincM3C->GetPartTimes()[k]);
       }
-    },
-    options.Repeats, 1));
-  double part[4];
-  for (int k = 0; k < 4; ++k)
+    });
+  for (std::size_t run = 0; run < m3cRuns.size(); ++run)
   {
-    parts[k].erase(parts[k].begin()); // the warm-up run
+    parts[4].push_back(
+      m3cRuns[run] - parts[0][run] - parts[1][run] - parts[2][run] - parts[3][run]);
+  }
+  double part[5];
+  for (int k = 0; k < 5; ++k)
+  {
     part[k] = Median(parts[k]);
   }
-  const double unguardedSeconds = time(unguarded);
-  const double laplacianSeconds = time(laplacian);
-  const double sincSeconds = time(sinc);
+  const double m3cSeconds = Median(m3cRuns);
+  const double unguardedSeconds = Median(time(unguarded));
+  const double laplacianSeconds = Median(time(laplacian));
+  const double sincSeconds = Median(time(sinc));
   std::printf("  %-22s %8.3f s  (%d passes; %lld folds refused, %lld points restored)\n",
     "M3C smooth, sinc", m3cSeconds, options.Iterations,
     static_cast<long long>(sincM3C->GetNumberOfFoldsPrevented()),
     static_cast<long long>(sincM3C->GetNumberOfPointsRestored()));
   std::printf("  %-22s set-up %.3f s, passes %.3f s, region guard %.3f s, crossing guard %.3f s, "
               "the rest %.3f s\n",
-    "  by part", part[0], part[1], part[2], part[3],
-    m3cSeconds - part[0] - part[1] - part[2] - part[3]);
+    "  by part", part[0], part[1], part[2], part[3], part[4]);
   std::printf("  %-22s %8.3f s  (no crossing guard)   unguarded / VTK = %.2f\n", "M3C smooth, sinc",
     unguardedSeconds, unguardedSeconds / sincSeconds);
   std::printf("  %-22s %8.3f s  (%d passes)\n", "M3C smooth, Laplacian", laplacianSeconds,

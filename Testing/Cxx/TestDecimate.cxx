@@ -402,6 +402,12 @@ TEST(Decimate, ReportsItsRoundsAndPartTimes)
     sum += decimate->GetPartTimes()[k];
   }
   EXPECT_LE(sum, wall);
+  // A smaller target takes fewer rounds.
+  const int rounds = decimate->GetNumberOfRounds();
+  decimate->SetTargetReduction(0.5);
+  decimate->Update();
+  EXPECT_GT(decimate->GetNumberOfRounds(), 0);
+  EXPECT_LT(decimate->GetNumberOfRounds(), rounds);
   decimate->SetTargetReduction(0.0); // nothing to do: no rounds
   decimate->Update();
   EXPECT_EQ(decimate->GetNumberOfRounds(), 0);
