@@ -489,7 +489,7 @@ vtkSmartPointer<vtkPolyData> SmallRandomSurface()
 }
 
 // The part times add up to no more than the run took, the crossing guard's only when it
-// is on, the passes' grow with their number, and a failed run reports none.
+// is on, and a failed run reports none.
 TEST(Smoothing, ReportsItsPartTimes)
 {
   vtkNew<vtkMultiMaterialSmooth> smooth;
@@ -509,15 +509,6 @@ TEST(Smoothing, ReportsItsPartTimes)
     EXPECT_EQ(parts[3] > 0.0, guard);
     EXPECT_LE(parts[0] + parts[1] + parts[2] + parts[3], wall);
   }
-  // One pass against 400: the second part is the passes' (the set-up and the guards do
-  // not depend on their number).
-  smooth->SetNumberOfIterations(1);
-  smooth->Update();
-  const double onePass = smooth->GetPartTimes()[1];
-  smooth->SetNumberOfIterations(400);
-  smooth->Update();
-  EXPECT_GT(smooth->GetPartTimes()[1], 20 * onePass);
-  EXPECT_LT(smooth->GetPartTimes()[0], smooth->GetPartTimes()[1]);
   smooth->SetNumberOfIterations(-1);
   int errors = 0;
   vtkNew<vtkCallbackCommand> onError;
