@@ -164,8 +164,9 @@ struct BinMembers
   }
 
   // Marks in Judge the cells j > i whose boxes overlap i's with `position` the first bin
-  // both cover, and that share no point with i. No branches, so that it vectorizes.
-  void MarkPartners(std::size_t i, const std::array<std::int32_t, 3>& position)
+  // both cover, and that share no point with i; returns whether it marked any (most
+  // cells have no partner at all). No branches, so that it vectorizes.
+  bool MarkPartners(std::size_t i, const std::array<std::int32_t, 3>& position)
   {
     const std::size_t size = this->Cells.size();
     const float lowX = this->Low[0][i], lowY = this->Low[1][i], lowZ = this->Low[2][i];
@@ -186,6 +187,7 @@ struct BinMembers
     const Index* __restrict b1 = this->Ids[1].data();
     const Index* __restrict b2 = this->Ids[2].data();
     std::int32_t* __restrict judge = this->Judge.data();
+    std::int32_t any = 0;
     for (std::size_t j = i + 1; j < size; ++j)
     {
       // 32-bit integers throughout, the lanes of the floats.
@@ -200,7 +202,9 @@ struct BinMembers
         std::int32_t(a1 == b2[j]) | std::int32_t(a2 == b0[j]) | std::int32_t(a2 == b1[j]) |
         std::int32_t(a2 == b2[j]);
       judge[j] = overlap & first & (shared ^ 1);
+      any |= judge[j];
     }
+    return any != 0;
   }
 };
 
@@ -746,7 +750,10 @@ private:
     }
     for (std::size_t i = 0; i + 1 < members.Cells.size(); ++i)
     {
-      members.MarkPartners(i, position);
+      if (!members.MarkPartners(i, position))
+      {
+        continue;
+      }
       for (std::size_t j = i + 1; j < members.Cells.size(); ++j)
       {
         // In id order: the bin lists its cells in the order the threads filled it.
