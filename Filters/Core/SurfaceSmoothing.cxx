@@ -270,8 +270,8 @@ private:
   // planes allow; the others keep their value. W is linear, so polynomials in it (the
   // windowed sinc filter) keep every constraint: fixed points stay and plane points keep
   // their offset across their planes.
-  template <typename Emit>
-  void Average(const double* y, Emit&& emit) const
+  template <typename Real, typename Emit>
+  void Average(const Real* y, Emit&& emit) const
   {
     vtkSMPTools::For(0, this->NumberOfPoints,
       [&](std::size_t first, std::size_t past)
@@ -279,7 +279,7 @@ private:
         for (std::size_t p = first; p < past; ++p)
         {
           const std::size_t begin = this->Stencil.Start[p], end = this->Stencil.Start[p + 1];
-          const double* own = y + 3 * p;
+          const double own[3] = { y[3 * p], y[3 * p + 1], y[3 * p + 2] };
           if (begin == end)
           {
             emit(p, own);
@@ -288,7 +288,7 @@ private:
           double mean[3] = { 0, 0, 0 };
           for (std::size_t i = begin; i < end; ++i)
           {
-            const double* q = y + 3 * this->Stencil.Items[i];
+            const Real* q = y + 3 * this->Stencil.Items[i];
             mean[0] += q[0];
             mean[1] += q[1];
             mean[2] += q[2];
@@ -399,17 +399,22 @@ private:
       coefficient[j] = c * window;
       sum += coefficient[j];
     }
-    // The recurrence T_j+1 = 2 W T_j - T_j-1 and the running sum in one sweep per term.
-    // A point's T_j-1 is read by that point only, so T_j+1 takes its place.
+    // The recurrence runs on displacements from the start, D_j = T_j x0 - x0, which are
+    // small, so that single precision keeps them as exactly as double keeps the
+    // positions, with half the memory traffic per sweep. W is linear and W x0 = x0 + g,
+    // so D_0 = 0, D_1 = g and D_j+1 = 2 W D_j - D_j-1 + 2 g; the filtered position is
+    // x0 + sum_j c_j D_j / sum_j c_j. A point's D_j-1 is read by that point only, so
+    // D_j+1 takes its place.
     const std::size_t size = 3 * this->NumberOfPoints;
-    LargeArray<double> previous(this->Start), current(size), result(size);
-    this->Average(previous.data(),
+    LargeArray<float> firstStep(size), previous(size, 0.0f), current(size), sumOfTerms(size);
+    this->Average(this->Start.data(),
       [&](std::size_t p, const double* value)
       {
         for (std::size_t i = 3 * p; i < 3 * p + 3; ++i)
         {
-          current[i] = value[i - 3 * p];
-          result[i] = coefficient[0] * previous[i] + coefficient[1] * current[i];
+          firstStep[i] = static_cast<float>(value[i - 3 * p] - this->Start[i]);
+          current[i] = firstStep[i];
+          sumOfTerms[i] = static_cast<float>(coefficient[1]) * firstStep[i];
         }
       });
     if (!this->Progress(1, degree))
@@ -418,14 +423,15 @@ private:
     }
     for (int j = 2; j <= degree; ++j)
     {
-      const double cj = coefficient[j];
+      const float cj = static_cast<float>(coefficient[j]);
       this->Average(current.data(),
         [&](std::size_t p, const double* value)
         {
           for (std::size_t i = 3 * p; i < 3 * p + 3; ++i)
           {
-            previous[i] = 2.0 * value[i - 3 * p] - previous[i];
-            result[i] += cj * previous[i];
+            previous[i] = static_cast<float>(
+              2.0 * (value[i - 3 * p] + firstStep[i]) - static_cast<double>(previous[i]));
+            sumOfTerms[i] += cj * previous[i];
           }
         });
       std::swap(previous, current);
@@ -434,6 +440,7 @@ private:
         return false;
       }
     }
+    LargeArray<double> result(size);
     vtkSMPTools::For(0, this->NumberOfPoints,
       [&](std::size_t first, std::size_t past)
       {
@@ -443,7 +450,8 @@ private:
           const bool fixed = this->Stencil.Start[p] == this->Stencil.Start[p + 1];
           for (int k = 0; k < 3; ++k)
           {
-            result[3 * p + k] = fixed ? this->Start[3 * p + k] : result[3 * p + k] / sum;
+            const std::size_t i = 3 * p + k;
+            result[i] = fixed ? this->Start[i] : this->Start[i] + sumOfTerms[i] / sum;
           }
         }
       });
