@@ -1,6 +1,6 @@
 #include "NodeClassification.h"
 
-#include "LargeArrays.h"
+#include "CompressedLists.h"
 
 #include <vtkSMPTools.h>
 
@@ -12,33 +12,39 @@ namespace m3c
 template <typename Material>
 void ClassifyNodes(std::size_t numberOfPoints, const long long* cellPoints, int cellSize,
   std::size_t numberOfCells, const Material* pairs, std::uint8_t* nodeTypes,
-  long long* curveNeighbours)
+  long long* curveNeighbours, const CompressedLists* cellsAround)
 {
-  // Most nodes see one pair only: remember the first cell met at each point and mark the
-  // points that meet another pair; only those junction candidates need their full sets.
-  // mark[p]: -1 unseen, c >= 0 first cell, <= -2 junction candidate number -(mark + 2).
-  LargeArray<long long> mark(numberOfPoints, -1);
-  std::vector<long long> junctions;
-  for (std::size_t c = 0; c < numberOfCells; ++c)
+  CompressedLists built;
+  if (!cellsAround)
   {
-    for (int k = 0; k < cellSize; ++k)
+    built = CellsAroundPoints(
+      numberOfPoints, cellPoints, cellSize, numberOfCells, [](std::size_t) { return false; });
+  }
+  const CompressedLists& around = cellsAround ? *cellsAround : built;
+  auto samePair = [pairs](std::size_t a, std::size_t b)
+  { return pairs[2 * a] == pairs[2 * b] && pairs[2 * a + 1] == pairs[2 * b + 1]; };
+  // Most nodes see one pair only; only the others, the junction candidates, need their
+  // full material sets. Each candidate is marked a corner until its neighbours are seen.
+  vtkSMPTools::For(0, numberOfPoints,
+    [&](std::size_t first, std::size_t past)
     {
-      const long long p = cellPoints[c * cellSize + k];
-      const long long first = mark[p];
-      if (first == -1)
+      for (std::size_t p = first; p < past; ++p)
       {
-        mark[p] = static_cast<long long>(c);
+        const auto begin = around.Items.begin() + around.Start[p];
+        const auto end = around.Items.begin() + around.Start[p + 1];
+        const bool mixed = begin != end &&
+          std::any_of(begin + 1, end, [&](long long c) { return !samePair(*begin, c); });
+        nodeTypes[p] = mixed ? CornerNode : SimpleNode;
       }
-      else if (first >= 0 &&
-        (pairs[2 * first] != pairs[2 * c] || pairs[2 * first + 1] != pairs[2 * c + 1]))
-      {
-        mark[p] = -2 - static_cast<long long>(junctions.size());
-        junctions.push_back(p);
-      }
+    });
+  std::vector<long long> junctions; // the candidates, in increasing order
+  for (std::size_t p = 0; p < numberOfPoints; ++p)
+  {
+    if (nodeTypes[p] != SimpleNode)
+    {
+      junctions.push_back(static_cast<long long>(p));
     }
   }
-  auto junctionOf = [&](long long p) { return mark[p] <= -2 ? -2 - mark[p] : -1; };
-  std::fill(nodeTypes, nodeTypes + numberOfPoints, SimpleNode);
   if (curveNeighbours)
   {
     std::fill(curveNeighbours, curveNeighbours + 2 * numberOfPoints, -1);
@@ -48,30 +54,17 @@ void ClassifyNodes(std::size_t numberOfPoints, const long long* cellPoints, int 
   {
     return;
   }
-
-  // Cells around each junction candidate, grouped by candidate (a counting sort, so
-  // each group lists its cells in increasing order).
-  std::vector<std::size_t> start(count + 1, 0);
-  for (std::size_t c = 0; c < numberOfCells * cellSize; ++c)
+  auto cellsOf = [&](std::size_t j)
   {
-    const long long j = junctionOf(cellPoints[c]);
-    start[j + 1] += j >= 0 ? 1 : 0;
-  }
+    const long long p = junctions[j];
+    return std::make_pair(
+      around.Items.begin() + around.Start[p], around.Items.begin() + around.Start[p + 1]);
+  };
+  std::vector<std::size_t> start(count + 1, 0);
   for (std::size_t j = 0; j < count; ++j)
   {
-    start[j + 1] += start[j];
-  }
-  std::vector<std::size_t> cells(start[count]);
-  {
-    std::vector<std::size_t> filled(start.begin(), start.end() - 1);
-    for (std::size_t c = 0; c < numberOfCells * cellSize; ++c)
-    {
-      const long long j = junctionOf(cellPoints[c]);
-      if (j >= 0)
-      {
-        cells[filled[j]++] = c / cellSize;
-      }
-    }
+    const auto cells = cellsOf(j);
+    start[j + 1] = start[j] + static_cast<std::size_t>(cells.second - cells.first);
   }
 
   // Each candidate's material set, sorted, in a slot of twice its number of cells.
@@ -84,16 +77,19 @@ void ClassifyNodes(std::size_t numberOfPoints, const long long* cellPoints, int 
       {
         Material* set = setValues.data() + 2 * start[j];
         Material* end = set;
-        for (std::size_t i = start[j]; i < start[j + 1]; ++i)
+        const auto cells = cellsOf(j);
+        for (auto c = cells.first; c != cells.second; ++c)
         {
-          *end++ = pairs[2 * cells[i]];
-          *end++ = pairs[2 * cells[i] + 1];
+          *end++ = pairs[2 * *c];
+          *end++ = pairs[2 * *c + 1];
         }
         std::sort(set, end);
         setSize[j] = static_cast<std::size_t>(std::unique(set, end) - set);
       }
     });
 
+  // Written apart from nodeTypes, which the other threads read meanwhile.
+  std::vector<char> onCurve(count);
   vtkSMPTools::For(0, count,
     [&](std::size_t first, std::size_t past)
     {
@@ -102,9 +98,10 @@ void ClassifyNodes(std::size_t numberOfPoints, const long long* cellPoints, int 
       {
         const long long point = junctions[j];
         neighbours.clear();
-        for (std::size_t i = start[j]; i < start[j + 1]; ++i)
+        const auto cells = cellsOf(j);
+        for (auto c = cells.first; c != cells.second; ++c)
         {
-          const long long* cell = cellPoints + cells[i] * cellSize;
+          const long long* cell = cellPoints + *c * cellSize;
           for (int k = 0; k < cellSize; ++k)
           {
             if (cell[k] != point)
@@ -121,9 +118,10 @@ void ClassifyNodes(std::size_t numberOfPoints, const long long* cellPoints, int 
         long long along[2] = { -1, -1 };
         for (const long long n : neighbours)
         {
-          const long long other = junctionOf(n);
-          if (other >= 0)
+          if (nodeTypes[n] != SimpleNode)
           {
+            const std::size_t other = static_cast<std::size_t>(
+              std::lower_bound(junctions.begin(), junctions.end(), n) - junctions.begin());
             const Material* otherSet = setValues.data() + 2 * start[other];
             if (std::includes(otherSet, otherSet + setSize[other], set, set + setSize[j]))
             {
@@ -131,7 +129,7 @@ void ClassifyNodes(std::size_t numberOfPoints, const long long* cellPoints, int 
             }
           }
         }
-        nodeTypes[point] = holdingAll == 2 ? EdgeNode : CornerNode;
+        onCurve[j] = holdingAll == 2;
         if (curveNeighbours && holdingAll == 2)
         {
           curveNeighbours[2 * point] = along[0];
@@ -139,14 +137,18 @@ void ClassifyNodes(std::size_t numberOfPoints, const long long* cellPoints, int 
         }
       }
     });
+  for (std::size_t j = 0; j < count; ++j)
+  {
+    nodeTypes[junctions[j]] = onCurve[j] ? EdgeNode : CornerNode;
+  }
 }
 
-template void ClassifyNodes<std::uint8_t>(
-  std::size_t, const long long*, int, std::size_t, const std::uint8_t*, std::uint8_t*, long long*);
-template void ClassifyNodes<std::uint16_t>(
-  std::size_t, const long long*, int, std::size_t, const std::uint16_t*, std::uint8_t*, long long*);
-template void ClassifyNodes<std::uint32_t>(
-  std::size_t, const long long*, int, std::size_t, const std::uint32_t*, std::uint8_t*, long long*);
-template void ClassifyNodes<long long>(
-  std::size_t, const long long*, int, std::size_t, const long long*, std::uint8_t*, long long*);
+template void ClassifyNodes<std::uint8_t>(std::size_t, const long long*, int, std::size_t,
+  const std::uint8_t*, std::uint8_t*, long long*, const CompressedLists*);
+template void ClassifyNodes<std::uint16_t>(std::size_t, const long long*, int, std::size_t,
+  const std::uint16_t*, std::uint8_t*, long long*, const CompressedLists*);
+template void ClassifyNodes<std::uint32_t>(std::size_t, const long long*, int, std::size_t,
+  const std::uint32_t*, std::uint8_t*, long long*, const CompressedLists*);
+template void ClassifyNodes<long long>(std::size_t, const long long*, int, std::size_t,
+  const long long*, std::uint8_t*, long long*, const CompressedLists*);
 }

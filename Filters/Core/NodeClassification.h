@@ -13,6 +13,8 @@
 
 namespace m3c
 {
+struct CompressedLists;
+
 enum NodeType : std::uint8_t
 {
   SimpleNode = 0,
@@ -24,11 +26,14 @@ enum NodeType : std::uint8_t
 /// in the same order for the same two materials. Writes one NodeType per point (points in
 /// no cell are simple). When curveNeighbours is given (2 per point), each edge node gets
 /// its two neighbours along the junction curve (smaller id first) and every other point
-/// -1, -1: the smoothing filter moves edge nodes along them.
+/// -1, -1: the smoothing filter moves edge nodes along them. cellsAround: the cells around
+/// each point (CompressedLists.h), if the caller has them; otherwise they are built here.
+/// Threaded; the result does not depend on the number of threads.
 template <typename Material>
 VTKFILTERSMULTIMATERIAL_EXPORT void ClassifyNodes(std::size_t numberOfPoints,
   const long long* cellPoints, int cellSize, std::size_t numberOfCells, const Material* pairs,
-  std::uint8_t* nodeTypes, long long* curveNeighbours = nullptr);
+  std::uint8_t* nodeTypes, long long* curveNeighbours = nullptr,
+  const CompressedLists* cellsAround = nullptr);
 }
 
 #endif

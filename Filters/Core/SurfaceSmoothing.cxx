@@ -123,7 +123,7 @@ public:
     LargeArray<std::uint8_t> types(numberOfPoints);
     LargeArray<long long> curveNeighbours(2 * numberOfPoints);
     ClassifyNodes<long long>(numberOfPoints, cellPoints, cellSize, numberOfCells, pairs,
-      types.data(), curveNeighbours.data());
+      types.data(), curveNeighbours.data(), &this->Around);
     this->FindPlanes();
     this->Stencil = Stencils<Index>(
       numberOfPoints, cellPoints, cellSize, this->Around, types, curveNeighbours, this->Pinned);
