@@ -3,6 +3,7 @@
 // along their curve, border nodes on their plane, the distance bound), fidelity to
 // analytic surfaces, thread-count independence and progress.
 #include "BaselineCompare.h"
+#include "CompressedLists.h"
 #include "DecimationChecks.h"
 #include "MeshChecks.h"
 #include "NodeClassification.h"
@@ -35,6 +36,7 @@
 #include <cmath>
 #include <functional>
 #include <map>
+#include <set>
 #include <vector>
 
 namespace
@@ -271,6 +273,79 @@ TEST(SmoothingNodes, SpineOfThreeFinsHasEdgeAndCornerNodes)
   {
     EXPECT_EQ(nodeTypes->GetValue(p), expected[p]) << "point " << p;
   }
+}
+
+// The classes straight from their definition (NodeClassification.h), point by point,
+// against the threaded classification with and without the caller's cells-around lists.
+TEST(SmoothingNodes, ClassesFollowTheDefinitionForAnyThreadsAndLists)
+{
+  const int dims[3] = { 30, 26, 22 };
+  auto surface =
+    Extract(mmtest::MakeImage<vtkTypeInt32Array>(dims, mmtest::RandomLabels(dims, 7, 0.1, 5)));
+  int cellSize = 0;
+  const auto cells = Connectivity(surface, cellSize);
+  const auto pairs = Pairs(surface);
+  const std::size_t n = static_cast<std::size_t>(surface->GetNumberOfPoints());
+  const std::size_t numberOfCells = pairs.size() / 2;
+  std::vector<std::set<long long>> materials(n), neighbours(n);
+  for (std::size_t c = 0; c < numberOfCells; ++c)
+  {
+    for (int k = 0; k < cellSize; ++k)
+    {
+      const long long p = cells[c * cellSize + k];
+      materials[p].insert({ pairs[2 * c], pairs[2 * c + 1] });
+      for (int l = 0; l < cellSize; ++l)
+      {
+        if (l != k)
+        {
+          neighbours[p].insert(cells[c * cellSize + l]);
+        }
+      }
+    }
+  }
+  std::vector<std::uint8_t> expectedTypes(n, m3c::SimpleNode);
+  std::vector<long long> expectedAlong(2 * n, -1);
+  for (std::size_t p = 0; p < n; ++p)
+  {
+    if (materials[p].size() < 3)
+    {
+      continue;
+    }
+    std::vector<long long> holdingAll;
+    for (const long long q : neighbours[p])
+    {
+      if (std::includes(
+            materials[q].begin(), materials[q].end(), materials[p].begin(), materials[p].end()))
+      {
+        holdingAll.push_back(q);
+      }
+    }
+    expectedTypes[p] = holdingAll.size() == 2 ? m3c::EdgeNode : m3c::CornerNode;
+    if (holdingAll.size() == 2)
+    {
+      std::copy(holdingAll.begin(), holdingAll.end(), expectedAlong.begin() + 2 * p);
+    }
+  }
+  EXPECT_GT(std::count(expectedTypes.begin(), expectedTypes.end(), m3c::EdgeNode), 100);
+  EXPECT_GT(std::count(expectedTypes.begin(), expectedTypes.end(), m3c::CornerNode), 10);
+
+  const m3c::CompressedLists around = m3c::CellsAroundPoints(
+    n, cells.data(), cellSize, numberOfCells, [](std::size_t) { return false; });
+  for (const int threads : { 1, 2 })
+  {
+    for (const m3c::CompressedLists* lists :
+      { static_cast<const m3c::CompressedLists*>(nullptr), &around })
+    {
+      vtkSMPTools::Initialize(threads);
+      std::vector<std::uint8_t> types(n);
+      std::vector<long long> along(2 * n);
+      m3c::ClassifyNodes<long long>(
+        n, cells.data(), cellSize, numberOfCells, pairs.data(), types.data(), along.data(), lists);
+      EXPECT_EQ(types, expectedTypes) << threads << " threads, lists given: " << !!lists;
+      EXPECT_EQ(along, expectedAlong) << threads << " threads, lists given: " << !!lists;
+    }
+  }
+  vtkSMPTools::Initialize(0);
 }
 
 TEST(SmoothingNodes, EdgeNodesMoveAlongTheirCurveAndCornersStay)
