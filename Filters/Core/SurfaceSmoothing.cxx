@@ -399,12 +399,12 @@ private:
       coefficient[j] = c * window;
       sum += coefficient[j];
     }
-    // The recurrence runs on displacements from the start, D_j = T_j x0 - x0, which are
-    // small, so that single precision keeps them as exactly as double keeps the
-    // positions, with half the memory traffic per sweep. W is linear and W x0 = x0 + g,
-    // so D_0 = 0, D_1 = g and D_j+1 = 2 W D_j - D_j-1 + 2 g; the filtered position is
-    // x0 + sum_j c_j D_j / sum_j c_j. A point's D_j-1 is read by that point only, so
-    // D_j+1 takes its place.
+    // The recurrence runs on displacements from the start, D_j = T_j x0 - x0. They are a
+    // fraction of a voxel, so single precision holds them closer than the float output
+    // is rounded, and a sweep moves less memory than one on positions in double. W is
+    // linear and W x0 = x0 + g, so D_0 = 0, D_1 = g and D_j+1 = 2 W D_j - D_j-1 + 2 g;
+    // the filtered position is x0 + sum_j c_j D_j / sum_j c_j. A point's D_j-1 is read
+    // by that point only, so D_j+1 takes its place.
     const std::size_t size = 3 * this->NumberOfPoints;
     LargeArray<float> firstStep(size), previous(size, 0.0f), current(size), sumOfTerms(size);
     this->Average(this->Start.data(),
