@@ -649,8 +649,11 @@ public:
       }
     }
     this->NumberKeys(materials);
-    this->ClassifyCorners(triangles, materials);
-    this->NumberRegions(triangles, materials);
+    // Both the node classes and the regions are found from the cells around each point.
+    const CompressedLists around = CellsAroundPoints(
+      numberOfPoints, triangles, 3, numberOfTriangles, [](std::size_t) { return false; });
+    this->ClassifyCorners(triangles, materials, around);
+    this->NumberRegions(triangles, materials, around);
   }
 
   DecimatedSurface Run();
@@ -721,7 +724,8 @@ private:
     }
   }
 
-  void ClassifyCorners(const long long* triangles, const long long* materials)
+  void ClassifyCorners(
+    const long long* triangles, const long long* materials, const CompressedLists& around)
   {
     LargeArray<std::uint8_t> types(this->X.size());
     LargeArray<long long> ordered(2 * this->Tri.size());
@@ -731,8 +735,8 @@ private:
       ordered[2 * t] = std::min(materials[2 * t], materials[2 * t + 1]);
       ordered[2 * t + 1] = std::max(materials[2 * t], materials[2 * t + 1]);
     }
-    ClassifyNodes<long long>(
-      this->X.size(), triangles, 3, this->Tri.size(), ordered.data(), types.data());
+    ClassifyNodes<long long>(this->X.size(), triangles, 3, this->Tri.size(), ordered.data(),
+      types.data(), nullptr, &around);
     this->Corner.resize(this->X.size());
     for (std::size_t p = 0; p < types.size(); ++p)
     {
@@ -1462,10 +1466,11 @@ private:
 
   // Regions: the connected pieces of each material's surface (MaterialRegions.h); a
   // triangle has one on each side, here in Keys order.
-  void NumberRegions(const long long* triangles, const long long* materials)
+  void NumberRegions(
+    const long long* triangles, const long long* materials, const CompressedLists& around)
   {
     const MaterialRegions regions =
-      m3c::NumberRegions(this->X.size(), triangles, 3, this->Tri.size(), materials);
+      m3c::NumberRegions(this->X.size(), triangles, 3, this->Tri.size(), materials, &around);
     this->Regions.resize(this->Tri.size());
     for (std::size_t t = 0; t < this->Tri.size(); ++t)
     {
