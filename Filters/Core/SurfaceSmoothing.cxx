@@ -440,19 +440,14 @@ private:
         return false;
       }
     }
+    // Points without a stencil keep a displacement of exactly zero, so they stay exactly.
     LargeArray<double> result(size);
-    vtkSMPTools::For(0, this->NumberOfPoints,
+    vtkSMPTools::For(0, size,
       [&](std::size_t first, std::size_t past)
       {
-        for (std::size_t p = first; p < past; ++p)
+        for (std::size_t i = first; i < past; ++i)
         {
-          // Points without a stencil are fixed: exactly, not up to the rounding of the sum.
-          const bool fixed = this->Stencil.Start[p] == this->Stencil.Start[p + 1];
-          for (int k = 0; k < 3; ++k)
-          {
-            const std::size_t i = 3 * p + k;
-            result[i] = fixed ? this->Start[i] : this->Start[i] + sumOfTerms[i] / sum;
-          }
+          result[i] = this->Start[i] + sumOfTerms[i] / sum;
         }
       });
     this->Settle(result.data());
