@@ -106,6 +106,7 @@ int vtkMultiMaterialDecimate::RequestData(
   settings.MaximumError = this->MaximumError >= VTK_DOUBLE_MAX
     ? std::numeric_limits<double>::infinity()
     : this->MaximumError;
+  settings.PreventCrossings = this->PreventIntersections;
   settings.SinglePrecision = input->GetPoints()->GetDataType() == VTK_FLOAT;
   settings.Progress = [this](double done) { this->UpdateProgress(0.05 + 0.9 * done); };
   settings.AbortRequested = [this]() { return this->GetAbortExecute() != 0; };
@@ -185,6 +186,7 @@ void vtkMultiMaterialDecimate::PrintSelf(ostream& os, vtkIndent indent)
      << (this->DecimationMethod == VERTEX_REMOVAL ? "VertexRemoval" : "EdgeCollapse") << "\n";
   os << indent << "TargetReduction: " << this->TargetReduction << "\n";
   os << indent << "MaximumError: " << this->MaximumError << "\n";
+  os << indent << "PreventIntersections: " << (this->PreventIntersections ? "On" : "Off") << "\n";
   os << indent << "AchievedReduction: " << this->AchievedReduction << "\n";
   os << indent << "NumberOfRounds: " << this->NumberOfRounds << "\n";
   os << indent << "PartTimes:";

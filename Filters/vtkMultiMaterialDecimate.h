@@ -13,8 +13,8 @@
  * - the link condition is kept for every material's surface and every interface sheet,
  *   so each material keeps its number of components and its Euler characteristic and no
  *   interface vanishes;
- * - no new triangle flips, is a sliver, duplicates another or touches any other triangle
- *   except along shared edges and points.
+ * - no new triangle flips, is a sliver, duplicates another or, with PreventIntersections
+ *   on (default), touches any other triangle except along shared edges and points.
  *
  * Two methods (DecimationMethod):
  * - EDGE_COLLAPSE (default): quadric error metric (Garland-Heckbert). Two simple nodes
@@ -94,6 +94,17 @@ public:
   vtkGetMacro(MaximumError, double);
   ///@}
 
+  ///@{
+  /**
+   * Refuse the steps whose new triangles would touch other triangles (default on). Off
+   * saves the grid of the triangles and the searches in it, about a fifth of the time on
+   * a large atlas, but gives up the guarantee of no intersections; every other rule stays.
+   */
+  vtkSetMacro(PreventIntersections, bool);
+  vtkGetMacro(PreventIntersections, bool);
+  vtkBooleanMacro(PreventIntersections, bool);
+  ///@}
+
   /**
    * Fraction of the triangles removed by the last execution (0 before any).
    */
@@ -103,7 +114,8 @@ public:
    * After a run: its number of rounds, and its wall time in seconds by part: the set-up,
    * the grid of the triangles, the costing of changed nodes, the choice of each round's
    * steps, the checks of the steps against the mesh, their checks against each other,
-   * and their application (each summed over the rounds). The benchmark prints them.
+   * and their application (each summed over the rounds; the grid and the checks against
+   * each other are 0 with PreventIntersections off). The benchmark prints them.
    */
   vtkGetMacro(NumberOfRounds, int);
   vtkGetVectorMacro(PartTimes, double, 7);
@@ -117,6 +129,7 @@ protected:
   int DecimationMethod = EDGE_COLLAPSE;
   double TargetReduction = 0.9;
   double MaximumError = VTK_DOUBLE_MAX;
+  bool PreventIntersections = true;
   double AchievedReduction = 0.0;
   int NumberOfRounds = 0;
   double PartTimes[7] = { 0, 0, 0, 0, 0, 0, 0 };

@@ -347,6 +347,19 @@
         </Documentation>
       </DoubleVectorProperty>
 
+      <IntVectorProperty name="PreventIntersections"
+                         label="Prevent Intersections"
+                         command="SetPreventIntersections"
+                         number_of_elements="1"
+                         default_values="1"
+                         panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+        <Documentation>
+          Refuse the steps whose new triangles would touch other triangles (a search
+          in a grid of the triangles every round).
+        </Documentation>
+      </IntVectorProperty>
+
       <DoubleVectorProperty name="AchievedReduction"
                             command="GetAchievedReduction"
                             information_only="1">

@@ -1641,7 +1641,7 @@ private:
         return false;
       }
     }
-    if (!this->StaysApart(u, option, s))
+    if (this->Settings.PreventCrossings && !this->StaysApart(u, option, s))
     {
       return false;
     }
@@ -1897,11 +1897,14 @@ DecimatedSurface Decimator::Run()
       return result;
     }
     result.Rounds = this->Round + 1;
-    if (2 * alive <= this->GridTriangles)
+    if (this->Settings.PreventCrossings)
     {
-      this->ShapeGrid(alive);
+      if (2 * alive <= this->GridTriangles)
+      {
+        this->ShapeGrid(alive);
+      }
+      this->Grid.Fill(this->Tri.size(), this->Boxes.data());
     }
-    this->Grid.Fill(this->Tri.size(), this->Boxes.data());
     lap(result.GridSeconds);
     // Nodes in id order, which keeps the memory they read close together.
     vtkSMPTools::Sort(dirty.begin(), dirty.end());
@@ -1988,28 +1991,31 @@ DecimatedSurface Decimator::Run()
         }
       });
     lap(result.CheckSeconds);
-    this->RoundGrid.Shape(this->GridBounds, this->GridCellSize, 2 * outcomes.size() + 1);
-    roundRegions.resize(outcomes.size());
-    vtkSMPTools::For(0, outcomes.size(),
-      [&](std::size_t first, std::size_t past)
-      {
-        for (std::size_t i = first; i < past; ++i)
+    if (this->Settings.PreventCrossings)
+    {
+      this->RoundGrid.Shape(this->GridBounds, this->GridCellSize, 2 * outcomes.size() + 1);
+      roundRegions.resize(outcomes.size());
+      vtkSMPTools::For(0, outcomes.size(),
+        [&](std::size_t first, std::size_t past)
         {
-          double region[6];
-          RegionOf(outcomes[i].Fresh, 0.0, region);
-          roundRegions[i] = BoxGrid::Rounded(region, outcomes[i].Valid);
-        }
-      });
-    this->RoundGrid.Fill(outcomes.size(), roundRegions.data());
-    vtkSMPTools::For(0, outcomes.size(),
-      [&](std::size_t first, std::size_t past)
-      {
-        Scratch& s = scratch.Local();
-        for (std::size_t i = first; i < past; ++i)
+          for (std::size_t i = first; i < past; ++i)
+          {
+            double region[6];
+            RegionOf(outcomes[i].Fresh, 0.0, region);
+            roundRegions[i] = BoxGrid::Rounded(region, outcomes[i].Valid);
+          }
+        });
+      this->RoundGrid.Fill(outcomes.size(), roundRegions.data());
+      vtkSMPTools::For(0, outcomes.size(),
+        [&](std::size_t first, std::size_t past)
         {
-          outcomes[i].Conflict = outcomes[i].Valid && this->MeetsEarlierStep(i, outcomes, s);
-        }
-      });
+          Scratch& s = scratch.Local();
+          for (std::size_t i = first; i < past; ++i)
+          {
+            outcomes[i].Conflict = outcomes[i].Valid && this->MeetsEarlierStep(i, outcomes, s);
+          }
+        });
+    }
     lap(result.ConflictSeconds);
     // In order: a merge is refused next to the target of an earlier one (both change the
     // triangles between them), and steps of the round may share a region, whose volume

@@ -20,7 +20,8 @@
 // condition holds for every material's surface and for every pair's sheet (with its
 // junction curve as boundary), so each keeps its topology; no new triangle is a duplicate,
 // flips against the triangle it replaces, is a sliver, or touches any triangle other than
-// along shared edges and points (checked against nearby triangles in a uniform grid); no
+// along shared edges and points (checked against nearby triangles in a uniform grid,
+// unless PreventCrossings is off); no
 // closed region (a connected piece of a material's surface) keeps less than a tenth of
 // the volume it encloses in the input.
 //
@@ -58,6 +59,9 @@ struct DecimationSettings
   // Bound on the distance between the input and output surfaces (both ways), tracked as
   // an accumulated estimate per triangle; infinity for no bound.
   double MaximumError = std::numeric_limits<double>::infinity();
+  // Refuse steps whose new triangles would touch other triangles. Off saves the grid and
+  // the searches in it but gives up the guarantee of no intersections.
+  bool PreventCrossings = true;
   bool SinglePrecision = false;         // output points are floats: moved points round first
   std::function<void(double)> Progress; // fraction done, may be empty
   std::function<bool()> AbortRequested; // may be empty

@@ -84,12 +84,13 @@ struct Decimated
   double Parts[7] = {};
 };
 
-Decimated Decimate(vtkPolyData* input, int method, double target)
+Decimated Decimate(vtkPolyData* input, int method, double target, bool guarded = true)
 {
   vtkNew<vtkMultiMaterialDecimate> decimate;
   decimate->SetInputData(input);
   decimate->SetDecimationMethod(method);
   decimate->SetTargetReduction(target);
+  decimate->SetPreventIntersections(guarded);
   decimate->Update();
   Decimated result;
   result.Output = vtkSmartPointer<vtkPolyData>::New();
@@ -232,15 +233,24 @@ int main(int argc, char* argv[])
     Decimated last; // of the filter's runs; no output for VTK's
   };
   std::vector<Row> rows;
-  for (const int method :
-    { vtkMultiMaterialDecimate::EDGE_COLLAPSE, vtkMultiMaterialDecimate::VERTEX_REMOVAL })
+  // Edge collapse also without its intersection guard (PreventIntersectionsOff), for
+  // what the guard costs.
+  const struct
+  {
+    const char* name;
+    int method;
+    bool guarded;
+  } configurations[] = {
+    { "vtkMultiMaterialDecimate edge collapse", vtkMultiMaterialDecimate::EDGE_COLLAPSE, true },
+    { "  the same, no intersection guard", vtkMultiMaterialDecimate::EDGE_COLLAPSE, false },
+    { "vtkMultiMaterialDecimate vertex removal", vtkMultiMaterialDecimate::VERTEX_REMOVAL, true },
+  };
+  for (const auto& configuration : configurations)
   {
     Decimated run;
-    const double seconds = MedianSeconds(repeats, [&] { run = Decimate(surface, method, 0.9); });
-    rows.push_back({ method == vtkMultiMaterialDecimate::EDGE_COLLAPSE
-        ? "vtkMultiMaterialDecimate edge collapse"
-        : "vtkMultiMaterialDecimate vertex removal",
-      seconds, run.Output->GetNumberOfCells(), run });
+    const double seconds = MedianSeconds(
+      repeats, [&] { run = Decimate(surface, configuration.method, 0.9, configuration.guarded); });
+    rows.push_back({ configuration.name, seconds, run.Output->GetNumberOfCells(), run });
   }
   if (quadric)
   {

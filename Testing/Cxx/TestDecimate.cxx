@@ -103,6 +103,7 @@ struct Run
   int method = vtkMultiMaterialDecimate::EDGE_COLLAPSE;
   double target = 0.9;
   double maximumError = VTK_DOUBLE_MAX;
+  bool preventIntersections = true;
 };
 
 vtkSmartPointer<vtkPolyData> Decimate(
@@ -113,6 +114,7 @@ vtkSmartPointer<vtkPolyData> Decimate(
   decimate->SetDecimationMethod(run.method);
   decimate->SetTargetReduction(run.target);
   decimate->SetMaximumError(run.maximumError);
+  decimate->SetPreventIntersections(run.preventIntersections);
   decimate->Update();
   if (achieved)
   {
@@ -137,11 +139,13 @@ struct Reference
   std::map<long long, mmtest::SurfaceTopology> Topology;
 };
 
-// Everything decimation promises, for an input and its decimated output.
-void ExpectKept(const Reference& reference, vtkPolyData* output, double achieved)
+// Everything decimation promises, for an input and its decimated output (the absence of
+// intersections only when `intersections` asks for it).
+void ExpectKept(
+  const Reference& reference, vtkPolyData* output, double achieved, bool intersections = true)
 {
   vtkPolyData* input = reference.Mesh;
-  const auto report = mmtest::CheckInvariants(output, 0);
+  const auto report = mmtest::CheckInvariants(output, 0, { intersections });
   EXPECT_TRUE(report.ok()) << mmtest::Describe(report);
   EXPECT_EQ(mmtest::MaterialPairs(output), reference.Pairs);
   const auto& before = reference.Topology;
@@ -260,23 +264,41 @@ TEST(Decimate, NoRegionCollapses)
   }
 }
 
-TEST(Decimate, StepsOfOneRoundDoNotCross)
+// A smoothed noisy Voronoi volume, found by a search over random volumes, on which a 95%
+// edge collapse without the round-conflict check (MeetsEarlierStep) leaves crossing pairs.
+vtkSmartPointer<vtkPolyData> CrossingProneSurface()
 {
-  // Steps of a round are checked against the mesh before the round, so two of them may
-  // pass while their new triangles cross each other (their points differ). On this
-  // smoothed noisy Voronoi volume, found by a search over random volumes, a 95% edge
-  // collapse without the round-conflict check (MeetsEarlierStep) leaves crossing pairs.
   const int dims[3] = { 24, 25, 26 };
   const auto image =
     mmtest::MakeImage<vtkTypeInt32Array>(dims, mmtest::RandomLabels(dims, 3, 0.08, 207), {});
   vtkNew<vtkMultiMaterialSmooth> smooth;
   smooth->SetInputData(Extract(image));
   smooth->Update();
+  return smooth->GetOutput();
+}
+
+TEST(Decimate, StepsOfOneRoundDoNotCross)
+{
+  // Steps of a round are checked against the mesh before the round, so two of them may
+  // pass while their new triangles cross each other (their points differ).
+  const auto input = CrossingProneSurface();
   double achieved = 0;
-  const auto output =
-    Decimate(smooth->GetOutput(), { vtkMultiMaterialDecimate::EDGE_COLLAPSE, 0.95 }, &achieved);
-  ExpectKept(Reference(smooth->GetOutput()), output, achieved);
+  const auto output = Decimate(input, { vtkMultiMaterialDecimate::EDGE_COLLAPSE, 0.95 }, &achieved);
+  ExpectKept(Reference(input), output, achieved);
   EXPECT_GT(achieved, 0.8); // the constraints stop it short of 95% here
+}
+
+TEST(Decimate, WithoutTheIntersectionGuardEveryOtherRuleHolds)
+{
+  // The same surface with PreventIntersections off: every other promise holds, and
+  // crossings appear, so the switch does turn the guard off.
+  const auto input = CrossingProneSurface();
+  ::Run run{ vtkMultiMaterialDecimate::EDGE_COLLAPSE, 0.95 };
+  run.preventIntersections = false;
+  double achieved = 0;
+  const auto output = Decimate(input, run, &achieved);
+  ExpectKept(Reference(input), output, achieved, false);
+  EXPECT_FALSE(mmtest::FindIntersectingTriangles(output, 1).empty());
 }
 
 TEST(Decimate, SameOutputForOneAndTwoThreads)

@@ -93,6 +93,7 @@ assert moved.max() <= 0.5 and np.count_nonzero(moved > 1e-6) > len(moved) // 2, 
 # every material still closed, the labels' conventions.
 decimate = simple.MultiMaterialDecimate(Input=smooth)
 assert decimate.DecimationMethod == "Edge Collapse" and abs(decimate.TargetReduction - 0.9) < 1e-12
+assert decimate.PreventIntersections == 1
 decimated = servermanager.Fetch(decimate)
 decimate.UpdatePropertyInformation()
 reached = decimate.GetProperty("AchievedReduction").GetElement(0)

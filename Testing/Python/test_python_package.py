@@ -90,6 +90,7 @@ class PythonPackageTest(unittest.TestCase):
 
         # Decimation after it: the same materials, all still closed, fewer triangles.
         decimate = vtkMultiMaterialDecimate()
+        self.assertTrue(decimate.GetPreventIntersections())
         decimate.SetInputConnection(smooth.GetOutputPort())
         decimate.SetTargetReduction(0.5)
         decimate.Update()
