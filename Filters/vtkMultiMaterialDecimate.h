@@ -97,8 +97,8 @@ public:
   ///@{
   /**
    * Refuse the steps whose new triangles would touch other triangles (default on). Off
-   * saves the grid of the triangles and the searches in it, about a fifth of the time on
-   * a large atlas, but gives up the guarantee of no intersections; every other rule stays.
+   * saves the grid of the triangles and the searches in it, close to half the time on a
+   * large atlas, but gives up the guarantee of no intersections; every other rule stays.
    */
   vtkSetMacro(PreventIntersections, bool);
   vtkGetMacro(PreventIntersections, bool);

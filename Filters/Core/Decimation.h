@@ -21,9 +21,8 @@
 // junction curve as boundary), so each keeps its topology; no new triangle is a duplicate,
 // flips against the triangle it replaces, is a sliver, or touches any triangle other than
 // along shared edges and points (checked against nearby triangles in a uniform grid,
-// unless PreventCrossings is off); no
-// closed region (a connected piece of a material's surface) keeps less than a tenth of
-// the volume it encloses in the input.
+// unless PreventCrossings is off); no closed region (a connected piece of a material's
+// surface) keeps less than a tenth of the volume it encloses in the input.
 //
 // Steps run in rounds: costs of changed nodes are computed in parallel, the cheapest
 // nodes with disjoint neighbourhoods are chosen in (cost, id) order and checked in
