@@ -752,9 +752,13 @@ private:
   }
 
   // Keeps Boxes[t] the bounding box of t's current corners, or a left-out one when t is
-  // dead.
+  // dead. Only the intersection checks read the boxes: without them there are none.
   void UpdateBox(Id t)
   {
+    if (!this->Settings.PreventCrossings)
+    {
+      return;
+    }
     const V3& a = this->X[this->Tri[t][0]];
     const V3& b = this->X[this->Tri[t][1]];
     const V3& c = this->X[this->Tri[t][2]];
@@ -1829,12 +1833,15 @@ DecimatedSurface Decimator::Run()
     }
     this->VolumeOrigin = (1.0 / static_cast<double>(numberOfPoints)) * this->VolumeOrigin;
     this->MeasureRegions();
-    this->Boxes.resize(numberOfTriangles);
-    for (std::size_t t = 0; t < numberOfTriangles; ++t)
+    if (this->Settings.PreventCrossings)
     {
-      this->UpdateBox(static_cast<Id>(t));
+      this->Boxes.resize(numberOfTriangles);
+      for (std::size_t t = 0; t < numberOfTriangles; ++t)
+      {
+        this->UpdateBox(static_cast<Id>(t));
+      }
+      this->ShapeGrid(numberOfTriangles);
     }
-    this->ShapeGrid(numberOfTriangles);
     if (this->Settings.Method == DecimationMethod::EdgeCollapse)
     {
       this->Quadrics.assign(numberOfPoints, {});
