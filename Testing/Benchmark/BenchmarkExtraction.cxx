@@ -1,9 +1,9 @@
 // BenchmarkExtraction: times vtkMultiMaterialMarchingCubes (M3C) against VTK's discrete
-// flying edges on label images, in one process, and reports wall time, output size and
-// peak memory per method. A plain timing program, not a test.
+// flying edges on label images, in one process, and reports wall time, time per output
+// triangle, output size and peak memory per method. A plain timing program, not a test.
 //
 // Usage: BenchmarkExtraction [--threads N] [--repeats R] [--warmup W] [--skip-large]
-//                            [--skip-per-label] [files...]
+//                            [--skip-per-label] [--only NAME]... [files...]
 
 #include "BenchmarkCommon.h"
 #include "vtkMultiMaterialMarchingCubes.h"
@@ -46,8 +46,30 @@ namespace
 {
 const char* const DefaultTemplateDir = "/usr/share/mricron/templates/";
 constexpr double UpsampleFactor = 2.5;
-// Above this many voxels the per-label loop would take many minutes; it is skipped.
+const char* const UpsampledName = "AAL upsampled 2.5x";
+// Above this many voxels, or this many labels, the per-label loop would take many
+// minutes; it is skipped.
 constexpr vtkIdType LargeImageVoxels = 50000000;
+constexpr std::size_t ManyLabels = 200;
+// A method whose first run takes longer than this is timed once, without warm-up:
+// flying edges makes one pass over the image per label, minutes for thousands of them.
+constexpr double LongRunSeconds = 20.0;
+
+// The junction-dense volumes of the benchmark set (MakeWarpedCells): cells a few voxels
+// wide, so that most surface cubes touch three or more materials, as in segmentations
+// of cells and grains.
+struct CellVolume
+{
+  const char* Name;
+  int Size; // points per axis
+  double CellSize;
+  int Labels;
+  unsigned Seed;
+};
+const CellVolume CellVolumes[] = {
+  { "warped cells, 9,400 labels", 140, 3.5, 9400, 1 },
+  { "warped cells, 50 labels", 200, 3.5, 50, 2 },
+};
 
 struct Options
 {
@@ -56,7 +78,15 @@ struct Options
   int Warmup = 2;
   bool SkipLarge = false;
   bool SkipPerLabel = false;
+  std::vector<std::string> Only; // names of the images to run (parts of them)
   std::vector<std::string> Files;
+
+  bool Selects(const std::string& name) const
+  {
+    return this->Only.empty() ||
+      std::any_of(this->Only.begin(), this->Only.end(),
+        [&](const std::string& part) { return name.find(part) != std::string::npos; });
+  }
 };
 
 struct BenchmarkImage
@@ -84,7 +114,8 @@ struct Measurement
   vtkIdType Triangles = 0;
   vtkIdType Points = 0;
   vtkIdType CoincidentTriangles = 0;
-  MemoryUsage Memory;
+  MemoryUsage Memory;     // not measured (-1) for a method timed once
+  bool TimedOnce = false; // its first run took longer than LongRunSeconds
   int FilterRuns = 1;
   // Only for M3C, from BoundaryLabels.
   bool HasInterfaceCounts = false;
@@ -102,10 +133,12 @@ void PrintUsage(const char* program)
 {
   std::cerr << "Usage: " << program
             << " [--threads N (default 2)] [--repeats R (default 5)] [--warmup W (default 2)]"
-               " [--skip-large] [--skip-per-label] [files...]\n"
-               "Files: label images (.nii, .nii.gz, .hdr, .mha, .mhd, .vti). Without files: AAL and"
-               " Harvard-Oxford from "
-            << DefaultTemplateDir << " plus AAL upsampled 2.5x in memory.\n";
+               " [--skip-large] [--skip-per-label] [--only NAME]... [files...]\n"
+               "Files: label images (.nii, .nii.gz, .hdr, .mha, .mhd, .vti). Without files, the"
+               " benchmark set: AAL and Harvard-Oxford from "
+            << DefaultTemplateDir
+            << ", AAL upsampled 2.5x, and the warped-cell volumes, made in memory. --only runs"
+               " the images whose name contains NAME.\n";
 }
 
 bool ParsePositive(const char* text, int minimum, int& value)
@@ -164,6 +197,15 @@ bool ParseOptions(int argc, char* argv[], Options& options)
     {
       options.SkipPerLabel = true;
     }
+    else if (arg == "--only")
+    {
+      if (i + 1 >= argc)
+      {
+        std::cerr << "error: --only needs (part of) an image name\n";
+        return false;
+      }
+      options.Only.push_back(argv[++i]);
+    }
     else if (arg == "-h" || arg == "--help")
     {
       PrintUsage(argv[0]);
@@ -220,72 +262,6 @@ double KiBToMiB(long long kib)
 //------------------------------------------------------------------------------
 //------------------------------------------------------------------------------
 //------------------------------------------------------------------------------
-template <typename T>
-void ResampleNearest(const T* source, const int sourceDims[3], T* target, const int targetDims[3])
-{
-  // Target sample i sits at i / factor source steps; its nearest source sample is the
-  // rounded position, clamped to the grid.
-  std::array<std::vector<vtkIdType>, 3> nearest;
-  for (int axis = 0; axis < 3; ++axis)
-  {
-    nearest[axis].resize(targetDims[axis]);
-    for (int i = 0; i < targetDims[axis]; ++i)
-    {
-      const long index = std::lround(i / UpsampleFactor);
-      nearest[axis][i] = std::min<long>(index, sourceDims[axis] - 1);
-    }
-  }
-  const vtkIdType sourceRow = sourceDims[0];
-  const vtkIdType sourceSlice = sourceRow * sourceDims[1];
-  T* out = target;
-  for (int k = 0; k < targetDims[2]; ++k)
-  {
-    for (int j = 0; j < targetDims[1]; ++j)
-    {
-      const T* row = source + nearest[2][k] * sourceSlice + nearest[1][j] * sourceRow;
-      for (int i = 0; i < targetDims[0]; ++i)
-      {
-        *out++ = row[nearest[0][i]];
-      }
-    }
-  }
-}
-
-vtkSmartPointer<vtkImageData> UpsampleNearest(vtkImageData* source)
-{
-  vtkDataArray* sourceLabels = source->GetPointData()->GetScalars();
-  int sourceDims[3];
-  source->GetDimensions(sourceDims);
-  int targetDims[3];
-  double spacing[3];
-  for (int axis = 0; axis < 3; ++axis)
-  {
-    targetDims[axis] = static_cast<int>(std::floor(sourceDims[axis] * UpsampleFactor));
-    spacing[axis] = source->GetSpacing()[axis] / UpsampleFactor;
-  }
-
-  auto image = vtkSmartPointer<vtkImageData>::New();
-  image->SetDimensions(targetDims);
-  image->SetSpacing(spacing);
-  image->SetOrigin(source->GetOrigin());
-  image->SetDirectionMatrix(source->GetDirectionMatrix());
-
-  vtkSmartPointer<vtkDataArray> labels;
-  labels.TakeReference(vtkDataArray::CreateDataArray(sourceLabels->GetDataType()));
-  labels->SetName(sourceLabels->GetName() ? sourceLabels->GetName() : "labels");
-  labels->SetNumberOfComponents(1);
-  labels->SetNumberOfTuples(static_cast<vtkIdType>(targetDims[0]) * targetDims[1] * targetDims[2]);
-  switch (sourceLabels->GetDataType())
-  {
-    vtkTemplateMacro(ResampleNearest(static_cast<const VTK_TT*>(sourceLabels->GetVoidPointer(0)),
-      sourceDims, static_cast<VTK_TT*>(labels->GetVoidPointer(0)), targetDims));
-    default:
-      return nullptr;
-  }
-  image->GetPointData()->SetScalars(labels);
-  return image;
-}
-
 //------------------------------------------------------------------------------
 template <typename T>
 void CollectLabels(const T* values, vtkIdType count, std::set<long long>& labels)
@@ -481,14 +457,29 @@ Measurement MeasureMethod(const std::string& method, const std::string& label,
 
   FilterList filters = makePipeline();
   measurement.FilterRuns = static_cast<int>(filters.size());
-  measurement.Seconds =
-    TimeRepeats([&filters]() { RunFilters(filters); }, options.Repeats, options.Warmup);
+  const auto runFilters = [&filters]() { RunFilters(filters); };
+  // The first run warms up, or is the only one timed when it is long.
+  const double first = TimeRepeats(runFilters, 1, 0).front();
+  measurement.TimedOnce = first > LongRunSeconds;
+  if (measurement.TimedOnce || options.Warmup == 0)
+  {
+    measurement.Seconds.push_back(first);
+  }
+  if (!measurement.TimedOnce)
+  {
+    const int left = options.Repeats - static_cast<int>(measurement.Seconds.size());
+    const std::vector<double> more = TimeRepeats(runFilters, left, std::max(options.Warmup - 1, 0));
+    measurement.Seconds.insert(measurement.Seconds.end(), more.begin(), more.end());
+  }
   measurement.MedianSeconds = Median(measurement.Seconds);
   measurement.MinSeconds =
     *std::min_element(measurement.Seconds.begin(), measurement.Seconds.end());
   // Memory last: its trimming and peak reset disturb the heap and page state that the
   // timed runs rely on. A fresh pipeline, so the peak includes building the output.
-  measurement.Memory = MeasurePeakMemory(makePipeline);
+  if (!measurement.TimedOnce)
+  {
+    measurement.Memory = MeasurePeakMemory(makePipeline);
+  }
   measurement.Triangles = CountTriangles(filters);
   measurement.Points = CountPoints(filters);
   measurement.CoincidentTriangles = CountCoincidentTriangles(filters);
@@ -499,6 +490,71 @@ Measurement MeasureMethod(const std::string& method, const std::string& label,
   }
   return measurement;
 }
+
+double NanosecondsPerTriangle(const Measurement& m)
+{
+  return 1e9 * m.MedianSeconds / static_cast<double>(std::max<vtkIdType>(1, m.Triangles));
+}
+
+// How junction-dense an image is: its cubes whose corners hold two or more labels (the
+// surface cubes) and those with three or more.
+struct CubeShares
+{
+  long long Surface = 0;
+  long long Junction = 0;
+};
+
+template <typename T>
+CubeShares CountCubeShares(const T* values, const int dims[3])
+{
+  const std::size_t sy = dims[0], sz = sy * dims[1];
+  CubeShares shares;
+  for (int k = 0; k + 1 < dims[2]; ++k)
+  {
+    for (int j = 0; j + 1 < dims[1]; ++j)
+    {
+      for (int i = 0; i + 1 < dims[0]; ++i)
+      {
+        const T* p = values + k * sz + j * sy + i;
+        const T v[8] = { p[0], p[1], p[sy], p[sy + 1], p[sz], p[sz + 1], p[sz + sy],
+          p[sz + sy + 1] };
+        int distinct = 0;
+        for (int c = 0; c < 8 && distinct < 3; ++c)
+        {
+          distinct += std::find(v, v + c, v[c]) == v + c ? 1 : 0;
+        }
+        shares.Surface += distinct >= 2 ? 1 : 0;
+        shares.Junction += distinct >= 3 ? 1 : 0;
+      }
+    }
+  }
+  return shares;
+}
+
+CubeShares CountCubeShares(vtkImageData* image)
+{
+  int dims[3];
+  image->GetDimensions(dims);
+  vtkDataArray* scalars = image->GetPointData()->GetScalars();
+  switch (scalars->GetDataType())
+  {
+    vtkTemplateMacro(
+      return CountCubeShares(static_cast<const VTK_TT*>(scalars->GetVoidPointer(0)), dims));
+  }
+  return {};
+}
+
+// One line of the closing table: M3C's time per output triangle on each image.
+struct Summary
+{
+  std::string Image;
+  std::size_t Labels = 0;
+  CubeShares Cubes;
+  vtkIdType Triangles = 0;
+  double M3CSeconds = 0.0;
+  double FlyingEdgesSeconds = 0.0;   // given every label
+  bool FlyingEdgesEstimated = false; // from a sample of the labels
+};
 
 //------------------------------------------------------------------------------
 std::string JsonString(const std::string& text)
@@ -555,6 +611,8 @@ void PrintJson(const MachineInfo& machine, const Options& options, const Benchma
   }
   json << "],\"median_s\":" << measurement.MedianSeconds << ",\"min_s\":" << measurement.MinSeconds
        << ",\"time_ratio_vs_m3c\":" << measurement.MedianSeconds / m3cMedian
+       << ",\"ns_per_triangle\":" << NanosecondsPerTriangle(measurement)
+       << ",\"timed_once\":" << (measurement.TimedOnce ? "true" : "false")
        << ",\"triangles\":" << measurement.Triangles << ",\"points\":" << measurement.Points
        << ",\"coincident_triangles\":" << measurement.CoincidentTriangles;
   if (measurement.HasInterfaceCounts)
@@ -576,9 +634,11 @@ void PrintJson(const MachineInfo& machine, const Options& options, const Benchma
 }
 
 void PrintImageReport(const MachineInfo& machine, const Options& options,
-  const BenchmarkImage& image, size_t materialCount, const std::vector<Measurement>& measurements,
+  const BenchmarkImage& image, const Summary& summary, const std::vector<Measurement>& measurements,
   const std::string& perLabelSkipReason)
 {
+  const std::size_t materialCount = summary.Labels;
+  const CubeShares& cubes = summary.Cubes;
   int dims[3];
   image.Image->GetDimensions(dims);
   const double m3cMedian = measurements.front().MedianSeconds;
@@ -588,25 +648,37 @@ void PrintImageReport(const MachineInfo& machine, const Options& options,
             << WithThousands(image.Image->GetNumberOfPoints()) << " voxels, "
             << image.Image->GetPointData()->GetScalars()->GetDataTypeAsString() << ", "
             << materialCount << " non-zero labels, spacing " << image.Image->GetSpacing()[0]
-            << "\n\n";
+            << "\n   " << WithThousands(cubes.Surface) << " surface cubes, "
+            << Fixed(100.0 * cubes.Junction / std::max(1LL, cubes.Surface), 1)
+            << "% of them with three or more labels\n\n";
 
   std::cout << std::left << std::setw(30) << "method" << std::right << std::setw(10) << "median s"
-            << std::setw(10) << "min s" << std::setw(9) << "x M3C" << std::setw(13) << "triangles"
-            << std::setw(13) << "points" << std::setw(13) << "coincident" << std::setw(12)
-            << "peak+ MiB" << std::setw(11) << "HWM MiB"
+            << std::setw(10) << "min s" << std::setw(9) << "x M3C" << std::setw(9) << "ns/tri"
+            << std::setw(13) << "triangles" << std::setw(13) << "points" << std::setw(13)
+            << "coincident" << std::setw(12) << "peak+ MiB" << std::setw(11) << "HWM MiB"
             << "\n";
-  std::cout << std::string(121, '-') << "\n";
+  std::cout << std::string(130, '-') << "\n";
   for (const Measurement& m : measurements)
   {
     std::cout << std::left << std::setw(30) << m.Label << std::right << std::setw(10)
               << Fixed(m.MedianSeconds, 3) << std::setw(10) << Fixed(m.MinSeconds, 3)
-              << std::setw(9) << Fixed(m.MedianSeconds / m3cMedian, 2) << std::setw(13)
-              << WithThousands(m.Triangles) << std::setw(13) << WithThousands(m.Points)
-              << std::setw(13) << WithThousands(m.CoincidentTriangles) << std::setw(12)
-              << Fixed(KiBToMiB(m.Memory.HighWaterKiB - m.Memory.RssBeforeKiB), 1) << std::setw(11)
-              << Fixed(KiBToMiB(m.Memory.HighWaterKiB), 1)
-              << (m.Memory.PeakResetWorked ? "" : "  (peak reset failed: HWM is process-wide)")
-              << "\n";
+              << std::setw(9) << Fixed(m.MedianSeconds / m3cMedian, 2) << std::setw(9)
+              << Fixed(NanosecondsPerTriangle(m), 1) << std::setw(13) << WithThousands(m.Triangles)
+              << std::setw(13) << WithThousands(m.Points) << std::setw(13)
+              << WithThousands(m.CoincidentTriangles);
+    if (m.TimedOnce)
+    {
+      std::cout << std::setw(23) << "-"
+                << "  (timed once, no warm-up: the first run was long)";
+    }
+    else
+    {
+      std::cout << std::setw(12)
+                << Fixed(KiBToMiB(m.Memory.HighWaterKiB - m.Memory.RssBeforeKiB), 1)
+                << std::setw(11) << Fixed(KiBToMiB(m.Memory.HighWaterKiB), 1)
+                << (m.Memory.PeakResetWorked ? "" : "  (peak reset failed: HWM is process-wide)");
+    }
+    std::cout << "\n";
   }
 
   const Measurement& m3c = measurements.front();
@@ -634,12 +706,20 @@ void PrintImageReport(const MachineInfo& machine, const Options& options,
               << " of them coincide with another triangle (a material-material interface written"
                  " once per side).\n";
   }
+  if (summary.FlyingEdgesEstimated)
+  {
+    std::cout << "   Flying edges given all " << materialCount
+              << " values, estimated from its time for " << ManyLabels << ": "
+              << Fixed(summary.FlyingEdgesSeconds, 1) << " s ("
+              << Fixed(summary.FlyingEdgesSeconds / m3cMedian, 1) << "x M3C).\n";
+  }
   if (!perLabelSkipReason.empty())
   {
     std::cout << "   Per-label flying edges loop skipped (" << perLabelSkipReason << ").\n";
   }
   std::cout << "   Columns: times over " << options.Repeats << " runs after " << options.Warmup
-            << " warm-up runs; 'x M3C' = median / M3C median; 'coincident' = triangles whose 3"
+            << " warm-up runs; 'x M3C' = median / M3C median; 'ns/tri' = median / output"
+               " triangles; 'coincident' = triangles whose 3"
                " vertex positions match another's; 'peak+' = VmHWM minus VmRSS before the"
                " method (fresh pipeline, output included); HWM = absolute VmHWM.\n";
   std::cout << std::endl;
@@ -651,7 +731,7 @@ void PrintImageReport(const MachineInfo& machine, const Options& options,
 }
 
 //------------------------------------------------------------------------------
-void BenchmarkOneImage(
+Summary BenchmarkOneImage(
   const MachineInfo& machine, const Options& options, const BenchmarkImage& image)
 {
   const std::vector<long long> allLabels = LabelsPresent(image.Image);
@@ -672,10 +752,25 @@ void BenchmarkOneImage(
     },
     options));
 
-  std::cerr << "[" << image.Name << "] discrete flying edges, all labels ..." << std::endl;
+  // Flying edges makes one pass over the image per value, minutes for thousands of
+  // labels: it is then given ManyLabels of them, evenly spread, and its time for all is
+  // estimated as growing with the number of values.
+  std::vector<long long> values;
+  for (std::size_t v = 0; v < std::min(materials.size(), ManyLabels); ++v)
+  {
+    values.push_back(materials[v * materials.size() / std::min(materials.size(), ManyLabels)]);
+  }
+  const bool sampled = values.size() < materials.size();
+  std::cerr << "[" << image.Name << "] discrete flying edges, "
+            << (sampled ? std::to_string(values.size()) + " labels" : "all labels") << " ..."
+            << std::endl;
   measurements.push_back(MeasureMethod(
-    "flying_edges_all", "FlyingEdges (" + std::to_string(materials.size()) + " values)",
-    [input, &materials]() { return FilterList{ MakeFlyingEdges(input, materials) }; }, options));
+    "flying_edges_all",
+    "FlyingEdges (" + (sampled ? std::to_string(values.size()) + " of " : std::string()) +
+      std::to_string(materials.size()) + " values)",
+    [input, &values]() { return FilterList{ MakeFlyingEdges(input, values) }; }, options));
+  const double flyingEdgesScale =
+    double(materials.size()) / double(std::max<std::size_t>(values.size(), 1));
 
   std::string perLabelSkipReason;
   if (options.SkipPerLabel)
@@ -685,6 +780,10 @@ void BenchmarkOneImage(
   else if (image.Large)
   {
     perLabelSkipReason = "large image";
+  }
+  else if (materials.size() > ManyLabels)
+  {
+    perLabelSkipReason = std::to_string(materials.size()) + " labels";
   }
   if (perLabelSkipReason.empty())
   {
@@ -705,7 +804,59 @@ void BenchmarkOneImage(
       options));
   }
 
-  PrintImageReport(machine, options, image, materials.size(), measurements, perLabelSkipReason);
+  Summary summary;
+  summary.Image = image.Name;
+  summary.Labels = materials.size();
+  summary.Cubes = CountCubeShares(input);
+  summary.Triangles = measurements[0].Triangles;
+  summary.M3CSeconds = measurements[0].MedianSeconds;
+  summary.FlyingEdgesSeconds = measurements[1].MedianSeconds * flyingEdgesScale;
+  summary.FlyingEdgesEstimated = sampled;
+  PrintImageReport(machine, options, image, summary, measurements, perLabelSkipReason);
+  return summary;
+}
+
+// M3C's time per output triangle across the images, against the first (AAL in the
+// benchmark set), so that growth with size and with junction density shows.
+void PrintSummary(const std::vector<Summary>& summaries)
+{
+  if (summaries.empty())
+  {
+    return;
+  }
+  const double reference =
+    summaries.front().M3CSeconds / std::max<vtkIdType>(1, summaries.front().Triangles);
+  std::cout << "\n== M3C per output triangle (against " << summaries.front().Image << ")\n\n"
+            << std::left << std::setw(30) << "image" << std::right << std::setw(8) << "labels"
+            << std::setw(11) << "junction%" << std::setw(13) << "triangles" << std::setw(10)
+            << "M3C s" << std::setw(9) << "ns/tri" << std::setw(8) << "x ref" << std::setw(12)
+            << "M3C / FE"
+            << "\n"
+            << std::string(101, '-') << "\n";
+  for (const Summary& s : summaries)
+  {
+    const double perTriangle = s.M3CSeconds / std::max<vtkIdType>(1, s.Triangles);
+    std::cout << std::left << std::setw(30) << s.Image << std::right << std::setw(8) << s.Labels
+              << std::setw(11)
+              << Fixed(100.0 * s.Cubes.Junction / std::max(1LL, s.Cubes.Surface), 1)
+              << std::setw(13) << WithThousands(s.Triangles) << std::setw(10)
+              << Fixed(s.M3CSeconds, 3) << std::setw(9) << Fixed(1e9 * perTriangle, 1)
+              << std::setw(8) << Fixed(perTriangle / reference, 2) << std::setw(12)
+              << Fixed(s.M3CSeconds / s.FlyingEdgesSeconds, 3)
+              << (s.FlyingEdgesEstimated ? " (FE estimated)" : "") << "\n";
+    std::cout << "BENCH {\"summary\":" << JsonString(s.Image) << ",\"labels\":" << s.Labels
+              << ",\"surface_cubes\":" << s.Cubes.Surface
+              << ",\"junction_cubes\":" << s.Cubes.Junction << ",\"triangles\":" << s.Triangles
+              << ",\"m3c_s\":" << s.M3CSeconds << ",\"ns_per_triangle\":" << 1e9 * perTriangle
+              << ",\"per_triangle_vs_reference\":" << perTriangle / reference
+              << ",\"m3c_vs_flying_edges_all\":" << s.M3CSeconds / s.FlyingEdgesSeconds
+              << ",\"flying_edges_estimated\":" << (s.FlyingEdgesEstimated ? "true" : "false")
+              << "}" << std::endl;
+  }
+  std::cout << "   junction% = surface cubes with three or more labels; x ref = M3C's time per"
+               " triangle over the first image's; M3C / FE = M3C's median over flying edges'"
+               " given every label (estimated from its time for "
+            << ManyLabels << " of them where there are more).\n";
 }
 } // namespace
 
@@ -740,69 +891,86 @@ int main(int argc, char* argv[])
             << ",\"repeats\":" << options.Repeats << ",\"warmup\":" << options.Warmup << "}"
             << std::endl;
 
-  std::vector<std::string> files = options.Files;
-  const bool defaultSet = files.empty();
-  if (defaultSet)
-  {
-    files = { std::string(DefaultTemplateDir) + "aal.nii.gz",
-      std::string(DefaultTemplateDir) + "HarvardOxford-cort-maxprob-thr0-1mm.nii.gz" };
-  }
-
   bool allGood = true;
-  vtkSmartPointer<vtkImageData> aal;
-  for (const std::string& file : files)
+  std::vector<Summary> summaries;
+  auto run = [&](BenchmarkImage image)
   {
-    BenchmarkImage image;
-    image.Source = file;
-    image.Name = BaseName(file);
-    image.Image = ReadLabelImage(file);
-    if (!image.Image)
+    if (!options.Selects(image.Name))
     {
-      allGood = false;
-      continue;
-    }
-    image.Large = image.Image->GetNumberOfPoints() > LargeImageVoxels;
-    if (image.Large && options.SkipLarge)
-    {
-      std::cerr << "skipping large image " << file << " (--skip-large)\n";
-      continue;
+      return;
     }
     int dims[3];
     image.Image->GetDimensions(dims);
     if (dims[0] < 2 || dims[1] < 2 || dims[2] < 2)
     {
-      std::cerr << "skipping 2D image " << file << ": flying edges 3D needs a volume\n";
-      continue;
+      std::cerr << "skipping 2D image " << image.Source << ": flying edges 3D needs a volume\n";
+      return;
     }
-    if (defaultSet && image.Name == "aal.nii.gz")
+    image.Large = image.Image->GetNumberOfPoints() > LargeImageVoxels;
+    if (image.Large && options.SkipLarge)
     {
-      image.Name = "AAL";
-      aal = image.Image;
+      std::cerr << "skipping large image " << image.Name << " (--skip-large)\n";
+      return;
     }
-    else if (defaultSet)
+    summaries.push_back(BenchmarkOneImage(machine, options, image));
+  };
+
+  if (!options.Files.empty())
+  {
+    for (const std::string& file : options.Files)
     {
-      image.Name = "Harvard-Oxford cortical";
+      BenchmarkImage image{ BaseName(file), file, ReadLabelImage(file) };
+      if (image.Image)
+      {
+        run(image);
+      }
+      allGood = allGood && image.Image;
     }
-    BenchmarkOneImage(machine, options, image);
+    PrintSummary(summaries);
+    return allGood ? EXIT_SUCCESS : EXIT_FAILURE;
   }
 
-  if (defaultSet && aal && !options.SkipLarge)
+  // The benchmark set: the atlases users bring, a 110 M voxel image and junction-dense
+  // volumes of warped cells, each made only when selected.
+  const std::string aalPath = std::string(DefaultTemplateDir) + "aal.nii.gz";
+  vtkSmartPointer<vtkImageData> aal = ReadLabelImage(aalPath);
+  allGood = allGood && aal;
+  if (aal)
   {
-    std::cerr << "building AAL upsampled " << UpsampleFactor << "x ..." << std::endl;
-    BenchmarkImage image;
-    image.Name = "AAL upsampled 2.5x";
-    image.Source = "aal.nii.gz, nearest-neighbour resampled in memory";
-    image.Image = UpsampleNearest(aal);
-    image.Large = true;
-    aal = nullptr;
+    run({ "AAL", aalPath, aal });
+  }
+  const std::string harvardOxford =
+    std::string(DefaultTemplateDir) + "HarvardOxford-cort-maxprob-thr0-1mm.nii.gz";
+  if (options.Selects("Harvard-Oxford cortical"))
+  {
+    BenchmarkImage image{ "Harvard-Oxford cortical", harvardOxford, ReadLabelImage(harvardOxford) };
+    allGood = allGood && image.Image;
     if (image.Image)
     {
-      BenchmarkOneImage(machine, options, image);
-    }
-    else
-    {
-      allGood = false;
+      run(image);
     }
   }
+  if (aal && !options.SkipLarge && options.Selects(UpsampledName))
+  {
+    std::cerr << "building AAL upsampled " << UpsampleFactor << "x ..." << std::endl;
+    run({ UpsampledName, "aal.nii.gz, nearest-neighbour resampled in memory",
+      UpsampleNearest(aal, UpsampleFactor) });
+  }
+  aal = nullptr;
+  for (const CellVolume& cells : CellVolumes)
+  {
+    if (!options.Selects(cells.Name))
+    {
+      continue;
+    }
+    std::cerr << "building " << cells.Name << " ..." << std::endl;
+    const int dims[3] = { cells.Size, cells.Size, cells.Size };
+    std::ostringstream source;
+    source << "MakeWarpedCells, " << cells.Size << "^3 points, cells of " << cells.CellSize
+           << " voxels, labels 1.." << cells.Labels << ", seed " << cells.Seed;
+    run({ cells.Name, source.str(),
+      MakeWarpedCells(dims, cells.CellSize, cells.Labels, cells.Seed) });
+  }
+  PrintSummary(summaries);
   return allGood ? EXIT_SUCCESS : EXIT_FAILURE;
 }
