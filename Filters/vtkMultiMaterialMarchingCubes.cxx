@@ -251,7 +251,8 @@ private:
 
     m3c::LargeArray<Material> pairs;
     vtkIdType cellSize;
-    m3c::LargeArray<std::size_t> junctionCells; // 3D: the cells around possible junction nodes
+    auto nodeTypes = vtkSmartPointer<vtkUnsignedCharArray>::New();
+    nodeTypes->SetName("NodeType");
     vtkSmartPointer<vtkIdTypeArray> connectivity = vtkSmartPointer<vtkIdTypeArray>::New();
     vtkSmartPointer<vtkPoints> points = vtkSmartPointer<vtkPoints>::New();
     points->SetDataType(this->Work.PointsType);
@@ -283,24 +284,24 @@ private:
       m3c::ResizeInHugePages(
         points->GetData(), static_cast<vtkIdType>(surface.GetNumberOfPoints()));
       m3c::ResizeInHugePages(connectivity, 3 * numberOfTriangles);
+      m3c::ResizeInHugePages(nodeTypes, points->GetNumberOfPoints());
       pairs.resize(2 * numberOfTriangles);
       bool written;
       if (this->Work.PointsType == VTK_DOUBLE)
       {
         written = surface.Write(static_cast<double*>(points->GetVoidPointer(0)),
-          connectivity->GetPointer(0), pairs.data());
+          connectivity->GetPointer(0), pairs.data(), nodeTypes->GetPointer(0));
       }
       else
       {
         written = surface.Write(static_cast<float*>(points->GetVoidPointer(0)),
-          connectivity->GetPointer(0), pairs.data());
+          connectivity->GetPointer(0), pairs.data(), nodeTypes->GetPointer(0));
       }
       if (!written)
       {
         this->Aborted = true;
         return true;
       }
-      junctionCells = surface.GetJunctionTriangles();
     }
     else
     {
@@ -317,6 +318,9 @@ private:
       m3c::ResizeInHugePages(connectivity, static_cast<vtkIdType>(contours.Segments.size()));
       std::copy(contours.Segments.begin(), contours.Segments.end(), connectivity->GetPointer(0));
       pairs.assign(contours.BoundaryMaterials.begin(), contours.BoundaryMaterials.end());
+      m3c::ResizeInHugePages(nodeTypes, numberOfPoints);
+      m3c::ClassifyNodes(static_cast<std::size_t>(numberOfPoints), connectivity->GetPointer(0), 2,
+        contours.Segments.size() / 2, pairs.data(), nodeTypes->GetPointer(0));
     }
     this->Filter->UpdateProgress(0.85);
 
@@ -338,34 +342,6 @@ private:
           labelsOut[i] = static_cast<Value>(labelOf[pairs[i]]);
         }
       });
-
-    auto nodeTypes = vtkSmartPointer<vtkUnsignedCharArray>::New();
-    nodeTypes->SetName("NodeType");
-    m3c::ResizeInHugePages(nodeTypes, points->GetNumberOfPoints());
-    if (cellSize == 3)
-    {
-      // Only face and cube centres can be junction nodes: classify the cells around them.
-      m3c::LargeArray<long long> junctionPoints;
-      m3c::LargeArray<Material> junctionPairs;
-      junctionPoints.reserve(3 * junctionCells.size());
-      junctionPairs.reserve(2 * junctionCells.size());
-      const vtkIdType* triangles = connectivity->GetPointer(0);
-      for (const std::size_t c : junctionCells)
-      {
-        junctionPoints.insert(junctionPoints.end(), triangles + 3 * c, triangles + 3 * c + 3);
-        junctionPairs.push_back(pairs[2 * c]);
-        junctionPairs.push_back(pairs[2 * c + 1]);
-      }
-      m3c::ClassifyNodes(static_cast<std::size_t>(points->GetNumberOfPoints()),
-        junctionPoints.data(), 3, junctionCells.size(), junctionPairs.data(),
-        nodeTypes->GetPointer(0));
-    }
-    else
-    {
-      m3c::ClassifyNodes(static_cast<std::size_t>(points->GetNumberOfPoints()),
-        connectivity->GetPointer(0), 2, static_cast<std::size_t>(numberOfCells), pairs.data(),
-        nodeTypes->GetPointer(0));
-    }
 
     this->Output->SetPoints(points);
     if (cellSize == 3)

@@ -266,6 +266,43 @@ bool TriangulateLoop(const std::vector<std::uint8_t>& loop, std::uint8_t from, s
 }
 }
 
+namespace
+{
+// Fills cube.Holders from the triangles: each centre node's materials (rank bits) and
+// neighbours (node bits), then the neighbours whose materials include all of its own.
+// Mid-edge neighbours carry two materials only, too few to hold a junction's.
+void CountHolders(CubeCase& cube)
+{
+  constexpr int centres = NumberOfCubeNodes - FirstFaceNode;
+  std::array<std::uint32_t, NumberOfCubeNodes> materials{}, neighbours{};
+  for (const CubeTriangle& t : cube.Triangles)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      const int node = t.Node[k];
+      materials[node] |= (1u << t.From) | (1u << t.To);
+      neighbours[node] |= (1u << t.Node[(k + 1) % 3]) | (1u << t.Node[(k + 2) % 3]);
+    }
+  }
+  for (int c = 0; c < centres; ++c)
+  {
+    const int node = FirstFaceNode + c;
+    const std::uint32_t own = materials[node];
+    if (__builtin_popcount(own) < 3)
+    {
+      cube.Holders[c] = NoJunction;
+      continue;
+    }
+    int holders = 0;
+    for (int other = FirstFaceNode; other < NumberOfCubeNodes; ++other)
+    {
+      holders += ((neighbours[node] >> other) & 1) && (materials[other] & own) == own ? 1 : 0;
+    }
+    cube.Holders[c] = static_cast<std::uint8_t>(holders);
+  }
+}
+}
+
 CubeCase ComputeCubeCase(const std::uint8_t ranks[8])
 {
   std::vector<CubeFaceSegment> segments;
@@ -413,6 +450,7 @@ CubeCase ComputeCubeCase(const std::uint8_t ranks[8])
       result.NodeMask |= 1u << n;
     }
   }
+  CountHolders(result);
   return result;
 }
 }

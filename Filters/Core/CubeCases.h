@@ -56,10 +56,19 @@ struct CubeTriangle
   std::uint8_t From, To; // ranks: the right-hand normal points from From into To
 };
 
+/// Holders of a centre node whose triangles in the cube carry one pair only.
+constexpr std::uint8_t NoJunction = 0xFF;
+
 struct CubeCase
 {
   std::vector<CubeTriangle> Triangles;
   std::uint32_t NodeMask = 0; // bit n: node n is a vertex of some triangle
+  /// Per face centre and cube centre (index node - FirstFaceNode): how many of its
+  /// neighbours in this cube (the nodes it shares a triangle with) hold all of its
+  /// materials, or NoJunction. A face centre's materials are those of its face's corners,
+  /// the same in both cubes that share the face, and no such neighbour lies in both: its
+  /// edge-or-corner class (M3C.md) follows from the sum of the two cubes' counts.
+  std::array<std::uint8_t, NumberOfCubeNodes - FirstFaceNode> Holders{};
 };
 
 /// The M3C triangulation of a cube given the ranks of its 8 corners.

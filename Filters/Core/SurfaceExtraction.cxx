@@ -1,6 +1,7 @@
 #include "SurfaceExtraction.h"
 
 #include "CubeCases.h"
+#include "NodeClassification.h"
 
 #include <vtkSMPTools.h>
 
@@ -282,7 +283,6 @@ struct VolumeSurface<Material>::Internals
     std::vector<std::uint32_t> RowStart;
     std::size_t Points = 0, Triangles = 0;
     std::size_t FirstPoint = 0, FirstTriangle = 0;
-    std::vector<std::size_t> JunctionTriangles;
   };
 
   const Material* Values;
@@ -367,7 +367,8 @@ struct VolumeSurface<Material>::Internals
   }
 
   template <typename Real>
-  void WriteBlock(Block& block, Real* points, long long* triangles, Material* materials) const
+  void WriteBlock(const Block& block, Real* points, long long* triangles, Material* materials,
+    std::uint8_t* nodeTypes) const
   {
     const std::size_t nx = this->Cubes[0], ny = this->Cubes[1], nz = this->Cubes[2];
     const auto& ownership = Ownership();
@@ -407,15 +408,18 @@ struct VolumeSurface<Material>::Internals
           }
         }
         const int last = (i + 1 == nx ? 1 : 0) | (j + 1 == int(ny) ? 2 : 0) | (k + 1 == nz ? 4 : 0);
+        auto holderOf = [&](Owner owner)
+        {
+          const int r = owner.Shift >> 1;
+          return cursor[r]->I == i + (owner.Shift & 1) ? cursor[r] : cursor[r] + 1;
+        };
         const CubeCase& cubeCase = *cube->Case;
         for (std::uint32_t nodes = cubeCase.NodeMask; nodes; nodes &= nodes - 1)
         {
           const int n = __builtin_ctz(nodes);
           const Owner owner = ownership.OwnerOf[last][n];
-          const int r = owner.Shift >> 1;
-          const SurfaceCube* holder =
-            cursor[r]->I == i + (owner.Shift & 1) ? cursor[r] : cursor[r] + 1;
-          ids[n] = static_cast<long long>(firstPoint[r] + holder->FirstPoint +
+          const SurfaceCube* holder = holderOf(owner);
+          ids[n] = static_cast<long long>(firstPoint[owner.Shift >> 1] + holder->FirstPoint +
             PopCount(holder->Owned & ((1u << owner.Node) - 1)));
         }
         // The nodes this cube owns.
@@ -429,6 +433,36 @@ struct VolumeSurface<Material>::Internals
           {
             out[r] = static_cast<Real>(m[r][0] * x + m[r][1] * y + m[r][2] * z + m[r][3]);
           }
+          if (n < FirstFaceNode)
+          {
+            nodeTypes[ids[n]] = SimpleNode;
+          }
+        }
+        // A face centre is classed by the cube on the low side of its face, which adds
+        // the counts of both cubes (the cube on the high side holds it as the face of
+        // side 0), or by the cube on the high side where the grid has none below.
+        const std::size_t position[3] = { i, std::size_t(j), k };
+        for (std::uint32_t centres = cubeCase.NodeMask >> FirstFaceNode; centres;
+             centres &= centres - 1)
+        {
+          const int c = __builtin_ctz(centres), n = FirstFaceNode + c;
+          int holders = cubeCase.Holders[c];
+          if (n != CubeCentreNode)
+          {
+            const int axis = c / 2;
+            if (c % 2 == 0 && position[axis] > 0)
+            {
+              continue;
+            }
+            const Owner owner = ownership.OwnerOf[last][n];
+            if (c % 2 == 1 && owner.Shift != 0)
+            {
+              holders += holderOf(owner)->Case->Holders[owner.Node - FirstFaceNode];
+            }
+          }
+          nodeTypes[ids[n]] = holders == NoJunction ? SimpleNode
+            : holders == 2                          ? EdgeNode
+                                                    : CornerNode;
         }
         for (const CubeTriangle& t : cubeCase.Triangles)
         {
@@ -441,10 +475,6 @@ struct VolumeSurface<Material>::Internals
           out[2] = ids[t.Node[flip ? 1 : 2]];
           materials[2 * nextTriangle] = swapped ? to : from;
           materials[2 * nextTriangle + 1] = swapped ? from : to;
-          if (std::max({ t.Node[0], t.Node[1], t.Node[2] }) >= FirstFaceNode)
-          {
-            block.JunctionTriangles.push_back(nextTriangle);
-          }
           ++nextTriangle;
         }
       }
@@ -557,29 +587,13 @@ std::size_t VolumeSurface<Material>::GetNumberOfTriangles() const
 
 template <typename Material>
 template <typename Real>
-bool VolumeSurface<Material>::Write(Real* points, long long* triangles, Material* boundaryMaterials)
+bool VolumeSurface<Material>::Write(
+  Real* points, long long* triangles, Material* boundaryMaterials, std::uint8_t* nodeTypes)
 {
   Internals& d = *this->Impl;
   return d.ForEachBlock(0.5, 1.0,
     [&](typename Internals::Block& block)
-    { d.WriteBlock(block, points, triangles, boundaryMaterials); });
-}
-
-template <typename Material>
-LargeArray<std::size_t> VolumeSurface<Material>::GetJunctionTriangles() const
-{
-  std::size_t count = 0;
-  for (const auto& block : this->Impl->Blocks)
-  {
-    count += block.JunctionTriangles.size();
-  }
-  LargeArray<std::size_t> all;
-  all.reserve(count);
-  for (const auto& block : this->Impl->Blocks)
-  {
-    all.insert(all.end(), block.JunctionTriangles.begin(), block.JunctionTriangles.end());
-  }
-  return all;
+    { d.WriteBlock(block, points, triangles, boundaryMaterials, nodeTypes); });
 }
 
 // ---- Planes -------------------------------------------------------------------------
@@ -662,8 +676,10 @@ PlaneContours<Material> ExtractPlaneContours(
 
 #define M3C_INSTANTIATE(Material)                                                                  \
   template class VolumeSurface<Material>;                                                          \
-  template bool VolumeSurface<Material>::Write<float>(float*, long long*, Material*);              \
-  template bool VolumeSurface<Material>::Write<double>(double*, long long*, Material*);            \
+  template bool VolumeSurface<Material>::Write<float>(                                             \
+    float*, long long*, Material*, std::uint8_t*);                                                 \
+  template bool VolumeSurface<Material>::Write<double>(                                            \
+    double*, long long*, Material*, std::uint8_t*);                                                \
   template PlaneContours<Material> ExtractPlaneContours<Material>(                                 \
     const Material*, const int[2], const ExtractionSettings&);
 M3C_INSTANTIATE(std::uint8_t)

@@ -55,15 +55,13 @@ public:
   std::size_t GetNumberOfTriangles() const;
 
   /// Second pass, after Count(), into caller-allocated arrays: 3 coordinates per point,
-  /// 3 point ids per triangle, 2 materials per triangle (component 0, component 1).
-  /// False when aborted.
+  /// 3 point ids per triangle, 2 materials per triangle (component 0, component 1), and
+  /// the NodeType of every point (NodeClassification.h), which the cube cases give: a
+  /// mid-edge node always separates the two materials of its edge, and the face and cube
+  /// centres are classed from their cubes' CubeCase::Holders. False when aborted.
   template <typename Real>
-  bool Write(Real* points, long long* triangles, Material* boundaryMaterials);
-
-  /// After Write(): the triangles with a face-centre or cube-centre node, in order. Only
-  /// those nodes can lie on junctions (a mid-edge node always separates the two materials
-  /// of its edge), and these triangles are all the cells around them.
-  LargeArray<std::size_t> GetJunctionTriangles() const;
+  bool Write(
+    Real* points, long long* triangles, Material* boundaryMaterials, std::uint8_t* nodeTypes);
 
 private:
   struct Internals;

@@ -198,6 +198,36 @@ inline std::string CubeCaseProblem(
   {
     return "NodeMask differs from the nodes of the triangles";
   }
+  // The extractor sums a face centre's holder counts over the two cubes of its face: that
+  // needs its materials to be its face's, whichever cube's triangles are looked at.
+  for (int face = 0; face < 6; ++face)
+  {
+    const int node = m3c::FirstFaceNode + face;
+    if (!((cube.NodeMask >> node) & 1))
+    {
+      continue;
+    }
+    std::set<int> atNode, onFace;
+    for (const auto& t : cube.Triangles)
+    {
+      if (t.Node[0] == node || t.Node[1] == node || t.Node[2] == node)
+      {
+        atNode.insert({ t.From, t.To });
+      }
+    }
+    for (const int corner : m3c::CubeFaceCorners(face))
+    {
+      onFace.insert(r[corner]);
+    }
+    if (atNode != onFace)
+    {
+      return "face centre " + std::to_string(face) + " has materials other than its face's";
+    }
+    if (cube.Holders[face] == m3c::NoJunction)
+    {
+      return "face centre " + std::to_string(face) + " is not a junction candidate";
+    }
+  }
   return "";
 }
 }

@@ -158,6 +158,42 @@ TEST(Extraction, OutputDoesNotDependOnThreads)
   EXPECT_EQ(mmtest::CompareMeshes(two, one, 0.0, { "BoundaryLabels" }, { "NodeType" }), "");
 }
 
+TEST(Extraction, JunctionDenseVolumesKeepTheContractForAnyThreadCount)
+{
+  // Hundreds of labels (16-bit materials) in small cells with noise: most surface cubes
+  // hold three or more materials, so most nodes are classed from the cube cases' holder
+  // counts, at the grid's borders too when the boundary is left open.
+  const int dims[3] = { 31, 26, 23 };
+  const auto labels = RandomLabels(dims, 300, 0.3, 21);
+  auto image = MakeImage<vtkTypeUInt16Array>(dims, labels);
+  for (const bool closed : { true, false })
+  {
+    vtkNew<vtkMultiMaterialMarchingCubes> m3c;
+    m3c->SetCloseBoundary(closed);
+    vtkSMPTools::Initialize(1);
+    const auto one = Extract(image, m3c);
+    vtkSMPTools::Initialize(2);
+    const auto two = Extract(image, m3c);
+    vtkSMPTools::Initialize(0);
+    EXPECT_GT(one->GetNumberOfCells(), 50000);
+    EXPECT_EQ(mmtest::CompareMeshes(two, one, 0.0, { "BoundaryLabels" }, { "NodeType" }), "")
+      << (closed ? "closed" : "open");
+    mmtest::InvariantOptions options;
+    options.expectClosed = closed;
+    const auto report = mmtest::CheckInvariants(one, 0, options);
+    EXPECT_TRUE(report.ok()) << (closed ? "closed: " : "open: ") << mmtest::Describe(report);
+    auto* types = vtkUnsignedCharArray::SafeDownCast(one->GetPointData()->GetArray("NodeType"));
+    ASSERT_NE(types, nullptr);
+    std::map<int, int> perType;
+    for (vtkIdType p = 0; p < types->GetNumberOfTuples(); ++p)
+    {
+      ++perType[types->GetValue(p)];
+    }
+    EXPECT_GT(perType[1], 1000); // edge nodes
+    EXPECT_GT(perType[2], 1000); // corner nodes
+  }
+}
+
 // Each triangle as its sorted corner coordinates and its labels, to compare meshes whose
 // points are numbered differently.
 std::multiset<std::vector<double>> TriangleSet(vtkPolyData* mesh)

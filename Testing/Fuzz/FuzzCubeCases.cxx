@@ -1,12 +1,13 @@
 // libFuzzer harness of the algorithm core (no pipeline): bytes -> one cube, one square, a
 // small volume or a small plane of material indices. Checks the case properties that
 // TestCubeCases checks exhaustively (here also on raw, uncompressed ranks) and, for the
-// sweep, the mesh invariants of CONVENTIONS.md. A violation prints what failed and aborts,
-// so that libFuzzer keeps the input.
+// sweep, the mesh invariants of CONVENTIONS.md and the node classes of M3C.md. A violation prints
+// what failed and aborts, so that libFuzzer keeps the input.
 #include "ByteStream.h"
 #include "CaseChecks.h"
 #include "CubeCases.h"
 #include "MeshChecks.h"
+#include "NodeClassification.h"
 #include "SurfaceExtraction.h"
 
 #include <vtkCellArray.h>
@@ -248,10 +249,20 @@ void CheckVolume(mmtest::ByteStream& in)
   const std::size_t nTriangles = surface.GetNumberOfTriangles();
   std::vector<double> points(3 * nPoints);
   std::vector<long long> triangles(3 * nTriangles);
-  std::vector<std::uint8_t> pairs(2 * nTriangles);
-  if (!surface.Write(points.data(), triangles.data(), pairs.data()))
+  std::vector<std::uint8_t> pairs(2 * nTriangles), nodeTypes(nPoints);
+  if (!surface.Write(points.data(), triangles.data(), pairs.data(), nodeTypes.data()))
   {
     Fail("Write() failed without an abort request", name);
+  }
+  // The node classes the sweep takes from its cube cases are those of their definition.
+  std::vector<std::uint8_t> classified(nPoints);
+  m3c::ClassifyNodes(nPoints, triangles.data(), 3, nTriangles, pairs.data(), classified.data());
+  const auto differs = std::mismatch(nodeTypes.begin(), nodeTypes.end(), classified.begin());
+  if (differs.first != nodeTypes.end())
+  {
+    Fail("point " + std::to_string(differs.first - nodeTypes.begin()) + " has node type " +
+        std::to_string(*differs.first) + ", by definition " + std::to_string(*differs.second),
+      name);
   }
 
   // Points: on the half-voxel lattice inside the grid, pairwise distinct.
