@@ -141,11 +141,22 @@ bool CollectLabels(
 MaterialTable MakeMaterialTable(const std::vector<long long>& present, long long background,
   const std::vector<long long>& priority, const std::vector<long long>& selected)
 {
+  // Searched in sorted copies: images may hold many thousands of labels.
+  std::vector<long long> selectedSorted(selected);
+  std::sort(selectedSorted.begin(), selectedSorted.end());
   auto isSelected = [&](long long label)
   {
-    return label == background || selected.empty() ||
-      std::find(selected.begin(), selected.end(), label) != selected.end();
+    return label == background || selectedSorted.empty() ||
+      std::binary_search(selectedSorted.begin(), selectedSorted.end(), label);
   };
+  // Each listed label's first place in the priority list.
+  std::vector<std::pair<long long, long long>> listed;
+  for (std::size_t place = 0; place < priority.size(); ++place)
+  {
+    listed.push_back({ priority[place], static_cast<long long>(place) });
+  }
+  std::stable_sort(
+    listed.begin(), listed.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
   std::vector<long long> materials{ background };
   for (const long long label : present)
   {
@@ -158,9 +169,11 @@ MaterialTable MakeMaterialTable(const std::vector<long long>& present, long long
   // then the label.
   auto priorityOf = [&](long long label)
   {
-    const auto it = std::find(priority.begin(), priority.end(), label);
+    const auto it = std::lower_bound(listed.begin(), listed.end(), label,
+      [](const auto& entry, long long value) { return entry.first < value; });
+    const bool isListed = it != listed.end() && it->first == label;
     return std::make_pair(
-      static_cast<long long>(it - priority.begin()), it == priority.end() ? label : 0);
+      isListed ? it->second : static_cast<long long>(priority.size()), isListed ? 0 : label);
   };
   std::sort(materials.begin(), materials.end(),
     [&](long long a, long long b) { return priorityOf(a) < priorityOf(b); });
@@ -188,11 +201,19 @@ MaterialTable MakeMaterialTable(const std::vector<long long>& present, long long
   {
     table.OutputOrder[byLabel[rank]] = rank;
   }
+  // The materials by label, background included: the labels present are looked up in it.
+  std::vector<std::pair<long long, std::uint32_t>> materialOf(count);
+  for (std::uint32_t m = 0; m < count; ++m)
+  {
+    materialOf[m] = { materials[m], m };
+  }
+  std::sort(materialOf.begin(), materialOf.end());
   for (const long long label : present)
   {
-    const auto it =
-      std::find(materials.begin(), materials.end(), isSelected(label) ? label : background);
-    table.MaterialOfLabel.push_back({ label, static_cast<std::uint32_t>(it - materials.begin()) });
+    const long long target = isSelected(label) ? label : background;
+    const auto it = std::lower_bound(
+      materialOf.begin(), materialOf.end(), std::make_pair(target, std::uint32_t(0)));
+    table.MaterialOfLabel.push_back({ label, it->second });
   }
   return table;
 }
