@@ -9,42 +9,70 @@
 #include <array>
 #include <atomic>
 #include <cstring>
+#include <memory>
+#include <mutex>
+#include <new>
 
 namespace m3c
 {
 namespace
 {
+// Asks for the cache line at an address that will be read soon; nothing where the
+// compiler offers no such hint.
+inline void Prefetch(const void* address)
+{
+#if defined(__GNUC__)
+  __builtin_prefetch(address);
+#else
+  (void)address;
+#endif
+}
+
 // ---- The cube-case library ---------------------------------------------------------
+// A cube case as the sweep reads it: its header, then its triangles, in one block, so
+// that a cube touches one or two cache lines of it. Junction-dense images use tens of
+// thousands of cases, too many for the caches when each is two scattered allocations.
+struct PackedCase
+{
+  std::uint32_t NodeMask;
+  std::uint16_t NumberOfTriangles;
+  std::array<std::uint8_t, NumberOfCubeNodes - FirstFaceNode> Holders;
+
+  const CubeTriangle* begin() const
+  {
+    return reinterpret_cast<const CubeTriangle*>(
+      reinterpret_cast<const unsigned char*>(this) + sizeof(PackedCase));
+  }
+  const CubeTriangle* end() const { return this->begin() + this->NumberOfTriangles; }
+};
+static_assert(alignof(CubeTriangle) == 1, "triangles follow the header unaligned");
+
 // A case is keyed by the ranks of its 8 corners, 3 bits each. Cases are computed on first
 // use and kept for the life of the process in a two-level table of atomic pointers, so
-// that threads share them without locks and warm runs compute none.
+// that threads share them without locks and warm runs compute none. They are packed
+// one after another in large chunks, in the order they were first needed.
 class CubeCaseLibrary
 {
 public:
   static constexpr int LowBits = 12;
   static constexpr std::uint32_t LowMask = (1u << LowBits) - 1;
-  using Slot = std::atomic<const CubeCase*>;
+  using Slot = std::atomic<const PackedCase*>;
 
   ~CubeCaseLibrary()
   {
     for (auto& block : this->Blocks)
     {
-      Slot* slots = block.load();
-      if (slots)
-      {
-        for (std::uint32_t i = 0; i <= LowMask; ++i)
-        {
-          delete slots[i].load();
-        }
-        delete[] slots;
-      }
+      delete[] block.load();
     }
   }
 
-  const CubeCase* Get(std::uint32_t key)
+  /// Starts fetching the slot of a case that Get will be asked for soon.
+  void PrefetchSlot(std::uint32_t key) { Prefetch(&this->BlockOf(key >> LowBits)[key & LowMask]); }
+
+  const PackedCase* Get(std::uint32_t key)
   {
     Slot& slot = this->BlockOf(key >> LowBits)[key & LowMask];
-    const CubeCase* known = slot.load(std::memory_order_acquire);
+    const PackedCase* known = slot.load(std::memory_order_acquire);
     if (known)
     {
       return known;
@@ -54,16 +82,40 @@ public:
     {
       ranks[c] = (key >> (3 * c)) & 7;
     }
-    auto* computed = new CubeCase(ComputeCubeCase(ranks));
-    if (slot.compare_exchange_strong(known, computed, std::memory_order_acq_rel))
-    {
-      return computed;
-    }
-    delete computed; // another thread stored the same case first
-    return known;
+    const PackedCase* computed = this->Pack(ComputeCubeCase(ranks));
+    // Another thread may have stored the same case first; the copy packed here stays
+    // unused.
+    return slot.compare_exchange_strong(known, computed, std::memory_order_acq_rel) ? computed
+                                                                                    : known;
   }
 
 private:
+  static constexpr std::size_t ChunkBytes = std::size_t(1) << 20;
+
+  const PackedCase* Pack(const CubeCase& cubeCase)
+  {
+    const std::size_t triangleBytes = cubeCase.Triangles.size() * sizeof(CubeTriangle);
+    // Headers stay aligned: each packed case takes a multiple of the header's alignment.
+    const std::size_t bytes = (sizeof(PackedCase) + triangleBytes + alignof(PackedCase) - 1) /
+      alignof(PackedCase) * alignof(PackedCase);
+    unsigned char* storage;
+    {
+      std::lock_guard<std::mutex> lock(this->PackingMutex);
+      if (this->Chunks.empty() || this->ChunkUsed + bytes > ChunkBytes)
+      {
+        this->Chunks.emplace_back(new unsigned char[ChunkBytes]);
+        this->ChunkUsed = 0;
+      }
+      storage = this->Chunks.back().get() + this->ChunkUsed;
+      this->ChunkUsed += bytes;
+    }
+    auto* packed = new (storage) PackedCase{ cubeCase.NodeMask,
+      static_cast<std::uint16_t>(cubeCase.Triangles.size()), cubeCase.Holders };
+    std::uninitialized_copy(cubeCase.Triangles.begin(), cubeCase.Triangles.end(),
+      reinterpret_cast<CubeTriangle*>(storage + sizeof(PackedCase)));
+    return packed;
+  }
+
   Slot* BlockOf(std::uint32_t high)
   {
     std::atomic<Slot*>& block = this->Blocks[high];
@@ -88,6 +140,9 @@ private:
   }
 
   std::array<std::atomic<Slot*>, 1u << (24 - LowBits)> Blocks{};
+  std::mutex PackingMutex;
+  std::vector<std::unique_ptr<unsigned char[]>> Chunks;
+  std::size_t ChunkUsed = 0;
 };
 
 CubeCaseLibrary& Library()
@@ -172,11 +227,12 @@ const OwnershipTables& Ownership()
 }
 
 // ---- Corner ranks -------------------------------------------------------------------
+// Built at compile time: a function-local table would test its guard on every call.
 struct BitTables
 {
   std::array<std::uint32_t, 256> SpreadRanks{}; // bit c of a mask -> rank 1 at corner c
   std::array<std::uint8_t, 1024> PopCount{};
-  BitTables()
+  constexpr BitTables()
   {
     for (int mask = 0; mask < 256; ++mask)
     {
@@ -192,11 +248,7 @@ struct BitTables
   }
 };
 
-const BitTables& Bits()
-{
-  static const BitTables tables;
-  return tables;
-}
+constexpr BitTables Bits{};
 
 // Sorts the distinct materials of the corners (ascending = priority order) into distinct
 // and returns the case key: 3 bits per corner, the rank of its material.
@@ -214,50 +266,44 @@ std::uint32_t RankCorners(const Material v[8], Material distinct[8])
   for (int c = 0; c < 8; ++c)
   {
     highMask |= (v[c] == hi) << c;
-    twoMaterials = twoMaterials && (v[c] == hi || v[c] == lo);
+    twoMaterials &= (v[c] == hi) | (v[c] == lo);
   }
   distinct[0] = lo;
   distinct[1] = hi;
   if (twoMaterials) // by far the most common surface cube
   {
-    return Bits().SpreadRanks[highMask];
+    return Bits.SpreadRanks[highMask];
   }
-  int count = 0;
+  // A corner's rank is the number of distinct materials below its own, counted at the
+  // corners where each material first occurs. Without branches: junction cubes come in
+  // every pattern, and mispredicted branches cost more than the comparisons.
+  std::uint32_t firsts = 0;
   for (int c = 0; c < 8; ++c)
   {
-    const Material x = v[c];
-    int pos = 0;
-    while (pos < count && distinct[pos] < x)
+    bool repeated = false;
+    for (int p = 0; p < c; ++p)
     {
-      ++pos;
+      repeated |= v[p] == v[c];
     }
-    if (pos < count && distinct[pos] == x)
-    {
-      continue;
-    }
-    for (int q = count; q > pos; --q)
-    {
-      distinct[q] = distinct[q - 1];
-    }
-    distinct[pos] = x;
-    ++count;
+    firsts |= static_cast<std::uint32_t>(!repeated) << c;
   }
   std::uint32_t key = 0;
   for (int c = 0; c < 8; ++c)
   {
-    std::uint32_t r = 0;
-    while (distinct[r] != v[c])
+    std::uint32_t rank = 0;
+    for (int q = 0; q < 8; ++q)
     {
-      ++r;
+      rank += ((firsts >> q) & 1) & static_cast<std::uint32_t>(v[q] < v[c]);
     }
-    key |= r << (3 * c);
+    key |= rank << (3 * c);
+    distinct[rank] = v[c];
   }
   return key;
 }
 
 int PopCount(std::uint32_t slots)
 {
-  const auto& table = Bits().PopCount;
+  const auto& table = Bits.PopCount;
   return table[slots & 1023] + table[(slots >> 10) & 1023];
 }
 }
@@ -271,7 +317,10 @@ struct VolumeSurface<Material>::Internals
     std::uint32_t I;
     std::uint32_t FirstPoint; // points owned by the cubes before it in its block
     std::uint32_t Owned;      // the nodes it owns (bit n: node n)
-    const CubeCase* Case;
+    // The holder counts of its faces of side 0, read by the cubes below them with the
+    // fields above, so that classing a face centre reads no other cube's case.
+    std::array<std::uint8_t, 3> LowFaceHolders;
+    const PackedCase* Case;
     std::array<Material, 8> Distinct; // its materials in rank order
   };
   // A block is one layer of cubes (fixed k) and a range of its rows; its surface cubes
@@ -313,11 +362,13 @@ struct VolumeSurface<Material>::Internals
     // vectorises, and runs of homogeneous cubes are skipped a machine word at a time.
     std::vector<Material> differs(nx + sizeof(std::uint64_t));
     constexpr std::size_t perWord = sizeof(std::uint64_t) / sizeof(Material);
-    SurfaceCube cube;
+    std::vector<std::uint32_t> keys;
+    keys.reserve(nx);
     Material v[8];
     for (int j = block.J0; j < block.J1; ++j)
     {
-      block.RowStart.push_back(static_cast<std::uint32_t>(block.Cubes.size()));
+      const std::size_t rowStart = block.Cubes.size();
+      block.RowStart.push_back(static_cast<std::uint32_t>(rowStart));
       const Material* a = this->Values + j * sy + block.K * sz;
       const Material* b = a + sy;
       const Material* c = a + sz;
@@ -329,7 +380,11 @@ struct VolumeSurface<Material>::Internals
           (x ^ c[i]) | (x ^ c[i + 1]) | (x ^ d[i]) | (x ^ d[i + 1]));
       }
       std::fill(differs.begin() + nx, differs.end(), Material(0));
-      const int rowLast = (j + 1 == int(ny) ? 2 : 0) | (block.K + 1 == this->Cubes[2] ? 4 : 0);
+      // A row in three steps, so that what the library reads for a cube is fetched
+      // while the row's other cubes are worked on: their keys, then their cases, then
+      // what the cases say. Junction-dense images use tens of thousands of cases, more
+      // than the caches hold, and the two reads of each would otherwise wait in turn.
+      keys.clear();
       for (std::size_t i = 0; i < nx; ++i)
       {
         if (i % perWord == 0)
@@ -354,13 +409,30 @@ struct VolumeSurface<Material>::Internals
         v[5] = c[i + 1];
         v[6] = d[i];
         v[7] = d[i + 1];
-        cube.Case = library.Get(RankCorners(v, cube.Distinct.data()));
+        SurfaceCube cube;
         cube.I = static_cast<std::uint32_t>(i);
-        cube.Owned = cube.Case->NodeMask & ownable[rowLast | (i + 1 == nx ? 1 : 0)];
+        keys.push_back(RankCorners(v, cube.Distinct.data()));
+        library.PrefetchSlot(keys.back());
+        block.Cubes.push_back(cube);
+      }
+      SurfaceCube* row = block.Cubes.data() + rowStart;
+      for (std::size_t n = 0; n < keys.size(); ++n)
+      {
+        row[n].Case = library.Get(keys[n]);
+        Prefetch(row[n].Case);
+      }
+      const int rowLast = (j + 1 == int(ny) ? 2 : 0) | (block.K + 1 == this->Cubes[2] ? 4 : 0);
+      for (std::size_t n = 0; n < keys.size(); ++n)
+      {
+        SurfaceCube& cube = row[n];
+        cube.Owned = cube.Case->NodeMask & ownable[rowLast | (cube.I + 1 == nx ? 1 : 0)];
+        for (int axis = 0; axis < 3; ++axis)
+        {
+          cube.LowFaceHolders[axis] = cube.Case->Holders[2 * axis];
+        }
         cube.FirstPoint = static_cast<std::uint32_t>(block.Points);
         block.Points += PopCount(cube.Owned);
-        block.Triangles += cube.Case->Triangles.size();
-        block.Cubes.push_back(cube);
+        block.Triangles += cube.Case->NumberOfTriangles;
       }
     }
     block.RowStart.push_back(static_cast<std::uint32_t>(block.Cubes.size()));
@@ -380,9 +452,10 @@ struct VolumeSurface<Material>::Internals
     for (int j = block.J0; j < block.J1; ++j)
     {
       // A node's owner is this cube or a neighbour at +1 in x, y or z; the owners' rows
-      // are walked alongside this row, so each lookup is a step forward.
+      // are walked alongside this one (in this row the cursor is the cube itself), so
+      // each lookup is a step forward. The owner exists (it holds the node too), so a
+      // walk stops at it without an end test.
       const SurfaceCube* cursor[4] = {};
-      const SurfaceCube* cursorEnd[4] = {};
       std::size_t firstPoint[4] = {};
       for (int r = 0; r < 4; ++r)
       {
@@ -391,7 +464,6 @@ struct VolumeSurface<Material>::Internals
         {
           const Block& owners = this->BlockOf(j + dy, k + dz);
           cursor[r] = owners.Cubes.data() + owners.RowStart[j + dy - owners.J0];
-          cursorEnd[r] = owners.Cubes.data() + owners.RowStart[j + dy - owners.J0 + 1];
           firstPoint[r] = owners.FirstPoint;
         }
       }
@@ -400,20 +472,25 @@ struct VolumeSurface<Material>::Internals
            cube != rowEnd; ++cube)
       {
         const std::size_t i = cube->I;
-        for (int r = 0; r < 4; ++r)
-        {
-          while (cursor[r] != cursorEnd[r] && cursor[r]->I < i)
-          {
-            ++cursor[r];
-          }
-        }
         const int last = (i + 1 == nx ? 1 : 0) | (j + 1 == int(ny) ? 2 : 0) | (k + 1 == nz ? 4 : 0);
+        cursor[0] = cube;
         auto holderOf = [&](Owner owner)
         {
           const int r = owner.Shift >> 1;
+          while (cursor[r]->I < i)
+          {
+            ++cursor[r];
+          }
           return cursor[r]->I == i + (owner.Shift & 1) ? cursor[r] : cursor[r] + 1;
         };
-        const CubeCase& cubeCase = *cube->Case;
+        // The cases of the next cubes are fetched while this one is written.
+        constexpr int ahead = 4;
+        if (rowEnd - cube > ahead)
+        {
+          Prefetch(cube[ahead].Case);
+          Prefetch(reinterpret_cast<const unsigned char*>(cube[ahead].Case) + 64);
+        }
+        const PackedCase& cubeCase = *cube->Case;
         for (std::uint32_t nodes = cubeCase.NodeMask; nodes; nodes &= nodes - 1)
         {
           const int n = __builtin_ctz(nodes);
@@ -457,14 +534,14 @@ struct VolumeSurface<Material>::Internals
             const Owner owner = ownership.OwnerOf[last][n];
             if (c % 2 == 1 && owner.Shift != 0)
             {
-              holders += holderOf(owner)->Case->Holders[owner.Node - FirstFaceNode];
+              holders += holderOf(owner)->LowFaceHolders[axis];
             }
           }
           nodeTypes[ids[n]] = holders == NoJunction ? SimpleNode
             : holders == 2                          ? EdgeNode
                                                     : CornerNode;
         }
-        for (const CubeTriangle& t : cubeCase.Triangles)
+        for (const CubeTriangle& t : cubeCase)
         {
           const Material from = cube->Distinct[t.From], to = cube->Distinct[t.To];
           const bool swapped = order[from] > order[to];
