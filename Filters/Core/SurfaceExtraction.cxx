@@ -438,6 +438,31 @@ struct VolumeSurface<Material>::Internals
     block.RowStart.push_back(static_cast<std::uint32_t>(block.Cubes.size()));
   }
 
+  // The surface cubes of one row by x; only the positions of its cubes are set.
+  struct RowIndex
+  {
+    const SurfaceCube* Cubes = nullptr;
+    std::size_t FirstPoint = 0; // of the row's block
+    std::vector<std::uint32_t> At;
+  };
+
+  void IndexRow(std::size_t j, std::size_t k, RowIndex& row) const
+  {
+    if (j >= std::size_t(this->Cubes[1]) || k >= std::size_t(this->Cubes[2]))
+    {
+      return; // rows beyond the grid own nothing
+    }
+    const Block& block = this->BlockOf(j, k);
+    const SurfaceCube* begin = block.Cubes.data() + block.RowStart[j - block.J0];
+    const SurfaceCube* end = block.Cubes.data() + block.RowStart[j - block.J0 + 1];
+    row.Cubes = begin;
+    row.FirstPoint = block.FirstPoint;
+    for (const SurfaceCube* cube = begin; cube != end; ++cube)
+    {
+      row.At[cube->I] = static_cast<std::uint32_t>(cube - begin);
+    }
+  }
+
   template <typename Real>
   void WriteBlock(const Block& block, Real* points, long long* triangles, Material* materials,
     std::uint8_t* nodeTypes) const
@@ -449,23 +474,29 @@ struct VolumeSurface<Material>::Internals
     long long ids[NumberOfCubeNodes];
     std::size_t nextTriangle = block.FirstTriangle;
     const std::size_t k = block.K;
+    // A node's owner is this cube or a neighbour at +1 in x, y or z: in the rows
+    // (j, k), (j + 1, k), (j, k + 1), (j + 1, k + 1), which are indexed by x. Moving to
+    // the next row, two of them are the last row's.
+    std::array<RowIndex, 4> owners;
+    for (RowIndex& row : owners)
+    {
+      row.At.resize(nx);
+    }
     for (int j = block.J0; j < block.J1; ++j)
     {
-      // A node's owner is this cube or a neighbour at +1 in x, y or z; the owners' rows
-      // are walked alongside this one (in this row the cursor is the cube itself), so
-      // each lookup is a step forward. The owner exists (it holds the node too), so a
-      // walk stops at it without an end test.
-      const SurfaceCube* cursor[4] = {};
-      std::size_t firstPoint[4] = {};
-      for (int r = 0; r < 4; ++r)
+      if (j == block.J0)
       {
-        const std::size_t dy = r & 1, dz = r >> 1;
-        if (j + dy < ny && k + dz < nz) // rows beyond the grid own nothing
+        for (int r = 0; r < 4; ++r)
         {
-          const Block& owners = this->BlockOf(j + dy, k + dz);
-          cursor[r] = owners.Cubes.data() + owners.RowStart[j + dy - owners.J0];
-          firstPoint[r] = owners.FirstPoint;
+          this->IndexRow(j + (r & 1), k + (r >> 1), owners[r]);
         }
+      }
+      else
+      {
+        std::swap(owners[0], owners[1]);
+        std::swap(owners[2], owners[3]);
+        this->IndexRow(j + 1, k, owners[1]);
+        this->IndexRow(j + 1, k + 1, owners[3]);
       }
       const SurfaceCube* rowEnd = block.Cubes.data() + block.RowStart[j - block.J0 + 1];
       for (const SurfaceCube* cube = block.Cubes.data() + block.RowStart[j - block.J0];
@@ -473,15 +504,10 @@ struct VolumeSurface<Material>::Internals
       {
         const std::size_t i = cube->I;
         const int last = (i + 1 == nx ? 1 : 0) | (j + 1 == int(ny) ? 2 : 0) | (k + 1 == nz ? 4 : 0);
-        cursor[0] = cube;
         auto holderOf = [&](Owner owner)
         {
-          const int r = owner.Shift >> 1;
-          while (cursor[r]->I < i)
-          {
-            ++cursor[r];
-          }
-          return cursor[r]->I == i + (owner.Shift & 1) ? cursor[r] : cursor[r] + 1;
+          const RowIndex& row = owners[owner.Shift >> 1];
+          return row.Cubes + row.At[i + (owner.Shift & 1)];
         };
         // The cases of the next cubes are fetched while this one is written.
         constexpr int ahead = 4;
@@ -496,7 +522,7 @@ struct VolumeSurface<Material>::Internals
           const int n = __builtin_ctz(nodes);
           const Owner owner = ownership.OwnerOf[last][n];
           const SurfaceCube* holder = holderOf(owner);
-          ids[n] = static_cast<long long>(firstPoint[owner.Shift >> 1] + holder->FirstPoint +
+          ids[n] = static_cast<long long>(owners[owner.Shift >> 1].FirstPoint + holder->FirstPoint +
             PopCount(holder->Owned & ((1u << owner.Node) - 1)));
         }
         // The nodes this cube owns.
