@@ -271,6 +271,8 @@ int main(int argc, char* argv[])
     std::cout << "  " << std::left << std::setw(42) << row.name << std::right << std::setw(9)
               << std::fixed << std::setprecision(3) << row.seconds << " s  " << std::setw(9)
               << row.triangles << " triangles";
+    std::cout << ", " << std::setprecision(0) << 1e9 * row.seconds / surface->GetNumberOfCells()
+              << " ns per input triangle";
     if (quadric)
     {
       std::cout << "  (" << std::setprecision(1) << rows.back().seconds / row.seconds << "x)";

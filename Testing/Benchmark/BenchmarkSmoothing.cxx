@@ -198,6 +198,9 @@ void BenchmarkOneImage(const std::string& path, const Options& options)
     "M3C smooth, sinc", m3cSeconds, options.Iterations,
     static_cast<long long>(sincM3C->GetNumberOfFoldsPrevented()),
     static_cast<long long>(sincM3C->GetNumberOfPointsRestored()));
+  std::printf("  %-22s %8.1f ns (guarded), %.1f ns (vtkWindowedSinc)\n", "per triangle",
+    1e9 * m3cSeconds / surface->GetNumberOfPolys(),
+    1e9 * sincSeconds / surface->GetNumberOfPolys());
   std::printf("  %-22s set-up %.3f s, passes %.3f s, region guard %.3f s, crossing guard %.3f s, "
               "the rest %.3f s\n",
     "  by part", part[0], part[1], part[2], part[3], part[4]);
