@@ -7,6 +7,7 @@
 #include <cmath>
 #include <stdexcept>
 #include <unordered_map>
+#include <utility>
 
 namespace m3c
 {
@@ -76,6 +77,24 @@ std::vector<MaterialMeasure> MeasureMaterials(const double* points, std::size_t 
   }
 
   std::unordered_map<long long, Accumulator> byLabel;
+  // Neighbouring cells mostly bound the same materials: the accumulators of the previous
+  // cell's labels are at hand without a lookup (map nodes do not move).
+  std::array<std::pair<long long, Accumulator*>, 2> recent = { { { background, nullptr },
+    { background, nullptr } } };
+  auto accumulatorOf = [&](long long label) -> Accumulator&
+  {
+    for (auto& entry : recent)
+    {
+      if (entry.second && entry.first == label)
+      {
+        return *entry.second;
+      }
+    }
+    Accumulator& acc = byLabel[label];
+    recent[1] = recent[0];
+    recent[0] = { label, &acc };
+    return acc;
+  };
   for (std::size_t cell = 0; cell < numCells; ++cell)
   {
     const long long* ids = cellPoints + static_cast<std::size_t>(cellSize) * cell;
@@ -103,7 +122,7 @@ std::vector<MaterialMeasure> MeasureMaterials(const double* points, std::size_t 
     const long long comp1 = boundaryLabels[2 * cell + 1];
     if (comp0 != background)
     {
-      Accumulator& acc = byLabel[comp0];
+      Accumulator& acc = accumulatorOf(comp0);
       ++acc.Cells;
       acc.Area += size;
       // A cell with the same label on both sides encloses nothing for it.
@@ -111,7 +130,7 @@ std::vector<MaterialMeasure> MeasureMaterials(const double* points, std::size_t 
     }
     if (comp1 != background && comp1 != comp0)
     {
-      Accumulator& acc = byLabel[comp1];
+      Accumulator& acc = accumulatorOf(comp1);
       ++acc.Cells;
       acc.Area += size;
       acc.ScaledVolume -= scaledVolume;
