@@ -63,13 +63,13 @@ endif ()
 
 set(multimaterial_vtk_components
   CommonCore CommonDataModel CommonExecutionModel CommonMath
-  FiltersCore FiltersGeneral IOCore IOImage IOXML IOLegacy IOGeometry)
+  FiltersCore FiltersGeneral IOCore IOImage IOXML IOLegacy IOGeometry zlib)
 if (MULTIMATERIAL_WRAP_PYTHON)
   list(APPEND multimaterial_vtk_components Python WrappingPythonCore)
 endif ()
 if (MULTIMATERIAL_BUILD_TOOL)
-  list(APPEND multimaterial_vtk_components # m3c --screenshot; zlib for its NIfTI check
-    InteractionStyle RenderingCore RenderingFreeType RenderingOpenGL2 zlib)
+  list(APPEND multimaterial_vtk_components # m3c --screenshot
+    InteractionStyle RenderingCore RenderingFreeType RenderingOpenGL2)
 endif ()
 find_package(VTK REQUIRED COMPONENTS ${multimaterial_vtk_components})
 

@@ -1,6 +1,7 @@
 # The module: thin VTK filter classes over a VTK-free algorithm core (Core/).
 set(classes
   vtkMultiMaterialDecimate
+  vtkMultiMaterialImageReader
   vtkMultiMaterialMarchingCubes
   vtkMultiMaterialSmooth
   vtkMultiMaterialVolumeMeshWriter)
@@ -35,11 +36,18 @@ set(core_headers
   Core/VolumeMeshExport.h
   Core/WallClock.h)
 
-# VTK-side helpers shared by the surface filters.
+# VTK-side helpers: the surface filters' input, the image reader's header checks, the
+# text of VTK messages (also used by the m3c tool).
 set(private_sources
-  SurfaceInput.cxx)
+  MetaImageHeaderCheck.cxx
+  NiftiHeaderCheck.cxx
+  NrrdHeaderCheck.cxx
+  SurfaceInput.cxx
+  VtkMessageText.cxx)
 set(private_headers
-  SurfaceInput.h)
+  ImageHeaderChecks.h
+  SurfaceInput.h
+  VtkMessageText.h)
 
 vtk_module_add_module(MultiMaterial::FiltersMultiMaterial
   CLASSES ${classes}

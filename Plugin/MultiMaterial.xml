@@ -1,7 +1,38 @@
 <ServerManagerConfiguration>
-  <!-- One proxy per filter class of Filters/; labels give the names in the Filters menu
-       and in paraview.simple (label without spaces), property labels those of the
+  <!-- One proxy per class of Filters/; labels give the names in the menus and in
+       paraview.simple (label without spaces), property labels those of the
        properties. -->
+  <ProxyGroup name="sources">
+    <SourceProxy name="MultiMaterialImageReader"
+                 class="vtkMultiMaterialImageReader"
+                 label="Multi-Material Image Reader">
+      <Documentation
+        short_help="Read a label image, refusing the malformed files VTK's readers crash on."
+        long_help="Reads .nii, .nii.gz, .mha, .mhd, .nrrd and .vti label images with VTK's reader for the format, after checking the header.">
+        Picks VTK's reader by the file's extension and checks the header before that
+        reader sees it: NIfTI, MetaImage and NRRD headers that make VTK's readers crash
+        or hang (an unknown NIfTI datatype, a file shorter than its header announces,
+        an overlong MetaImage field name, a NRRD header with other than 2 or 3 image
+        axes, ...) are refused with one error naming the file and the problem. Choose
+        it in the reader dialog when opening such a file.
+      </Documentation>
+      <StringVectorProperty name="FileName"
+                            animateable="0"
+                            command="SetFileName"
+                            number_of_elements="1"
+                            panel_visibility="never">
+        <FileListDomain name="files"/>
+        <Documentation>
+          The label image file.
+        </Documentation>
+      </StringVectorProperty>
+      <Hints>
+        <ReaderFactory extensions="nii nii.gz mha mhd nrrd vti"
+                       file_description="Label image, header checked (Multi-Material)"/>
+      </Hints>
+    </SourceProxy>
+  </ProxyGroup>
+
   <ProxyGroup name="filters">
     <SourceProxy name="MultiMaterialMarchingCubes"
                  class="vtkMultiMaterialMarchingCubes"

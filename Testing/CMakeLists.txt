@@ -5,6 +5,7 @@ include(GoogleTest)
 add_executable(MultiMaterialTests
   Cxx/BaselineCompare.cxx
   Cxx/DecimationChecks.cxx
+  Cxx/Filters/TestMultiMaterialImageReader.cxx
   Cxx/MeshChecks.cxx
   Cxx/TestAtlases.cxx
   Cxx/TestBadInput.cxx
@@ -30,10 +31,12 @@ target_link_libraries(MultiMaterialTests
     VTK::FiltersCore
     VTK::FiltersGeneral
     VTK::IOImage
-    VTK::IOXML)
+    VTK::IOXML
+    VTK::zlib) # gzip files for the image reader's tests
 target_compile_definitions(MultiMaterialTests
   PRIVATE
     "MULTIMATERIAL_DATA_DIR=\"${PROJECT_SOURCE_DIR}/Data\""
+    "MULTIMATERIAL_FUZZ_DIR=\"${CMAKE_CURRENT_SOURCE_DIR}/Fuzz\""
     "MULTIMATERIAL_ATLAS_DIR=\"/usr/share/mricron/templates\"")
 vtk_module_autoinit(
   TARGETS MultiMaterialTests

@@ -17,8 +17,6 @@ set(m3c_modules
   VTK::RenderingFreeType
   VTK::RenderingOpenGL2)
 target_link_libraries(m3c PRIVATE ${m3c_modules})
-# The NIfTI header check reads through the zlib VTK reads with.
-target_link_libraries(m3c PRIVATE VTK::zlib)
 vtk_module_autoinit(TARGETS m3c MODULES ${m3c_modules})
 
 install(TARGETS m3c RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")

@@ -6,11 +6,10 @@
 // the target and renamed over it only when complete.
 
 #include "KeepFreedMemory.h"
-#include "MetaImageHeaderCheck.h"
-#include "NiftiHeaderCheck.h"
-#include "NrrdHeaderCheck.h"
 #include "Screenshot.h"
+#include "VtkMessageText.h"
 #include "vtkMultiMaterialDecimate.h"
+#include "vtkMultiMaterialImageReader.h"
 #include "vtkMultiMaterialMarchingCubes.h"
 #include "vtkMultiMaterialSmooth.h"
 
@@ -27,13 +26,9 @@
 #include <vtkDataArrayRange.h>
 #include <vtkErrorCode.h>
 #include <vtkImageData.h>
-#include <vtkImageReader2.h>
 #include <vtkLogger.h>
 #include <vtkMatrix3x3.h>
-#include <vtkMetaImageReader.h>
-#include <vtkNIFTIImageReader.h>
 #include <vtkNew.h>
-#include <vtkNrrdReader.h>
 #include <vtkObjectFactory.h>
 #include <vtkOutputWindow.h>
 #include <vtkPointData.h>
@@ -45,7 +40,6 @@
 #include <vtkSmartPointer.h>
 #include <vtkTypeInt64Array.h>
 #include <vtkVersion.h>
-#include <vtkXMLImageDataReader.h>
 #include <vtkXMLPolyDataWriter.h>
 
 #include <algorithm>
@@ -170,42 +164,6 @@ std::string SystemError()
   return std::strerror(errno);
 }
 
-// Reduces a VTK message ("ERROR: In file, line N\nvtkClass (0x...): text\n\n") to "text"
-// on one line, so it can end our single error line.
-std::string CleanVtkMessage(const std::string& raw)
-{
-  std::string text = raw;
-  if (text.rfind("ERROR: In ", 0) == 0 || text.rfind("Warning: In ", 0) == 0 ||
-    text.rfind("Generic Warning: In ", 0) == 0)
-  {
-    const std::size_t lineEnd = text.find('\n');
-    text = lineEnd == std::string::npos ? std::string() : text.substr(lineEnd + 1);
-  }
-  const std::size_t objectEnd = text.find("): ");
-  if (objectEnd != std::string::npos && text.compare(0, 3, "vtk") == 0 &&
-    text.find(" (", 0) < objectEnd)
-  {
-    text = text.substr(objectEnd + 3);
-  }
-  std::string oneLine;
-  bool pendingSpace = false;
-  for (const char c : text)
-  {
-    if (std::isspace(static_cast<unsigned char>(c)))
-    {
-      pendingSpace = !oneLine.empty();
-      continue;
-    }
-    if (pendingSpace)
-    {
-      oneLine += ' ';
-      pendingSpace = false;
-    }
-    oneLine += c;
-  }
-  return oneLine;
-}
-
 // Collects the error messages of one VTK object. Observing an event keeps VTK from
 // printing it; warnings are observed only to silence them (e.g. the NIfTI reader's
 // "SFormMatrix is flipped compared to QFormMatrix" on the mricron atlases).
@@ -219,7 +177,7 @@ public:
     if (eventId == vtkCommand::ErrorEvent)
     {
       const std::string text =
-        callData ? CleanVtkMessage(static_cast<const char*>(callData)) : std::string();
+        callData ? m3c::PlainMessage(static_cast<const char*>(callData)) : std::string();
       this->Errors.push_back(text.empty() ? std::string("unknown error") : text);
     }
   }
@@ -244,7 +202,7 @@ public:
   void DisplayText(const char*) override {}
   void DisplayErrorText(const char* text) override
   {
-    this->Errors.push_back(CleanVtkMessage(text ? text : ""));
+    this->Errors.push_back(m3c::PlainMessage(text ? text : ""));
   }
   void DisplayWarningText(const char*) override {}
   void DisplayGenericWarningText(const char*) override {}
@@ -327,7 +285,7 @@ private:
       char line[1024];
       while (this->FirstLineText.empty() && std::fgets(line, sizeof(line), this->Capture))
       {
-        this->FirstLineText = CleanVtkMessage(line);
+        this->FirstLineText = m3c::PlainMessage(line);
       }
       std::fclose(this->Capture);
       this->Capture = nullptr;
@@ -461,14 +419,6 @@ private:
 
 // ---- Command line ------------------------------------------------------------------------
 
-enum class InputFormat
-{
-  NIfTI,
-  MetaImage,
-  Nrrd,
-  XMLImage
-};
-
 enum class OutputFormat
 {
   XMLPolyData,
@@ -540,7 +490,6 @@ struct Options
   int DecimateMethod = vtkMultiMaterialDecimate::EDGE_COLLAPSE;
   bool DecimateOptionsGiven = false; // --max-error or --decimate-method
   bool Quiet = false;
-  InputFormat Reader = InputFormat::NIfTI;
   OutputFormat Writer = OutputFormat::XMLPolyData;
 };
 
@@ -555,29 +504,6 @@ bool EndsWith(const std::string& text, const std::string& suffix)
 {
   return text.size() > suffix.size() &&
     text.compare(text.size() - suffix.size(), suffix.size(), suffix) == 0;
-}
-
-InputFormat InputFormatOf(const std::string& path)
-{
-  const std::string name = LowerCase(BaseNameOf(path));
-  if (EndsWith(name, ".nii") || EndsWith(name, ".nii.gz"))
-  {
-    return InputFormat::NIfTI;
-  }
-  if (EndsWith(name, ".mha") || EndsWith(name, ".mhd"))
-  {
-    return InputFormat::MetaImage;
-  }
-  if (EndsWith(name, ".nrrd"))
-  {
-    return InputFormat::Nrrd;
-  }
-  if (EndsWith(name, ".vti"))
-  {
-    return InputFormat::XMLImage;
-  }
-  UsageFail("unknown input extension of " + Quoted(path) +
-    "; expected .nii, .nii.gz, .mha, .mhd, .nrrd or .vti");
 }
 
 OutputFormat OutputFormatOf(const std::string& path)
@@ -928,7 +854,11 @@ bool ParseCommandLine(int argc, char* argv[], Options& options)
   {
     UsageFail("--screenshot names the same file as -o or --stats");
   }
-  options.Reader = InputFormatOf(options.Input);
+  if (!vtkMultiMaterialImageReader::GetFormatName(options.Input.c_str()))
+  {
+    UsageFail("unknown input extension of " + Quoted(options.Input) + "; expected " +
+      vtkMultiMaterialImageReader::GetExtensionList());
+  }
   options.Writer = OutputFormatOf(options.Output);
   return true;
 }
@@ -1180,102 +1110,39 @@ double SecondsSince(Clock::time_point start)
   return std::chrono::duration<double>(Clock::now() - start).count();
 }
 
-// VTK 9.1's NRRD reader can hang and its NIfTI, MetaImage and NRRD readers crash on
-// malformed headers, so those are checked before the reader sees them.
-std::string HeaderProblem(InputFormat format, const std::string& path)
-{
-  switch (format)
-  {
-    case InputFormat::NIfTI:
-      return NiftiHeaderProblem(path);
-    case InputFormat::MetaImage:
-      return MetaImageHeaderProblem(path);
-    case InputFormat::Nrrd:
-      return NrrdHeaderProblem(path);
-    case InputFormat::XMLImage:
-      break;
-  }
-  return "";
-}
-
+// vtkMultiMaterialImageReader checks the headers VTK 9.1's readers crash or hang on.
 vtkSmartPointer<vtkImageData> ReadImage(const Options& options)
 {
-  {
-    std::FILE* probe = std::fopen(options.Input.c_str(), "rb");
-    if (!probe)
-    {
-      Fail("cannot open input " + Quoted(options.Input) + ": " + SystemError());
-    }
-    std::fclose(probe);
-    struct stat info;
-    if (stat(options.Input.c_str(), &info) == 0 && S_ISDIR(info.st_mode))
-    {
-      Fail("cannot read input " + Quoted(options.Input) + ": it is a directory");
-    }
-  }
-
-  const std::string headerProblem = HeaderProblem(options.Reader, options.Input);
-  if (!headerProblem.empty())
-  {
-    Fail("cannot read input " + Quoted(options.Input) + ": " + headerProblem);
-  }
-
-  vtkSmartPointer<vtkAlgorithm> reader;
-  const char* formatName = "";
-  switch (options.Reader)
-  {
-    case InputFormat::NIfTI:
-      reader = vtkSmartPointer<vtkNIFTIImageReader>::New();
-      formatName = "NIfTI";
-      break;
-    case InputFormat::MetaImage:
-      reader = vtkSmartPointer<vtkMetaImageReader>::New();
-      formatName = "MetaImage";
-      break;
-    case InputFormat::Nrrd:
-      reader = vtkSmartPointer<vtkNrrdReader>::New();
-      formatName = "NRRD";
-      break;
-    case InputFormat::XMLImage:
-      reader = vtkSmartPointer<vtkXMLImageDataReader>::New();
-      formatName = "VTK XML image";
-      break;
-  }
+  vtkNew<vtkMultiMaterialImageReader> reader;
+  reader->SetFileName(options.Input.c_str());
   vtkNew<MessageCollector> messages;
   messages->Watch(reader);
   const std::size_t globalErrorsBefore = GlobalOutputWindow->Errors.size();
-
   std::string printed;
   {
     StderrCapture capture;
-    if (auto* imageReader = vtkImageReader2::SafeDownCast(reader))
-    {
-      imageReader->SetFileName(options.Input.c_str());
-    }
-    else
-    {
-      vtkXMLImageDataReader::SafeDownCast(reader)->SetFileName(options.Input.c_str());
-    }
     reader->Update();
     printed = capture.FirstLine();
   }
-
-  vtkSmartPointer<vtkImageData> image = vtkImageData::SafeDownCast(reader->GetOutputDataObject(0));
+  vtkSmartPointer<vtkImageData> image = reader->GetOutput();
   std::string problem = FirstError(*messages, globalErrorsBefore);
   if (IsExecutiveFailure(problem))
   {
     problem.clear(); // says only that the reader failed, and dumps a vtkInformation
   }
-  // MetaIO reports truncated data only by printing, and still returns an image; treat
+  if (!problem.empty())
+  {
+    Fail(problem);
+  }
+  // MetaIO reports some failures only by printing, and still returns an image; treat
   // anything a reader prints as a failure rather than mesh garbage.
-  if (!problem.empty() || !printed.empty() || reader->GetErrorCode() != 0 || !image ||
+  if (!printed.empty() || reader->GetErrorCode() != 0 || !image ||
     image->GetNumberOfPoints() == 0)
   {
-    std::string reason = !problem.empty() ? problem : printed;
-    if (reason.empty())
-    {
-      reason = std::string("not a valid ") + formatName + " file";
-    }
+    const std::string reason = !printed.empty()
+      ? printed
+      : std::string("not a valid ") +
+        vtkMultiMaterialImageReader::GetFormatName(options.Input.c_str()) + " file";
     Fail("cannot read input " + Quoted(options.Input) + ": " + reason);
   }
   vtkDataArray* scalars = image->GetPointData()->GetScalars();

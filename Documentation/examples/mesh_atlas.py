@@ -1,15 +1,15 @@
 #!/usr/bin/python3
-"""Mesh a NIfTI label atlas into one smoothed multi-material surface.
+"""Mesh a label atlas into one smoothed multi-material surface.
 
 Usage: mesh_atlas.py ATLAS.nii[.gz] SURFACE.vtp   (build/lib/python3/dist-packages on PYTHONPATH)
 """
 import sys
 
-from vtkmodules.vtkIOImage import vtkNIFTIImageReader
 from vtkmodules.vtkIOXML import vtkXMLPolyDataWriter
-from multimaterial import vtkMultiMaterialMarchingCubes, vtkMultiMaterialSmooth
+from multimaterial import (vtkMultiMaterialImageReader, vtkMultiMaterialMarchingCubes,
+                           vtkMultiMaterialSmooth)
 
-reader = vtkNIFTIImageReader()
+reader = vtkMultiMaterialImageReader()  # VTK's reader for the extension, header checked
 reader.SetFileName(sys.argv[1])
 m3c = vtkMultiMaterialMarchingCubes()  # background label 0, every label meshed
 m3c.SetInputConnection(reader.GetOutputPort())

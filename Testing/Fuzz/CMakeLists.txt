@@ -11,7 +11,7 @@ if (NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
 endif ()
 
 find_package(VTK REQUIRED COMPONENTS
-  CommonCore CommonDataModel CommonExecutionModel IOImage IOXML zlib)
+  CommonCore CommonDataModel CommonExecutionModel IOImage IOXML)
 
 set(multimaterial_fuzz_seconds 40 CACHE STRING "Fuzzing time of each fuzz_<name> test")
 
@@ -26,8 +26,7 @@ foreach (name IN LISTS multimaterial_fuzzers)
   target_compile_options(${name} PRIVATE
     -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
   target_link_options(${name} PRIVATE -fsanitize=fuzzer,address,undefined)
-  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../Cxx
-    ${PROJECT_SOURCE_DIR}/Tools)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../Cxx)
   target_link_libraries(${name}
     PRIVATE
       MultiMaterial::FiltersMultiMaterial
@@ -35,8 +34,7 @@ foreach (name IN LISTS multimaterial_fuzzers)
       VTK::CommonDataModel
       VTK::CommonExecutionModel
       VTK::IOImage
-      VTK::IOXML
-      VTK::zlib) # the NIfTI header check
+      VTK::IOXML)
   vtk_module_autoinit(
     TARGETS ${name}
     MODULES MultiMaterial::FiltersMultiMaterial VTK::IOImage VTK::IOXML)

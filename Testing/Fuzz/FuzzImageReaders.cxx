@@ -1,34 +1,24 @@
-// libFuzzer harness of the m3c tool's input path: bytes -> an image file (.nii, .mha,
-// .mhd + .raw, .nrrd, .vti) -> the VTK reader the tool uses -> vtkMultiMaterialMarchingCubes.
-// Nothing may crash or hang; errors are expected and silenced.
+// libFuzzer harness of the image input path: bytes -> an image file (.nii, .mha, .mhd +
+// .raw, .nrrd, .vti) -> vtkMultiMaterialImageReader (its header checks, then VTK's reader)
+// -> vtkMultiMaterialMarchingCubes. Nothing may crash or hang; errors are expected and
+// silenced.
 //
 // Input layout: byte 0 picks the format; for .mhd the next two bytes give the header
 // length (little endian), the header goes to in.mhd and the rest to in.raw (the seeds'
 // headers say "ElementDataFile = in.raw"); for the others the rest is the file.
 #include "MeshChecks.h"
-#include "MetaImageHeaderCheck.h"
-#include "NiftiHeaderCheck.h"
-#include "NrrdHeaderCheck.h"
 
+#include "vtkMultiMaterialImageReader.h"
 #include "vtkMultiMaterialMarchingCubes.h"
 
-#include <vtkAlgorithm.h>
-#include <vtkDataArray.h>
 #include <vtkDataObject.h>
 #include <vtkDataSetAttributes.h>
 #include <vtkImageData.h>
 #include <vtkInformation.h>
 #include <vtkLogger.h>
-#include <vtkMetaImageReader.h>
-#include <vtkNIFTIImageReader.h>
 #include <vtkNew.h>
-#include <vtkNrrdReader.h>
-#include <vtkObjectFactory.h>
 #include <vtkOutputWindow.h>
-#include <vtkPointData.h>
-#include <vtkSmartPointer.h>
 #include <vtkStreamingDemandDrivenPipeline.h>
-#include <vtkXMLImageDataReader.h>
 
 #include <algorithm>
 #include <cstdint>
@@ -98,77 +88,32 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const int format = data[0] % 5;
   ++data;
   --size;
-  vtkSmartPointer<vtkAlgorithm> reader;
-  std::string path;
-  switch (format)
+  static const char* const names[] = { "in.nii", "in.mha", "in.mhd", "in.nrrd", "in.vti" };
+  const std::string path = dir + "/" + names[format];
+  if (format == 2)
   {
-    case 0:
+    std::size_t headerSize = 0;
+    if (size >= 2)
     {
-      path = dir + "/in.nii";
-      auto r = vtkSmartPointer<vtkNIFTIImageReader>::New();
-      r->SetFileName(path.c_str());
-      reader = r;
-      break;
+      headerSize = std::min<std::size_t>(data[0] | (data[1] << 8), size - 2);
+      data += 2;
+      size -= 2;
     }
-    case 1:
-    {
-      path = dir + "/in.mha";
-      auto r = vtkSmartPointer<vtkMetaImageReader>::New();
-      r->SetFileName(path.c_str());
-      reader = r;
-      break;
-    }
-    case 2:
-    {
-      path = dir + "/in.mhd";
-      std::size_t headerSize = 0;
-      if (size >= 2)
-      {
-        headerSize = std::min<std::size_t>(data[0] | (data[1] << 8), size - 2);
-        data += 2;
-        size -= 2;
-      }
-      WriteFile(dir + "/in.raw", data + headerSize, size - headerSize);
-      size = headerSize;
-      auto r = vtkSmartPointer<vtkMetaImageReader>::New();
-      r->SetFileName(path.c_str());
-      reader = r;
-      break;
-    }
-    case 3:
-    {
-      path = dir + "/in.nrrd";
-      auto r = vtkSmartPointer<vtkNrrdReader>::New();
-      r->SetFileName(path.c_str());
-      reader = r;
-      break;
-    }
-    default:
-    {
-      path = dir + "/in.vti";
-      auto r = vtkSmartPointer<vtkXMLImageDataReader>::New();
-      r->SetFileName(path.c_str());
-      reader = r;
-      break;
-    }
+    WriteFile(dir + "/in.raw", data + headerSize, size - headerSize);
+    size = headerSize;
   }
   WriteFile(path, data, size);
-  // What m3c does: VTK 9.1's readers hang or crash on some malformed headers
-  // (regressions/FuzzImageReaders/, vtk-defects/README.md), so the tool checks them first.
-  const std::string problem = format == 0 ? NiftiHeaderProblem(path)
-    : format <= 2                         ? MetaImageHeaderProblem(path)
-    : format == 3                         ? NrrdHeaderProblem(path)
-                                          : std::string();
-  if (!problem.empty())
-  {
-    return 0;
-  }
+  // VTK 9.1's readers hang or crash on some malformed headers
+  // (regressions/FuzzImageReaders/, vtk-defects/README.md); the reader refuses them.
+  vtkNew<vtkMultiMaterialImageReader> reader;
+  reader->SetFileName(path.c_str());
 
   // The header first: skip images the reader would need too much memory for.
   reader->UpdateInformation();
   vtkInformation* info = reader->GetOutputInformation(0);
   int extent[6];
-  if (!info || !info->Has(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()))
+  if (reader->GetErrorCode() != 0 || !info ||
+    !info->Has(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()))
   {
     return 0;
   }
@@ -194,7 +139,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     return 0;
   }
   reader->Update();
-  vtkImageData* image = vtkImageData::SafeDownCast(reader->GetOutputDataObject(0));
+  vtkImageData* image = reader->GetOutput();
   if (!image || image->GetNumberOfPoints() > MaxFilterPoints)
   {
     return 0;

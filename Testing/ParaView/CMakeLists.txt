@@ -26,7 +26,13 @@ add_test(NAME paraview_plugin_mpi
     $<TARGET_FILE:MultiMaterial> "${work_dir}")
 set_tests_properties(paraview_plugin_mpi PROPERTIES FIXTURES_REQUIRED paraview_serial_surface)
 
-set(paraview_tests paraview_plugin_serial paraview_plugin_mpi)
+# The checked image reader on the compressed atlas and on a malformed header.
+add_test(NAME paraview_plugin_reader
+  COMMAND "${MULTIMATERIAL_PVBATCH}" "${CMAKE_CURRENT_SOURCE_DIR}/test_plugin_reader.py"
+    $<TARGET_FILE:MultiMaterial> /usr/share/mricron/templates/aal.nii.gz
+    "${PROJECT_SOURCE_DIR}/Data/Baseline/atlas-counts.txt" "${work_dir}")
+
+set(paraview_tests paraview_plugin_serial paraview_plugin_mpi paraview_plugin_reader)
 set(python_path "${ParaView_PREFIX_PATH}/${PARAVIEW_PYTHONPATH}")
 if (MULTIMATERIAL_WRAP_PYTHON)
   # The package's own test, with ParaView's VTK this time.

@@ -11,7 +11,9 @@ every material by oriented-edge matching, the BoundaryLabels conventions, and (g
 m3c) the same surface as the command-line tool on the same input.
 """
 
+import gzip
 import os
+import struct
 import subprocess
 import sys
 import tempfile
@@ -20,12 +22,14 @@ import unittest
 import numpy as np
 from vtkmodules.util import numpy_support
 from vtkmodules.vtkCommonDataModel import vtkDataObject, vtkImageData
+from vtkmodules.vtkIOImage import vtkNIFTIImageWriter
 from vtkmodules.vtkIOXML import vtkXMLImageDataWriter, vtkXMLPolyDataReader
 
 from mesh_checks import (boundary_labels, label_convention_violations, open_edges_by_material,
                          points_of, triangles_of)
-from multimaterial import (vtkMultiMaterialDecimate, vtkMultiMaterialMarchingCubes,
-                           vtkMultiMaterialSmooth, vtkMultiMaterialVolumeMeshWriter)
+from multimaterial import (vtkMultiMaterialDecimate, vtkMultiMaterialImageReader,
+                           vtkMultiMaterialMarchingCubes, vtkMultiMaterialSmooth,
+                           vtkMultiMaterialVolumeMeshWriter)
 
 # An m3c path as first argument (unittest's own options start with "-").
 M3C = sys.argv.pop(1) if len(sys.argv) > 1 and not sys.argv[1].startswith("-") else None
@@ -56,6 +60,14 @@ def junction_phantom():
     labels[(abs(z - 8) <= 1) & (labels != 5)] = 9
     labels[0:4, 0:5, 24:30] = 1
     return labels
+
+
+def write_image(path, labels, writer_class=vtkXMLImageDataWriter):
+    writer = writer_class()
+    writer.SetFileName(path)
+    writer.SetInputData(to_image(labels))
+    writer.Write()
+    assert os.path.getsize(path) > 0, path
 
 
 def mesh(image, **settings):
@@ -149,10 +161,7 @@ class PythonPackageTest(unittest.TestCase):
         _, surface = mesh(to_image(labels), BackgroundLabel=5)
         with tempfile.TemporaryDirectory() as folder:
             image_path = os.path.join(folder, "phantom.vti")
-            writer = vtkXMLImageDataWriter()
-            writer.SetFileName(image_path)
-            writer.SetInputData(to_image(labels))
-            self.assertEqual(writer.Write(), 1)
+            write_image(image_path, labels)
             surface_path = os.path.join(folder, "phantom.vtp")
             subprocess.run([M3C, image_path, "-o", surface_path, "--background", "5", "--quiet"],
                            check=True)
@@ -172,10 +181,7 @@ class PythonPackageTest(unittest.TestCase):
         m3c, surface = mesh(to_image(labels), BackgroundLabel=5)
         with tempfile.TemporaryDirectory() as folder:
             image_path = os.path.join(folder, "phantom.vti")
-            image_writer = vtkXMLImageDataWriter()
-            image_writer.SetFileName(image_path)
-            image_writer.SetInputData(to_image(labels))
-            self.assertEqual(image_writer.Write(), 1)
+            write_image(image_path, labels)
             ours = os.path.join(folder, "python.smesh")
             writer = vtkMultiMaterialVolumeMeshWriter()
             writer.SetInputConnection(m3c.GetOutputPort())  # background 5 from field data
@@ -190,6 +196,35 @@ class PythonPackageTest(unittest.TestCase):
         pairs = {tuple(pair) for pair in boundary_labels(surface)}
         self.assertEqual(writer.GetNumberOfInterfaces(), len(pairs))
         self.assertGreaterEqual(writer.GetNumberOfRegions(), 4)  # materials 1, 2, 7, 9
+
+    def test_image_reader_reads_back_and_refuses_a_malformed_header(self):
+        labels = junction_phantom()
+        _, expected = mesh(to_image(labels), BackgroundLabel=5)
+        with tempfile.TemporaryDirectory() as folder:
+            path = os.path.join(folder, "phantom.nii.gz")
+            write_image(path, labels, vtkNIFTIImageWriter)
+            reader = vtkMultiMaterialImageReader()
+            reader.SetFileName(path)
+            m3c = vtkMultiMaterialMarchingCubes()
+            m3c.SetInputConnection(reader.GetOutputPort())
+            m3c.SetBackgroundLabel(5)
+            m3c.Update()
+            np.testing.assert_array_equal(triangles_of(m3c.GetOutput()), triangles_of(expected))
+            # An unknown datatype: VTK's NIfTI reader would run off its type table.
+            with gzip.open(path, "rb") as stream:
+                header = bytearray(stream.read())
+            struct.pack_into("<h", header, 70, 10280)
+            malformed = os.path.join(folder, "malformed.nii")
+            with open(malformed, "wb") as stream:
+                stream.write(header)
+            errors = []
+            reader = vtkMultiMaterialImageReader()
+            reader.AddObserver("ErrorEvent", lambda caller, event: errors.append(event))
+            reader.SetFileName(malformed)
+            reader.Update()
+            self.assertEqual(len(errors), 1)
+            self.assertNotEqual(reader.GetErrorCode(), 0)
+            self.assertEqual(reader.GetOutput().GetNumberOfPoints(), 0)
 
     def test_label_array_selection_and_subset(self):
         image = to_image(junction_phantom(), name="tissue")

@@ -193,9 +193,10 @@ class UnreadableInputs(BadInputCase):
 
     def test_corrupt_nifti_headers(self):
         # VTK 9.1's reader runs off its datatype table on an unknown datatype (SIGBUS or
-        # SIGSEGV) and allocates what the dimensions announce before reading; m3c checks
-        # the header first (Tools/NiftiHeaderCheck.h). Fields patched into valid files:
-        # (format, byte offset, struct format, value, what the error line names).
+        # SIGSEGV) and allocates what the dimensions announce before reading; m3c's reader
+        # checks the header first (Filters/NiftiHeaderCheck.cxx). Fields patched into
+        # valid files: (format, byte offset, struct format, value, what the error line
+        # names).
         labels = three_boxes(np.int16, 1, 2, 3)
         originals = {}
         for version in (1, 2):
@@ -244,7 +245,7 @@ class UnreadableInputs(BadInputCase):
     def test_nrrd_headers_the_reader_crashes_on(self):
         # VTK 9.1's NRRD reader reads through a null stream unless the header leaves 2 or
         # 3 image axes of size >= 1, and misuses empty or patterned data file names; m3c
-        # checks the header first (Tools/NrrdHeaderCheck.h).
+        # checks the header first (Filters/NrrdHeaderCheck.cxx).
         data = bytes(10 * 10 * 10)
         cases = {
             "no-fields": (b"", "without sizes"),
@@ -268,7 +269,8 @@ class UnreadableInputs(BadInputCase):
     def test_metaimage_headers_metaio_overflows_on(self):
         # MetaIO copies a field name of up to 500 characters into 255 bytes, reads
         # NDims values per array field into 255 slots and formats a data file name
-        # pattern unchecked; m3c checks the header first (Tools/MetaImageHeaderCheck.h).
+        # pattern unchecked; m3c checks the header first
+        # (Filters/MetaImageHeaderCheck.cxx).
         data = bytes(10 * 10 * 10)
         cases = {
             "long-name": (b"X" * 300 + b" = 1\nNDims = 3\n", b"LOCAL", "254 characters"),

@@ -1,6 +1,5 @@
-// A guard for VTK 9.1's NRRD reader, shared by the m3c tool and the reader fuzzer.
-#ifndef m3c_NrrdHeaderCheck_h
-#define m3c_NrrdHeaderCheck_h
+// The guard for VTK 9.1's NRRD reader (ImageHeaderChecks.h).
+#include "ImageHeaderChecks.h"
 
 #include <cmath>
 #include <cstdlib>
@@ -9,6 +8,8 @@
 #include <string>
 #include <vector>
 
+namespace m3c
+{
 // VTK 9.1's NRRD reader can loop forever on a malformed header, and it crashes when the
 // header leaves it with other than 2 or 3 image axes (it never opens the data file; a
 // missing "sizes", a 1D image, or a 2D one whose first axis it takes for vector
@@ -22,7 +23,7 @@
 // besides the vector axis the reader guesses (a first size of at most 9, a first spacing
 // of 0, or more than 3 axes); "data file" must name one file. Returns the problem, or ""
 // for a header the reader can take.
-inline std::string NrrdHeaderProblem(const std::string& path)
+std::string NrrdHeaderProblem(const std::string& path)
 {
   std::ifstream in(path, std::ios::binary);
   constexpr std::size_t maximumHeader = 1 << 20;
@@ -169,5 +170,4 @@ inline std::string NrrdHeaderProblem(const std::string& path)
   }
   return "";
 }
-
-#endif
+}

@@ -1,6 +1,5 @@
-// A guard for VTK 9.1's NIfTI reader, shared by the m3c tool and the reader fuzzer.
-#ifndef m3c_NiftiHeaderCheck_h
-#define m3c_NiftiHeaderCheck_h
+// The guard for VTK 9.1's NIfTI reader (ImageHeaderChecks.h).
+#include "ImageHeaderChecks.h"
 
 #include <vtk_zlib.h>
 
@@ -14,6 +13,8 @@
 #include <string>
 #include <type_traits>
 
+namespace m3c
+{
 // VTK 9.1's vtkNIFTIImageReader::RequestInformation looks the header's datatype up in a
 // table with a loop that never tests for the table's end (its condition is
 // "typeMap[2] != 0", always true): an unknown datatype makes it read on past the table
@@ -27,7 +28,7 @@
 // file (for .nii.gz: decompressed, which costs one more pass) that holds vox_offset plus
 // the whole data array the dimensions announce. Returns the problem, or "" for a header
 // the reader can take.
-inline std::string NiftiHeaderProblem(const std::string& path)
+std::string NiftiHeaderProblem(const std::string& path)
 {
   std::unique_ptr<std::remove_pointer_t<gzFile>, int (*)(gzFile)> file(
     gzopen(path.c_str(), "rb"), gzclose);
@@ -134,5 +135,4 @@ inline std::string NiftiHeaderProblem(const std::string& path)
   }
   return "";
 }
-
-#endif
+}

@@ -1,0 +1,512 @@
+// vtkMultiMaterialImageReader: every format it reads gives the written image back, and
+// every malformed file the m3c tool's tests cover (Testing/Tool/test_m3c_bad_input.py)
+// is refused by the class itself with one error naming the file and the problem, an empty
+// output and an error code, before VTK 9.1's reader can crash or hang on it.
+#include "vtkMultiMaterialImageReader.h"
+
+#include <vtkCallbackCommand.h>
+#include <vtkCommand.h>
+#include <vtkDataArray.h>
+#include <vtkErrorCode.h>
+#include <vtkExecutive.h>
+#include <vtkImageData.h>
+#include <vtkMetaImageWriter.h>
+#include <vtkNIFTIImageWriter.h>
+#include <vtkNew.h>
+#include <vtkPointData.h>
+#include <vtkShortArray.h>
+#include <vtkXMLImageDataWriter.h>
+#include <vtk_zlib.h>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdint>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <map>
+#include <string>
+#include <vector>
+
+namespace
+{
+namespace fs = std::filesystem;
+
+// 11 x 8 x 9 points of int16: two touching boxes (1, 2) and one voxel (3) in background 0;
+// more than 9 along x, or VTK's NRRD reader takes the x axis for vector components.
+vtkSmartPointer<vtkImageData> ThreeBoxes()
+{
+  auto image = vtkSmartPointer<vtkImageData>::New();
+  image->SetDimensions(11, 8, 9);
+  image->SetSpacing(0.5, 0.75, 1.25);
+  image->SetOrigin(10.0, -3.0, 2.0);
+  vtkNew<vtkShortArray> labels;
+  labels->SetName("labels");
+  labels->SetNumberOfValues(11 * 8 * 9);
+  for (int z = 0; z < 9; ++z)
+  {
+    for (int y = 0; y < 8; ++y)
+    {
+      for (int x = 0; x < 11; ++x)
+      {
+        const bool box = z >= 1 && z < 4 && y >= 1 && y < 4;
+        const short label = box && x >= 1 && x < 4 ? 1
+          : box && x >= 4                          ? 2
+          : (z == 6 && y == 6 && x == 5)           ? 3
+                                                   : 0;
+        labels->SetValue(x + 11 * (y + 8 * z), label);
+      }
+    }
+  }
+  image->GetPointData()->SetScalars(labels);
+  return image;
+}
+
+std::string ReadBytes(const std::string& path)
+{
+  std::ifstream in(path, std::ios::binary);
+  return { std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>() };
+}
+
+void WriteBytes(const std::string& path, const std::string& bytes)
+{
+  std::ofstream(path, std::ios::binary) << bytes;
+}
+
+void WriteGzip(const std::string& path, const std::string& bytes)
+{
+  gzFile file = gzopen(path.c_str(), "wb");
+  ASSERT_TRUE(file);
+  ASSERT_EQ(gzwrite(file, bytes.data(), static_cast<unsigned>(bytes.size())),
+    static_cast<int>(bytes.size()));
+  gzclose(file);
+}
+
+// What a read gave: the executive's result, the reader's errors and warnings, its output.
+struct Read
+{
+  bool Succeeded = false;
+  std::vector<std::string> Errors;
+  int Warnings = 0;
+  unsigned long ErrorCode = 0;
+  vtkSmartPointer<vtkImageData> Image;
+};
+
+Read ReadWith(vtkMultiMaterialImageReader* reader, const std::string& path)
+{
+  Read read;
+  vtkNew<vtkCallbackCommand> onMessage;
+  onMessage->SetClientData(&read);
+  onMessage->SetCallback(
+    [](vtkObject*, unsigned long event, void* clientData, void* callData)
+    {
+      auto* seen = static_cast<Read*>(clientData);
+      if (event == vtkCommand::WarningEvent)
+      {
+        ++seen->Warnings;
+      }
+      else
+      {
+        seen->Errors.emplace_back(callData ? static_cast<const char*>(callData) : "");
+      }
+    });
+  const unsigned long errorTag = reader->AddObserver(vtkCommand::ErrorEvent, onMessage);
+  const unsigned long warningTag = reader->AddObserver(vtkCommand::WarningEvent, onMessage);
+  reader->SetFileName(path.c_str());
+  read.Succeeded = reader->GetExecutive()->Update() != 0;
+  read.ErrorCode = reader->GetErrorCode();
+  read.Image = reader->GetOutput();
+  reader->RemoveObserver(errorTag);
+  reader->RemoveObserver(warningTag);
+  return read;
+}
+
+Read ReadFile(const std::string& path)
+{
+  vtkNew<vtkMultiMaterialImageReader> reader;
+  return ReadWith(reader, path);
+}
+
+// One error that names the file and `mentions`, a failed update, no image, an error code.
+void ExpectRefused(const Read& read, const std::string& path, const std::string& mentions = "")
+{
+  ASSERT_EQ(read.Errors.size(), 1u) << path;
+  EXPECT_NE(read.Errors[0].find(path), std::string::npos) << read.Errors[0];
+  EXPECT_NE(read.Errors[0].find(mentions), std::string::npos) << read.Errors[0];
+  EXPECT_FALSE(read.Succeeded) << path;
+  EXPECT_NE(read.ErrorCode, static_cast<unsigned long>(vtkErrorCode::NoError)) << path;
+  ASSERT_TRUE(read.Image);
+  EXPECT_EQ(read.Image->GetNumberOfPoints(), 0) << path;
+}
+
+// What a format keeps of the image's geometry besides its extent.
+enum class Kept
+{
+  SpacingAndOrigin,
+  Spacing, // NIfTI: the origin goes to the q-form, which vtkNIFTIImageReader leaves aside
+  Nothing  // NRRD without "space"
+};
+
+// The image as written: extent, every label and the geometry the format keeps.
+void ExpectThreeBoxes(
+  const Read& read, const std::string& path, Kept geometry = Kept::SpacingAndOrigin)
+{
+  ASSERT_TRUE(read.Succeeded) << path << ": " << (read.Errors.empty() ? "" : read.Errors[0]);
+  EXPECT_TRUE(read.Errors.empty()) << path;
+  EXPECT_EQ(read.ErrorCode, static_cast<unsigned long>(vtkErrorCode::NoError));
+  const vtkSmartPointer<vtkImageData> expected = ThreeBoxes();
+  int dims[3];
+  read.Image->GetDimensions(dims);
+  EXPECT_EQ(dims[0], 11) << path;
+  EXPECT_EQ(dims[1], 8) << path;
+  EXPECT_EQ(dims[2], 9) << path;
+  for (int axis = 0; axis < 3 && geometry != Kept::Nothing; ++axis)
+  {
+    EXPECT_NEAR(read.Image->GetSpacing()[axis], expected->GetSpacing()[axis], 1e-6) << path;
+    if (geometry == Kept::SpacingAndOrigin)
+    {
+      EXPECT_NEAR(read.Image->GetOrigin()[axis], expected->GetOrigin()[axis], 1e-6) << path;
+    }
+  }
+  vtkDataArray* labels = read.Image->GetPointData()->GetScalars();
+  ASSERT_TRUE(labels) << path;
+  ASSERT_EQ(labels->GetNumberOfTuples(), 11 * 8 * 9) << path;
+  vtkDataArray* written = expected->GetPointData()->GetScalars();
+  for (vtkIdType i = 0; i < labels->GetNumberOfTuples(); ++i)
+  {
+    ASSERT_EQ(labels->GetComponent(i, 0), written->GetComponent(i, 0)) << path << " at " << i;
+  }
+}
+
+class ImageReader : public ::testing::Test
+{
+protected:
+  void SetUp() override
+  {
+    char pattern[] = "/tmp/m3c-reader-test-XXXXXX";
+    ASSERT_TRUE(mkdtemp(pattern));
+    this->Directory = pattern;
+  }
+  void TearDown() override { fs::remove_all(this->Directory); }
+
+  std::string Path(const std::string& name) const { return this->Directory + "/" + name; }
+
+  std::string WriteNifti(const std::string& name, int version = 1) const
+  {
+    vtkNew<vtkNIFTIImageWriter> writer;
+    writer->SetNIFTIVersion(version);
+    writer->SetInputData(ThreeBoxes());
+    writer->SetFileName(this->Path(name).c_str());
+    writer->Write();
+    return this->Path(name);
+  }
+
+  std::string WriteMetaImage(const std::string& name, bool compressed) const
+  {
+    vtkNew<vtkMetaImageWriter> writer;
+    writer->SetCompression(compressed);
+    writer->SetInputData(ThreeBoxes());
+    writer->SetFileName(this->Path(name).c_str());
+    writer->Write();
+    return this->Path(name);
+  }
+
+  // A NRRD header (fields after the common ones) and the raw labels (VTK 9.1 writes no
+  // NRRD).
+  std::string WriteNrrd(const std::string& name, const std::string& fields) const
+  {
+    const vtkSmartPointer<vtkImageData> image = ThreeBoxes();
+    vtkDataArray* labels = image->GetPointData()->GetScalars();
+    const std::string data(static_cast<const char*>(labels->GetVoidPointer(0)),
+      static_cast<std::size_t>(labels->GetNumberOfValues()) * sizeof(short));
+    WriteBytes(this->Path(name),
+      "NRRD0004\ntype: int16\nencoding: raw\nendian: little\n" + fields + "\n" + data);
+    return this->Path(name);
+  }
+
+  std::string Directory;
+};
+
+const std::string NrrdShape = "dimension: 3\nsizes: 11 8 9\nspacings: 0.5 0.75 1.25\n";
+
+TEST_F(ImageReader, ReadsEveryFormatBack)
+{
+  ExpectThreeBoxes(ReadFile(this->WriteNifti("boxes.nii")), "boxes.nii", Kept::Spacing);
+  ExpectThreeBoxes(ReadFile(this->WriteNifti("boxes.nii.gz")), "boxes.nii.gz", Kept::Spacing);
+  ExpectThreeBoxes(ReadFile(this->WriteNifti("boxes-2.nii", 2)), "boxes-2.nii", Kept::Spacing);
+  ExpectThreeBoxes(ReadFile(this->WriteMetaImage("boxes.mha", false)), "boxes.mha");
+  ExpectThreeBoxes(ReadFile(this->WriteMetaImage("packed.mha", true)), "packed.mha");
+  ExpectThreeBoxes(ReadFile(this->WriteMetaImage("boxes.mhd", false)), "boxes.mhd");
+  ExpectThreeBoxes(ReadFile(this->WriteNrrd("boxes.nrrd", NrrdShape)), "boxes.nrrd", Kept::Spacing);
+  vtkNew<vtkXMLImageDataWriter> vti;
+  vti->SetInputData(ThreeBoxes());
+  vti->SetFileName(this->Path("boxes.vti").c_str());
+  vti->Write();
+  ExpectThreeBoxes(ReadFile(this->Path("boxes.vti")), "boxes.vti");
+}
+
+TEST_F(ImageReader, PicksTheReaderByExtensionInAnyCase)
+{
+  EXPECT_STREQ(vtkMultiMaterialImageReader::GetFormatName("a/b.NII.GZ"), "NIfTI");
+  EXPECT_STREQ(vtkMultiMaterialImageReader::GetFormatName("b.Mhd"), "MetaImage");
+  EXPECT_STREQ(vtkMultiMaterialImageReader::GetFormatName("b.nrrd"), "NRRD");
+  EXPECT_STREQ(vtkMultiMaterialImageReader::GetFormatName("b.vti"), "VTK XML image");
+  EXPECT_EQ(vtkMultiMaterialImageReader::GetFormatName("b.png"), nullptr);
+  EXPECT_EQ(vtkMultiMaterialImageReader::GetFormatName(".nii"), nullptr); // a name, no extension
+  fs::copy_file(this->WriteNifti("boxes.nii.gz"), this->Path("BOXES.NII.GZ"));
+  ExpectThreeBoxes(ReadFile(this->Path("BOXES.NII.GZ")), "BOXES.NII.GZ", Kept::Spacing);
+}
+
+TEST_F(ImageReader, ReadsTheRequestedExtent)
+{
+  vtkNew<vtkMultiMaterialImageReader> reader;
+  reader->SetFileName(this->WriteNifti("boxes.nii").c_str());
+  const int extent[6] = { 1, 4, 0, 3, 2, 5 };
+  ASSERT_EQ(reader->UpdateExtent(extent), 1);
+  int got[6];
+  reader->GetOutput()->GetExtent(got);
+  for (int k = 0; k < 6; ++k)
+  {
+    EXPECT_EQ(got[k], extent[k]);
+  }
+  const vtkSmartPointer<vtkImageData> whole = ThreeBoxes();
+  for (int z = extent[4]; z <= extent[5]; ++z)
+  {
+    for (int x = extent[0]; x <= extent[1]; ++x)
+    {
+      EXPECT_EQ(reader->GetOutput()->GetScalarComponentAsDouble(x, 2, z, 0),
+        whole->GetScalarComponentAsDouble(x, 2, z, 0));
+    }
+  }
+}
+
+TEST_F(ImageReader, RefusesWhatItCannotOpen)
+{
+  const Read unnamed = ReadFile("");
+  ExpectRefused(unnamed, "", "FileName");
+  EXPECT_EQ(unnamed.ErrorCode, static_cast<unsigned long>(vtkErrorCode::NoFileNameError));
+
+  WriteBytes(this->Path("picture.png"), "not an image");
+  ExpectRefused(ReadFile(this->Path("picture.png")), this->Path("picture.png"), "extension");
+  const Read missing = ReadFile(this->Path("missing.nii.gz"));
+  ExpectRefused(missing, this->Path("missing.nii.gz"), "No such file");
+  EXPECT_EQ(missing.ErrorCode, static_cast<unsigned long>(vtkErrorCode::CannotOpenFileError));
+  for (const char* name : { "looks-like.vti", "looks-like.nii.gz" })
+  {
+    fs::create_directory(this->Path(name));
+    ExpectRefused(ReadFile(this->Path(name)), this->Path(name), "directory");
+  }
+}
+
+TEST_F(ImageReader, RefusesEmptyFiles)
+{
+  for (const char* name :
+    { "empty.nii", "empty.nii.gz", "empty.vti", "empty.mha", "empty.mhd", "empty.nrrd" })
+  {
+    WriteBytes(this->Path(name), "");
+    ExpectRefused(ReadFile(this->Path(name)), this->Path(name));
+  }
+}
+
+TEST_F(ImageReader, RefusesNiftiHeadersTheReaderCrashesOn)
+{
+  const std::map<int, std::string> originals = { { 1, ReadBytes(this->WriteNifti("one.nii", 1)) },
+    { 2, ReadBytes(this->WriteNifti("two.nii", 2)) } };
+  struct Patch
+  {
+    const char* Name;
+    int Version;
+    std::size_t Offset;
+    std::vector<std::int16_t> Shorts; // little-endian int16 values from Offset, or
+    double Value;                     // one value of Kind at Offset
+    char Kind;                        // 'f' float, 'i' int32, 'q' int64, 'c' char
+    const char* Mentions;
+  };
+  const double nan = std::nan("");
+  const Patch patches[] = {
+    { "unknown-datatype", 1, 70, { 10280 }, 0, 0, "datatype 10280" },
+    { "float128", 1, 70, { 1536, 128 }, 0, 0, "datatype 1536" },
+    { "bitpix", 1, 72, { 8 }, 0, 0, "bitpix" },
+    { "no-dimensions", 1, 40, { 0 }, 0, 0, "dimensions" },
+    { "zero-size", 1, 44, { 0 }, 0, 0, "dimension 2" },
+    { "negative-size", 1, 42, { -5 }, 0, 0, "dimension 1" },
+    { "huge-size", 1, 42, { 32767, 32767, 32767 }, 0, 0, "shorter" },
+    { "negative-vox-offset", 1, 108, {}, -16.0, 'f', "vox_offset" },
+    { "nan-vox-offset", 1, 108, {}, nan, 'f', "vox_offset" },
+    { "far-vox-offset", 1, 108, {}, 1e9, 'f', "shorter" },
+    { "sizeof-hdr", 1, 0, {}, 349, 'i', "sizeof_hdr" },
+    { "nifti2-unknown-datatype", 2, 12, { 10280 }, 0, 0, "datatype 10280" },
+    { "nifti2-int64-size", 2, 24, {}, std::ldexp(1.0, 40), 'q', "dimension 1" },
+    { "nifti3-signature", 2, 6, {}, '3', 'c', "signature" },
+  };
+  for (const Patch& patch : patches)
+  {
+    std::string bytes = originals.at(patch.Version);
+    for (std::size_t i = 0; i < patch.Shorts.size(); ++i)
+    {
+      std::memcpy(&bytes[patch.Offset + 2 * i], &patch.Shorts[i], 2);
+    }
+    const float asFloat = static_cast<float>(patch.Value);
+    const std::int32_t asInt = static_cast<std::int32_t>(patch.Value);
+    const std::int64_t asLong = static_cast<std::int64_t>(patch.Value);
+    const char asChar = static_cast<char>(patch.Value);
+    switch (patch.Kind)
+    {
+      case 'f':
+        std::memcpy(&bytes[patch.Offset], &asFloat, 4);
+        break;
+      case 'i':
+        std::memcpy(&bytes[patch.Offset], &asInt, 4);
+        break;
+      case 'q':
+        std::memcpy(&bytes[patch.Offset], &asLong, 8);
+        break;
+      case 'c':
+        bytes[patch.Offset] = asChar;
+        break;
+    }
+    const std::string path = this->Path(std::string(patch.Name) + ".nii");
+    WriteBytes(path, bytes);
+    ExpectRefused(ReadFile(path), path, patch.Mentions);
+    if (patch.Version == 1 && std::string(patch.Name) == "unknown-datatype")
+    {
+      WriteGzip(path + ".gz", bytes);
+      ExpectRefused(ReadFile(path + ".gz"), path + ".gz", patch.Mentions);
+    }
+  }
+  // The fuzzer's find (its first byte picks the format).
+  const std::string fuzzed =
+    ReadBytes(MULTIMATERIAL_FUZZ_DIR "/regressions/FuzzImageReaders/nifti-unknown-datatype-sigbus");
+  ASSERT_GT(fuzzed.size(), 1u);
+  WriteBytes(this->Path("fuzzed.nii"), fuzzed.substr(1));
+  ExpectRefused(ReadFile(this->Path("fuzzed.nii")), this->Path("fuzzed.nii"), "datatype 10280");
+}
+
+TEST_F(ImageReader, RefusesTruncatedNifti)
+{
+  const std::string whole = ReadBytes(this->WriteNifti("whole.nii"));
+  const std::map<std::string, std::string> plain = { { "half-data.nii",
+                                                       whole.substr(0, whole.size() / 2) },
+    { "header-only.nii", whole.substr(0, 352) } };
+  for (const auto& [name, bytes] : plain)
+  {
+    WriteBytes(this->Path(name), bytes);
+    ExpectRefused(ReadFile(this->Path(name)), this->Path(name), "shorter");
+  }
+  const std::map<std::string, std::string> packed = { { "half-data.nii.gz",
+                                                        whole.substr(0, whole.size() / 2) },
+    { "header-only.nii.gz", whole.substr(0, 352) }, { "cut-header.nii.gz", whole.substr(0, 100) } };
+  for (const auto& [name, bytes] : packed)
+  {
+    WriteGzip(this->Path(name), bytes);
+    ExpectRefused(ReadFile(this->Path(name)), this->Path(name));
+  }
+  // A deflate stream cut short.
+  WriteGzip(this->Path("deflated.nii.gz"), whole);
+  const std::string deflated = ReadBytes(this->Path("deflated.nii.gz"));
+  WriteBytes(this->Path("cut.nii.gz"), deflated.substr(0, deflated.size() / 2));
+  ExpectRefused(ReadFile(this->Path("cut.nii.gz")), this->Path("cut.nii.gz"));
+}
+
+TEST_F(ImageReader, RefusesNrrdHeadersTheReaderCrashesOrHangsOn)
+{
+  const std::pair<const char*, const char*> cases[] = {
+    { "", "without sizes" },
+    { "dimension: 1\nsizes: 1000\n", "1 axes" },
+    // A first size of at most 9 is taken for vector components.
+    { "dimension: 2\nsizes: 4 250\n", "1 axes" },
+    { "dimension: 3\nsizes: 10 0 10\n", "size below 1" },
+    { "sizes: 10 10 10\ndimension: 3\n", "dimension" },
+    { "dimension: 3\nsizes: 10 10 10\ndata file: \n", "empty data file" },
+    { "dimension: 3\nsizes: 10 10 10\ndata file: %s%s 1 9 1\n", "several files" },
+  };
+  int number = 0;
+  for (const auto& [fields, mentions] : cases)
+  {
+    const std::string path = this->WriteNrrd("case-" + std::to_string(number++) + ".nrrd", fields);
+    ExpectRefused(ReadFile(path), path, mentions);
+  }
+  WriteBytes(this->Path("no-magic.nrrd"), "type: int16\n" + NrrdShape + "\n");
+  ExpectRefused(ReadFile(this->Path("no-magic.nrrd")), this->Path("no-magic.nrrd"), "magic");
+}
+
+TEST_F(ImageReader, RefusesMetaImageHeadersMetaIOOverflowsOn)
+{
+  const std::string data(10 * 10 * 10, '\0');
+  auto header = [](const std::string& fields, const std::string& dataFile)
+  {
+    return "ObjectType = Image\n" + fields +
+      "DimSize = 10 10 10\nElementType = MET_UCHAR\nElementDataFile = " + dataFile + "\n";
+  };
+  const struct
+  {
+    const char* Name;
+    std::string Bytes;
+    const char* Mentions;
+  } cases[] = {
+    { "long-name.mha", header(std::string(300, 'X') + " = 1\nNDims = 3\n", "LOCAL") + data,
+      "254 characters" },
+    { "many-dimensions.mha", header("NDims = 300\n", "LOCAL") + data, "NDims" },
+    { "data-file-pattern.mha", header("NDims = 3\n", "slice%\x01.raw 1 10 1") + data, "pattern" },
+    { "packed-without-size.mha",
+      header("NDims = 3\nCompressedData = True\n", "LOCAL") + data.substr(0, 50),
+      "CompressedDataSize" },
+    // MetaIO only prints that the data is short, and returns an image.
+    { "truncated.mha", header("NDims = 3\n", "LOCAL") + data.substr(0, 17), "shorter" },
+    { "truncated.mhd", header("NDims = 3\n", "truncated.raw"), "shorter" },
+    { "no-data.mhd", header("NDims = 3\n", "absent.raw"), "absent.raw" },
+  };
+  WriteBytes(this->Path("truncated.raw"), data.substr(0, 999));
+  for (const auto& entry : cases)
+  {
+    const std::string path = this->Path(entry.Name);
+    WriteBytes(path, entry.Bytes);
+    ExpectRefused(ReadFile(path), path, entry.Mentions);
+  }
+  // Exactly as long as announced: read.
+  WriteBytes(this->Path("exact.mha"), header("NDims = 3\n", "LOCAL") + data);
+  const Read exact = ReadFile(this->Path("exact.mha"));
+  EXPECT_TRUE(exact.Succeeded);
+  EXPECT_EQ(exact.Image->GetNumberOfPoints(), 1000);
+}
+
+TEST_F(ImageReader, PassesTheInnerReadersErrorOn)
+{
+  WriteBytes(this->Path("broken.vti"), "<VTKFile type='ImageData'><broken");
+  const Read read = ReadFile(this->Path("broken.vti"));
+  ExpectRefused(read, this->Path("broken.vti"));
+  // The inner reader's own words, without VTK's decoration.
+  EXPECT_EQ(read.Errors[0].find("vtkXMLImageDataReader ("), std::string::npos) << read.Errors[0];
+}
+
+TEST_F(ImageReader, ReadsAgainAfterARefusal)
+{
+  vtkNew<vtkMultiMaterialImageReader> reader;
+  WriteBytes(this->Path("empty.nii"), "");
+  ExpectRefused(ReadWith(reader, this->Path("empty.nii")), this->Path("empty.nii"));
+  ExpectThreeBoxes(ReadWith(reader, this->WriteNifti("boxes.nii")), "boxes.nii", Kept::Spacing);
+  WriteBytes(this->Path("empty.vti"), "");
+  ExpectRefused(ReadWith(reader, this->Path("empty.vti")), this->Path("empty.vti"));
+  ExpectThreeBoxes(ReadWith(reader, this->WriteMetaImage("boxes.mha", false)), "boxes.mha");
+}
+
+TEST(ImageReaderAtlas, PassesWarningsOnAsWarnings)
+{
+  const std::string atlas = "/usr/share/mricron/templates/JHU-WhiteMatter-labels-2mm.nii.gz";
+  if (!fs::exists(atlas))
+  {
+    GTEST_SKIP() << "mricron-data not installed";
+  }
+  // VTK's NIfTI reader warns that this atlas' s-form is flipped against its q-form.
+  const Read read = ReadFile(atlas);
+  EXPECT_TRUE(read.Succeeded);
+  EXPECT_TRUE(read.Errors.empty());
+  EXPECT_GE(read.Warnings, 1);
+  int dims[3];
+  read.Image->GetDimensions(dims);
+  EXPECT_EQ(dims[0] * dims[1] * dims[2], 91 * 109 * 91);
+}
+}
