@@ -47,7 +47,7 @@ install_missing() {
 }
 
 install_missing cmake make g++ ccache libvtk9-dev python3-vtk9 python3-numpy libgtest-dev \
-  mricron-data clang libclang-rt-14-dev xvfb xauth tetgen
+  libcli11-dev nlohmann-json3-dev mricron-data clang libclang-rt-14-dev xvfb xauth tetgen
 
 options=(-DMULTIMATERIAL_BUILD_TESTING=ON)
 if command -v ccache >/dev/null; then

@@ -19,4 +19,13 @@ if (TARGET m3c)
     COMMAND "${MULTIMATERIAL_XVFB_RUN}" -a -s "-screen 0 1280x1024x24"
       /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_m3c_screenshot.py $<TARGET_FILE:m3c>)
   set_tests_properties(m3c_screenshot PROPERTIES TIMEOUT 300)
+  # The filters' defaults: the classes (through the Python package), the plugin XML and
+  # --help agree.
+  if (MULTIMATERIAL_WRAP_PYTHON)
+    add_test(NAME m3c_defaults
+      COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_m3c_defaults.py $<TARGET_FILE:m3c>
+        ${PROJECT_SOURCE_DIR}/Plugin/MultiMaterial.xml)
+    set_tests_properties(m3c_defaults PROPERTIES TIMEOUT 60
+      ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/${MULTIMATERIAL_PYTHONPATH};LD_LIBRARY_PATH=${CMAKE_LIBRARY_OUTPUT_DIRECTORY}")
+  endif ()
 endif ()

@@ -86,7 +86,8 @@ class Decimation(ToolTestCase):
             (["--decimate", "0.5", "--decimate-method", "fast"], "edge-collapse or vertex-removal"),
             (["--max-error", "0.5"], "need --decimate"),
             (["--decimate-method", "vertex-removal"], "need --decimate"),
-            (["--decimate"], "needs a value"),
+            # CLI11's wording: "--decimate: 1 required R missing".
+            (["--decimate"], "--decimate: 1 required R missing"),
         ]
         for extra, message in cases:
             directory = os.path.join(self.out, "case")

@@ -1,0 +1,518 @@
+#include "CommandLine.h"
+
+#include "Messages.h"
+
+#include "vtkMultiMaterialDecimate.h"
+#include "vtkMultiMaterialImageReader.h"
+#include "vtkMultiMaterialMarchingCubes.h"
+#include "vtkMultiMaterialSmooth.h"
+
+#include <CLI/CLI.hpp>
+#include <vtkNew.h>
+#include <vtkVersion.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <iostream>
+#include <set>
+
+#ifndef M3C_VERSION
+#define M3C_VERSION "unknown"
+#endif
+
+namespace m3c::tool
+{
+namespace
+{
+// ---- Values ------------------------------------------------------------------------------
+// Each parser throws CLI::ValidationError with what is wrong; CLI11 puts the option's name
+// in front ("--threads: ...").
+
+long long ParseInteger(const std::string& text)
+{
+  if (text.empty())
+  {
+    throw CLI::ValidationError("empty value");
+  }
+  errno = 0;
+  char* end = nullptr;
+  const long long value = std::strtoll(text.c_str(), &end, 10);
+  if (end == text.c_str() || *end != '\0' || std::isspace(static_cast<unsigned char>(text[0])))
+  {
+    throw CLI::ValidationError(Quoted(text) + " is not an integer");
+  }
+  if (errno == ERANGE)
+  {
+    throw CLI::ValidationError(Quoted(text) + " is out of range");
+  }
+  return value;
+}
+
+int ParseCount(const std::string& text, long long high)
+{
+  const long long value = ParseInteger(text);
+  if (value < 0 || value > high)
+  {
+    throw CLI::ValidationError(
+      "must be between 0 and " + std::to_string(high) + ", not " + std::to_string(value));
+  }
+  return static_cast<int>(value);
+}
+
+// A finite number in (low, high), or (low, high] when highAllowed; `range` says which.
+double ParseReal(
+  const std::string& text, double low, double high, bool highAllowed, const std::string& range)
+{
+  char* end = nullptr;
+  const double value = std::strtod(text.c_str(), &end);
+  const bool inside = value > low && (value < high || (highAllowed && value == high));
+  if (text.empty() || *end != '\0' || !std::isfinite(value) || !inside)
+  {
+    throw CLI::ValidationError("must be " + range + ", not " + Quoted(text));
+  }
+  return value;
+}
+
+// A `low` for ParseReal that lets 0 in (its low bound is exclusive).
+const double ZeroAllowed = std::nextafter(0.0, -1.0);
+
+// "a,b,c" -> labels; duplicates are dropped, keeping the first (it decides priority).
+std::vector<long long> ParseLabelList(const std::string& text)
+{
+  std::vector<long long> labels;
+  std::set<long long> seen;
+  std::size_t begin = 0;
+  while (true)
+  {
+    const std::size_t comma = text.find(',', begin);
+    const std::string item =
+      text.substr(begin, comma == std::string::npos ? std::string::npos : comma - begin);
+    if (item.empty())
+    {
+      throw CLI::ValidationError("empty item in the label list " + Quoted(text));
+    }
+    const long long label = ParseInteger(item);
+    if (seen.insert(label).second)
+    {
+      labels.push_back(label);
+    }
+    if (comma == std::string::npos)
+    {
+      return labels;
+    }
+    begin = comma + 1;
+  }
+}
+
+// The filters' enumerations by the names the command line uses.
+struct Name
+{
+  int Value;
+  const char* Text;
+};
+const Name SmoothMethods[] = { { vtkMultiMaterialSmooth::WINDOWED_SINC, "windowed-sinc" },
+  { vtkMultiMaterialSmooth::LAPLACIAN, "laplacian" } };
+const Name DecimateMethods[] = { { vtkMultiMaterialDecimate::EDGE_COLLAPSE, "edge-collapse" },
+  { vtkMultiMaterialDecimate::VERTEX_REMOVAL, "vertex-removal" } };
+
+template <std::size_t N>
+int ParseName(const std::string& text, const Name (&names)[N])
+{
+  for (const Name& name : names)
+  {
+    if (text == name.Text)
+    {
+      return name.Value;
+    }
+  }
+  throw CLI::ValidationError(
+    std::string("must be ") + names[0].Text + " or " + names[1].Text + ", not " + Quoted(text));
+}
+
+template <std::size_t N>
+std::string NameOf(int value, const Name (&names)[N])
+{
+  for (const Name& name : names)
+  {
+    if (value == name.Value)
+    {
+      return name.Text;
+    }
+  }
+  return std::to_string(value);
+}
+
+// ---- Files -------------------------------------------------------------------------------
+
+std::string LowerCase(std::string text)
+{
+  std::transform(text.begin(), text.end(), text.begin(),
+    [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return text;
+}
+
+bool HasExtension(const std::string& path, const std::string& extension)
+{
+  const std::string name = LowerCase(path.substr(path.find_last_of('/') + 1));
+  return name.size() > extension.size() &&
+    name.compare(name.size() - extension.size(), extension.size(), extension) == 0;
+}
+
+OutputFormat OutputFormatOf(const std::string& path)
+{
+  static const struct
+  {
+    const char* Extension;
+    OutputFormat Format;
+  } formats[] = { { ".vtp", OutputFormat::XMLPolyData }, { ".vtk", OutputFormat::LegacyVTK },
+    { ".ply", OutputFormat::PLY }, { ".stl", OutputFormat::STL }, { ".obj", OutputFormat::OBJ } };
+  for (const auto& format : formats)
+  {
+    if (HasExtension(path, format.Extension))
+    {
+      return format.Format;
+    }
+  }
+  UsageFail(
+    "unknown output extension of " + Quoted(path) + "; expected .vtp, .vtk, .ply, .stl or .obj");
+}
+
+std::string NonEmpty(const std::string& path, const std::string& what)
+{
+  if (path.empty())
+  {
+    throw CLI::ValidationError("empty " + what + " file name");
+  }
+  return path;
+}
+
+// ---- Help ----------------------------------------------------------------------------------
+
+std::string Number(double value)
+{
+  char text[32];
+  std::snprintf(text, sizeof(text), "%g", value);
+  return text;
+}
+
+// The help of vtkMultiMaterialSmooth's ConstrainMotion and ConstraintDistance as one value.
+std::string ConstraintText(const Options& options)
+{
+  return !options.ConstrainMotion       ? "none"
+    : options.ConstraintDistance == 0.0 ? "auto"
+                                        : Number(options.ConstraintDistance);
+}
+
+// Usage line first, then what m3c does, the options and the exit statuses.
+class HelpFormatter : public CLI::Formatter
+{
+public:
+  HelpFormatter()
+  {
+    this->column_width(25);
+    this->label("Positionals", "Arguments");
+  }
+
+  std::string make_help(const CLI::App* app, std::string, CLI::AppFormatMode mode) const override
+  {
+    return "usage: m3c INPUT -o OUTPUT [options]\n\n" + this->make_description(app) +
+      this->make_positionals(app) + this->make_groups(app, mode) + "\n" + this->make_footer(app);
+  }
+};
+
+const char* const Description =
+  "Mesh every material of a label image as one shared, closed surface with\n"
+  "multi-material marching cubes (Wu & Sullivan 2003). Each triangle separates two\n"
+  "materials; cell data BoundaryLabels names them. A 2D image (one dimension of size 1)\n"
+  "gives line segments instead of triangles.";
+
+const char* const Footer =
+  "Options take their value as the next argument or after '=' (--threads=4).\n"
+  "Exit status: 0 success, 1 failure (unreadable input, meshing or writing error),\n"
+  "2 usage error (bad option, option value or file extension).";
+
+std::string VersionText()
+{
+  return std::string("m3c ") + M3C_VERSION + " (VTK " + vtkVersion::GetVTKVersion() + ")";
+}
+
+// ---- Options ------------------------------------------------------------------------------
+// Each group adds its options to the parser; their help gives the defaults of `options`,
+// which are the filters' own (DefaultOptions).
+
+std::string ByDefault(const std::string& value)
+{
+  return "(default " + value + ")";
+}
+
+// An option whose value `parse` checks and stores.
+CLI::Option* AddValue(CLI::App& app, const std::string& names, const std::string& valueName,
+  const std::string& help, std::function<void(const std::string&)> parse)
+{
+  return app.add_option(names, help)
+    ->type_name(valueName)
+    ->option_text(valueName)
+    ->each(std::move(parse));
+}
+
+CLI::Option* AddFlag(CLI::App& app, const std::string& names, const std::string& help, bool& target)
+{
+  return app.add_flag(names, target, help)->disable_flag_override();
+}
+
+void AddInputAndOutput(CLI::App& app, Options& options)
+{
+  app
+    .add_option("INPUT", options.Input,
+      std::string("label image: ") + vtkMultiMaterialImageReader::GetExtensionList())
+    ->required()
+    ->option_text(" ");
+  AddValue(app, "-o,--output", "OUTPUT",
+    "surface: .vtp (recommended) or .vtk keep BoundaryLabels\n"
+    "and NodeType; .ply .stl .obj keep geometry only\n"
+    "(.ply and .stl need a 3D image)",
+    [&](const std::string& path) { options.Output = NonEmpty(path, "output"); })
+    ->required();
+}
+
+void AddExtractionOptions(CLI::App& app, Options& options)
+{
+  AddValue(app, "--background", "L",
+    "label of the surrounding material " + ByDefault(std::to_string(options.Background)),
+    [&](const std::string& text) { options.Background = ParseInteger(text); });
+  AddValue(app, "--priority", "a,b,...",
+    "labels that win ambiguous faces, first listed first\n(default: smaller label wins)",
+    [&](const std::string& text) { options.Priority = ParseLabelList(text); });
+  AddValue(app, "--labels", "a,b,...", "mesh only these labels; the others count as background",
+    [&](const std::string& text) { options.Labels = ParseLabelList(text); });
+}
+
+void AddSmoothingOptions(CLI::App& app, Options& options)
+{
+  vtkNew<vtkMultiMaterialSmooth> smooth;
+  AddValue(app, "--smooth-iterations", "N",
+    "smooth the surface with N iterations\n" +
+      ByDefault(std::to_string(options.SmoothIterations) + ": off; filter default " +
+        std::to_string(smooth->GetNumberOfIterations())),
+    [&](const std::string& text) { options.SmoothIterations = ParseCount(text, 100000); });
+  AddValue(app, "--smooth-method", "M",
+    "windowed-sinc (keeps volumes) or laplacian\n" +
+      ByDefault(NameOf(options.SmoothMethod, SmoothMethods)),
+    [&](const std::string& text) { options.SmoothMethod = ParseName(text, SmoothMethods); });
+  AddValue(app, "--relaxation", "L",
+    "laplacian: step factor lambda in (0, 1] " + ByDefault(Number(options.Relaxation)),
+    [&](const std::string& text)
+    { options.Relaxation = ParseReal(text, 0.0, 1.0, true, "a number in (0, 1]"); });
+  AddValue(app, "--pass-band", "K",
+    "windowed-sinc: pass band in (0, 2) " + ByDefault(Number(options.PassBand)),
+    [&](const std::string& text)
+    { options.PassBand = ParseReal(text, 0.0, 2.0, false, "a number in (0, 2)"); });
+  AddValue(app, "--smooth-constraint", "D",
+    "how far a node may move: a distance, 'auto' (half the\n"
+    "smallest voxel spacing) or 'none' " +
+      ByDefault(ConstraintText(options)),
+    [&](const std::string& text)
+    {
+      options.ConstrainMotion = text != "none";
+      options.ConstraintDistance = text == "auto" || text == "none"
+        ? 0.0
+        : ParseReal(text, 0.0, HUGE_VAL, false, "a positive distance, auto or none");
+    });
+}
+
+void AddDecimationOptions(CLI::App& app, Options& options)
+{
+  vtkNew<vtkMultiMaterialDecimate> decimate;
+  AddValue(app, "--decimate", "R",
+    "remove the fraction R (0 to 1) of the triangles with\n"
+    "vtkMultiMaterialDecimate; materials stay closed, junction\n"
+    "curves and corners stay\n" +
+      ByDefault(Number(options.Decimate) + ": off; filter default " +
+        Number(decimate->GetTargetReduction())),
+    [&](const std::string& text)
+    { options.Decimate = ParseReal(text, ZeroAllowed, 1.0, true, "a number in [0, 1]"); });
+  AddValue(app, "--max-error", "D",
+    "with --decimate: keep the surface within distance D of the\n"
+    "undecimated one, in world units " +
+      ByDefault(options.MaxError >= VTK_DOUBLE_MAX ? "no bound" : Number(options.MaxError)),
+    [&](const std::string& text)
+    { options.MaxError = ParseReal(text, ZeroAllowed, HUGE_VAL, false, "a distance >= 0"); });
+  AddValue(app, "--decimate-method", "M",
+    "with --decimate: edge-collapse (quadric error) or\n"
+    "vertex-removal (M3C's criteria; points never move)\n" +
+      ByDefault(NameOf(options.DecimateMethod, DecimateMethods)),
+    [&](const std::string& text) { options.DecimateMethod = ParseName(text, DecimateMethods); });
+}
+
+void AddReportOptions(CLI::App& app, Options& options)
+{
+  AddValue(app, "--stats", "FILE.json",
+    "write per-material figures (triangles, area, enclosed\n"
+    "volume, voxel count and volume, closed) as JSON",
+    [&](const std::string& path) { options.StatsPath = NonEmpty(path, "--stats"); });
+}
+
+void AddExportOptions(CLI::App& app, Options& options)
+{
+  const struct
+  {
+    const char* Name;
+    const char* ValueName;
+    const char* Extension;
+    VolumeMeshFormat Format;
+    const char* Help;
+  } volumeMeshOptions[] = {
+    { "--export-tetgen", "F.smesh", ".smesh", VolumeMeshFormat::TetGen,
+      "also write a TetGen piecewise-linear complex: a facet\n"
+      "marker per material pair, a seed per material region\n"
+      "(attribute = label), a hole per enclosed background\n"
+      "region; mesh it with: tetgen -pA F.smesh" },
+    { "--export-medit", "F.mesh", ".mesh", VolumeMeshFormat::Medit,
+      "the same triangles for medit/MMG (reference = marker)" },
+    { "--export-gmsh", "F.msh", ".msh", VolumeMeshFormat::Gmsh,
+      "the same triangles for Gmsh 2.2 (physical tag = marker)" },
+  };
+  for (const auto& volumeMesh : volumeMeshOptions)
+  {
+    AddValue(app, volumeMesh.Name, volumeMesh.ValueName, volumeMesh.Help,
+      [&options, volumeMesh](const std::string& path)
+      {
+        if (!HasExtension(path, volumeMesh.Extension))
+        {
+          throw CLI::ValidationError(std::string("needs a file name ending in ") +
+            volumeMesh.Extension + ", not " + Quoted(path));
+        }
+        options.VolumeMeshExports.push_back({ volumeMesh.Name, path, volumeMesh.Format });
+      })
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+  }
+  AddValue(app, "--screenshot", "FILE.png",
+    "render the surface offscreen (1200 x 900, one colour per\n"
+    "material; needs an X display, e.g. xvfb-run)",
+    [&](const std::string& path)
+    {
+      if (!HasExtension(path, ".png"))
+      {
+        throw CLI::ValidationError("writes .png files, not " + Quoted(path));
+      }
+      options.ScreenshotPath = path;
+    });
+  AddFlag(app, "--cut-away",
+    "with --screenshot: leave out the half beyond the middle\n"
+    "along x, showing the interfaces inside",
+    options.Screenshot.CutAway);
+}
+
+void AddRunOptions(CLI::App& app, Options& options)
+{
+  AddValue(app, "--threads", "N",
+    "number of threads (0 or absent: all cores; at most the\nnumber of cores)",
+    [&](const std::string& text) { options.Threads = ParseCount(text, 65536); });
+  AddFlag(app, "-q,--quiet", "print nothing but errors", options.Quiet);
+}
+
+// ---- Checks across options -----------------------------------------------------------------
+
+void CheckCombinations(const CLI::App& app, const Options& options)
+{
+  if (std::find(options.Labels.begin(), options.Labels.end(), options.Background) !=
+    options.Labels.end())
+  {
+    UsageFail("--labels lists the background label " + std::to_string(options.Background));
+  }
+  if (!options.StatsPath.empty() && options.StatsPath == options.Output)
+  {
+    UsageFail("--stats and -o name the same file " + Quoted(options.Output));
+  }
+  if ((app.count("--max-error") > 0 || app.count("--decimate-method") > 0) &&
+    options.Decimate == 0.0)
+  {
+    UsageFail("--max-error and --decimate-method need --decimate R with R > 0");
+  }
+  std::set<std::string> targets = { options.Output, options.StatsPath, options.ScreenshotPath };
+  for (const VolumeMeshExport& volumeExport : options.VolumeMeshExports)
+  {
+    if (!targets.insert(volumeExport.Path).second)
+    {
+      UsageFail(
+        volumeExport.Option + " names a file written already: " + Quoted(volumeExport.Path));
+    }
+  }
+  if (options.Screenshot.CutAway && options.ScreenshotPath.empty())
+  {
+    UsageFail("--cut-away needs --screenshot");
+  }
+  if (!options.ScreenshotPath.empty() &&
+    (options.ScreenshotPath == options.Output || options.ScreenshotPath == options.StatsPath))
+  {
+    UsageFail("--screenshot names the same file as -o or --stats");
+  }
+  if (!vtkMultiMaterialImageReader::GetFormatName(options.Input.c_str()))
+  {
+    UsageFail("unknown input extension of " + Quoted(options.Input) + "; expected " +
+      vtkMultiMaterialImageReader::GetExtensionList());
+  }
+}
+}
+
+Options DefaultOptions()
+{
+  Options options;
+  vtkNew<vtkMultiMaterialMarchingCubes> extract;
+  options.Background = extract->GetBackgroundLabel();
+  vtkNew<vtkMultiMaterialSmooth> smooth;
+  options.SmoothMethod = smooth->GetSmoothingMethod();
+  options.Relaxation = smooth->GetRelaxationFactor();
+  options.PassBand = smooth->GetPassBand();
+  options.ConstrainMotion = smooth->GetConstrainMotion();
+  options.ConstraintDistance = smooth->GetConstraintDistance();
+  vtkNew<vtkMultiMaterialDecimate> decimate;
+  options.DecimateMethod = decimate->GetDecimationMethod();
+  options.MaxError = decimate->GetMaximumError();
+  return options;
+}
+
+bool ParseCommandLine(int argc, char* argv[], Options& options)
+{
+  options = DefaultOptions();
+  CLI::App app(Description, "m3c");
+  app.formatter(std::make_shared<HelpFormatter>());
+  app.footer(Footer);
+  // A repeated option: the last one counts.
+  app.option_defaults()->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
+  app.set_help_flag("-h,--help", "show this help and exit");
+  app.set_version_flag("--version", VersionText(), "show the version and exit");
+  AddInputAndOutput(app, options);
+  AddExtractionOptions(app, options);
+  AddSmoothingOptions(app, options);
+  AddDecimationOptions(app, options);
+  AddReportOptions(app, options);
+  AddExportOptions(app, options);
+  AddRunOptions(app, options);
+  try
+  {
+    app.parse(argc, argv);
+  }
+  catch (const CLI::CallForHelp&)
+  {
+    std::cout << app.help();
+    return false;
+  }
+  catch (const CLI::CallForVersion& version)
+  {
+    std::cout << version.what() << "\n";
+    return false;
+  }
+  catch (const CLI::ParseError& error)
+  {
+    UsageFail(error.what());
+  }
+  CheckCombinations(app, options);
+  options.Writer = OutputFormatOf(options.Output);
+  return true;
+}
+}

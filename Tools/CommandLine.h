@@ -1,0 +1,76 @@
+// m3c's command line: the options of a run, their defaults (the filters' own) and the
+// parser (CLI11).
+#ifndef m3c_tool_CommandLine_h
+#define m3c_tool_CommandLine_h
+
+#include "Screenshot.h"
+
+#include <string>
+#include <vector>
+
+namespace m3c::tool
+{
+enum class OutputFormat
+{
+  XMLPolyData,
+  LegacyVTK,
+  PLY,
+  STL,
+  OBJ
+};
+
+enum class VolumeMeshFormat
+{
+  TetGen,
+  Medit,
+  Gmsh
+};
+
+struct VolumeMeshExport
+{
+  std::string Option; // the option that asked for it, for messages
+  std::string Path;
+  VolumeMeshFormat Format;
+};
+
+struct Options
+{
+  std::string Input;
+  std::string Output;
+  OutputFormat Writer = OutputFormat::XMLPolyData;
+  std::string StatsPath;
+  std::string ScreenshotPath;
+  m3c::ScreenshotOptions Screenshot;
+  std::vector<VolumeMeshExport> VolumeMeshExports;
+  int Threads = 0; // 0: all cores
+  bool Quiet = false;
+
+  // vtkMultiMaterialMarchingCubes
+  long long Background = 0;
+  std::vector<long long> Priority;
+  std::vector<long long> Labels;
+
+  // vtkMultiMaterialSmooth; SmoothIterations 0 (the tool's default) leaves it out
+  int SmoothIterations = 0;
+  int SmoothMethod = 0;
+  double Relaxation = 0.0;
+  double PassBand = 0.0;
+  bool ConstrainMotion = true;
+  double ConstraintDistance = 0.0; // 0: half the smallest voxel spacing
+
+  // vtkMultiMaterialDecimate; Decimate 0 (the tool's default) leaves it out
+  double Decimate = 0.0;
+  int DecimateMethod = 0;
+  double MaxError = 0.0;
+};
+
+/// The options of a run without any given: the filters' defaults (read from freshly made
+/// filters), except that smoothing and decimation are off.
+Options DefaultOptions();
+
+/// Fills `options` from the command line; a usage error throws ToolError (exit 2). False
+/// when --help or --version was printed and nothing else is to be done.
+bool ParseCommandLine(int argc, char* argv[], Options& options);
+}
+
+#endif

@@ -1,0 +1,27 @@
+// m3c's pipeline: vtkMultiMaterialMarchingCubes, then vtkMultiMaterialSmooth and
+// vtkMultiMaterialDecimate when asked for, with the progress bar.
+#ifndef m3c_tool_Meshing_h
+#define m3c_tool_Meshing_h
+
+#include "CommandLine.h"
+
+#include <vtkPolyData.h> // For MeshResult's destructor
+#include <vtkSmartPointer.h>
+
+class vtkImageData;
+
+namespace m3c::tool
+{
+struct MeshResult
+{
+  vtkSmartPointer<vtkPolyData> Surface;
+  int CellSize = 3;                // 3 triangles, 2 segments
+  double AchievedReduction = -1.0; // after --decimate
+};
+
+/// Meshes the image as the options say; fails with the filters' first error, or when
+/// there is nothing to mesh.
+MeshResult Mesh(vtkImageData* image, const Options& options);
+}
+
+#endif

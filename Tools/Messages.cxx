@@ -1,0 +1,37 @@
+#include "Messages.h"
+
+#include <cerrno>
+#include <cstring>
+
+namespace m3c::tool
+{
+void Fail(const std::string& message)
+{
+  throw ToolError(ExitFailure, message);
+}
+
+void UsageFail(const std::string& message)
+{
+  throw ToolError(ExitUsage, message + " (see m3c --help)");
+}
+
+std::string Quoted(const std::string& text)
+{
+  return "'" + text + "'";
+}
+
+std::string SystemError()
+{
+  return std::strerror(errno);
+}
+
+std::string JoinLabels(const std::vector<long long>& labels)
+{
+  std::string text;
+  for (std::size_t i = 0; i < labels.size(); ++i)
+  {
+    text += (i ? ", " : "") + std::to_string(labels[i]);
+  }
+  return text;
+}
+}
