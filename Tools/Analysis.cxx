@@ -21,6 +21,7 @@
 #include <chrono>
 #include <cmath>
 #include <exception>
+#include <unordered_set>
 
 namespace m3c::tool
 {
@@ -49,6 +50,47 @@ struct LabelCountWorker
     }
   }
 };
+
+// The non-background labels of BoundaryLabels, sorted. Neighbouring cells mostly bound
+// the same few materials, so a label seen lately is found in a small table by its low
+// bits before the set is asked.
+struct SurfaceLabelsWorker
+{
+  long long Background;
+  std::vector<long long>* Labels;
+
+  template <typename ArrayT>
+  void operator()(ArrayT* array)
+  {
+    constexpr std::size_t recentSize = 4096; // a power of two
+    std::vector<long long> recent(recentSize, this->Background);
+    std::unordered_set<long long> seen;
+    for (const auto value : vtk::DataArrayValueRange(array))
+    {
+      const long long label = static_cast<long long>(value);
+      long long& slot = recent[static_cast<std::size_t>(label) & (recentSize - 1)];
+      if (label != slot && label != this->Background)
+      {
+        slot = label;
+        seen.insert(label);
+      }
+    }
+    this->Labels->assign(seen.begin(), seen.end());
+    std::sort(this->Labels->begin(), this->Labels->end());
+  }
+};
+
+std::vector<long long> SurfaceLabels(vtkPolyData* surface, long long background)
+{
+  std::vector<long long> labels;
+  SurfaceLabelsWorker worker{ background, &labels };
+  vtkDataArray* pairs = surface->GetCellData()->GetArray("BoundaryLabels");
+  if (!vtkArrayDispatch::Dispatch::Execute(pairs, worker))
+  {
+    worker(pairs);
+  }
+  return labels;
+}
 
 double VoxelVolumeOf(vtkImageData* image)
 {
@@ -95,14 +137,24 @@ Analysis Analyse(vtkImageData* image, const MeshResult& mesh, const Options& opt
   const auto start = std::chrono::steady_clock::now();
   Analysis analysis;
   analysis.VoxelVolume = VoxelVolumeOf(image);
+  analysis.ClosureChecked = options.CheckClosure || !mesh.ClosedByConstruction;
   vtkPolyData* surface = mesh.Surface;
-  const std::vector<long long> cellPoints = CellPointIds(surface, mesh.CellSize);
-  const std::vector<long long> pairs =
-    Flatten<long long>(surface->GetCellData()->GetArray("BoundaryLabels"));
+  const std::vector<long long> labels = SurfaceLabels(surface, options.Background);
+
+  std::vector<long long> cellPoints;
+  std::vector<long long> pairs;
+  if (measure || analysis.ClosureChecked)
+  {
+    cellPoints = CellPointIds(surface, mesh.CellSize);
+    pairs = Flatten<long long>(surface->GetCellData()->GetArray("BoundaryLabels"));
+  }
   const std::size_t numCells = pairs.size() / 2;
-  // Every non-background label of the surface, sorted, with its unmatched edges.
-  const std::vector<std::pair<long long, std::size_t>> unmatched = m3c::CountUnmatchedEdges(
-    cellPoints.data(), mesh.CellSize, numCells, pairs.data(), options.Background);
+  std::vector<std::pair<long long, std::size_t>> unmatched;
+  if (analysis.ClosureChecked)
+  {
+    unmatched = m3c::CountUnmatchedEdges(
+      cellPoints.data(), mesh.CellSize, numCells, pairs.data(), options.Background);
+  }
   std::vector<m3c::MaterialMeasure> measures;
   std::map<long long, std::size_t> voxelCounts;
   if (measure)
@@ -122,20 +174,20 @@ Analysis Analyse(vtkImageData* image, const MeshResult& mesh, const Options& opt
     voxelCounts = CountLabels(image->GetPointData()->GetScalars());
   }
 
-  // unmatched and measures are both sorted by label and list the same labels.
-  std::vector<long long> labels;
-  for (std::size_t i = 0; i < unmatched.size(); ++i)
+  // labels, unmatched and measures are all sorted by label and list the same labels.
+  for (std::size_t i = 0; i < labels.size(); ++i)
   {
-    const long long label = unmatched[i].first;
-    labels.push_back(label);
     MaterialFigures figures;
-    figures.Measure.label = label;
-    if (i < measures.size() && measures[i].label == label)
+    figures.Measure.label = labels[i];
+    if (i < measures.size() && measures[i].label == labels[i])
     {
       figures.Measure = measures[i];
     }
-    figures.UnmatchedEdges = unmatched[i].second;
-    const auto voxels = voxelCounts.find(label);
+    if (i < unmatched.size() && unmatched[i].first == labels[i])
+    {
+      figures.UnmatchedEdges = unmatched[i].second;
+    }
+    const auto voxels = voxelCounts.find(labels[i]);
     figures.Voxels = voxels == voxelCounts.end() ? 0 : voxels->second;
     if (figures.UnmatchedEdges == 0)
     {
@@ -143,7 +195,7 @@ Analysis Analyse(vtkImageData* image, const MeshResult& mesh, const Options& opt
     }
     else
     {
-      analysis.OpenLabels.push_back(label);
+      analysis.OpenLabels.push_back(labels[i]);
     }
     analysis.Materials.push_back(figures);
   }

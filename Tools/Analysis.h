@@ -31,6 +31,9 @@ struct Analysis
   std::vector<long long> OpenLabels;
   std::vector<long long> MissingSelectedLabels; // given with --labels, without a surface
   double VoxelVolume = 0.0;                     // 2D: the area of a pixel
+  /// True when the oriented edges were matched (--check-closure, or a surface the filters
+  /// do not guarantee closed); false when every material is closed by construction.
+  bool ClosureChecked = false;
   double Seconds = 0.0;
 };
 
@@ -46,8 +49,7 @@ struct Timings
 /// Grid points per label.
 std::map<long long, std::size_t> CountLabels(vtkDataArray* scalars);
 
-/// The figures of `mesh`, closedness by matching every material's oriented edges;
-/// `measure` adds areas, volumes and voxel counts (--stats).
+/// The figures of `mesh`; `measure` adds areas, volumes and voxel counts (--stats).
 Analysis Analyse(vtkImageData* image, const MeshResult& mesh, const Options& options, bool measure);
 }
 

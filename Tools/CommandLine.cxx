@@ -354,6 +354,10 @@ void AddReportOptions(CLI::App& app, Options& options)
     "write per-material figures (triangles, area, enclosed\n"
     "volume, voxel count and volume, closed) as JSON",
     [&](const std::string& path) { options.StatsPath = NonEmpty(path, "--stats"); });
+  AddFlag(app, "--check-closure",
+    "check that every material is closed by matching its\n"
+    "oriented edges, instead of reporting the filters' guarantee",
+    options.CheckClosure);
 }
 
 void AddExportOptions(CLI::App& app, Options& options)

@@ -44,6 +44,7 @@ struct Options
   std::vector<VolumeMeshExport> VolumeMeshExports;
   int Threads = 0; // 0: all cores
   bool Quiet = false;
+  bool CheckClosure = false;
 
   // vtkMultiMaterialMarchingCubes
   long long Background = 0;

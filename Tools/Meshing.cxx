@@ -166,6 +166,7 @@ MeshResult Mesh(vtkImageData* image, const Options& options)
   {
     Fail("the filter's output breaks its contract (" + problem + ")");
   }
+  result.ClosedByConstruction = extract->GetCloseBoundary();
   if (options.Decimate > 0.0)
   {
     result.AchievedReduction = decimate->GetAchievedReduction();

@@ -17,6 +17,10 @@ struct MeshResult
   vtkSmartPointer<vtkPolyData> Surface;
   int CellSize = 3;                // 3 triangles, 2 segments
   double AchievedReduction = -1.0; // after --decimate
+  /// The extractor closed every material at the image border (CloseBoundary), so every
+  /// material's surface is closed: the extractor makes it so, the smoother moves points
+  /// only and the decimator keeps every material closed.
+  bool ClosedByConstruction = false;
 };
 
 /// Meshes the image as the options say; fails with the filters' first error, or when

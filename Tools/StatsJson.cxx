@@ -7,7 +7,6 @@
 #include <vtkImageData.h>
 #include <vtkPolyData.h>
 
-#include <cmath>
 
 #ifndef M3C_VERSION
 #define M3C_VERSION "unknown"
@@ -68,6 +67,8 @@ void WriteStats(const std::string& path, vtkImageData* image, const MeshResult& 
   json[cellName] = mesh.Surface->GetNumberOfCells();
   json["material_count"] = analysis.Materials.size();
   json["closed_materials"] = analysis.ClosedCount;
+  // false: "closed" states the filters' guarantee (see Analysis::ClosureChecked).
+  json["closure_checked"] = analysis.ClosureChecked;
   json[is2D ? "voxel_area" : "voxel_volume"] = analysis.VoxelVolume;
   json["materials"] = Json::array();
   for (const MaterialFigures& material : analysis.Materials)

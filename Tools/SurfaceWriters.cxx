@@ -19,12 +19,23 @@ namespace m3c::tool
 {
 namespace
 {
+// Chosen by measurement on a 9.4 M triangle surface (Documentation/Benchmarks.md): LZ4
+// at level 9 (LZ4's own default acceleration, which here is both faster and smaller than
+// level 1) in blocks of 1 MiB writes 10-13x as fast as zlib at VTK's default level 5 in
+// 32 KiB blocks, and reads 2.6x as fast, in a file 2.4x the size; VTK 9.1 and ParaView 5.11
+// read it. Writing the connectivity as 32-bit integers would take a conversion pass that
+// costs more than it saves.
+constexpr int CompressionLevel = 9;
+constexpr std::size_t CompressionBlockBytes = 1 << 20;
+
 vtkSmartPointer<vtkXMLPolyDataWriter> XmlWriter()
 {
   auto writer = vtkSmartPointer<vtkXMLPolyDataWriter>::New();
   writer->SetDataModeToAppended();
   writer->EncodeAppendedDataOff();
-  writer->SetCompressorTypeToZLib();
+  writer->SetCompressorTypeToLZ4();
+  writer->SetCompressionLevel(CompressionLevel);
+  writer->SetBlockSize(CompressionBlockBytes);
   writer->SetHeaderTypeToUInt64();
   return writer;
 }

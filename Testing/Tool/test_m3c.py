@@ -22,6 +22,9 @@ import numpy as np
 import vtk
 from vtk.util import numpy_support
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "Python"))
+from mesh_checks import open_edges_by_material  # noqa: E402 (an independent closure check)
+
 M3C = None  # set from the command line in __main__
 
 JHU_ATLAS = "/usr/share/mricron/templates/JHU-WhiteMatter-labels-2mm.nii.gz"
@@ -581,6 +584,39 @@ class Smoothing(ToolTestCase):
         _, free, _ = self.mesh(self.vti, "free.vtp", "--smooth-iterations", "20",
                                "--smooth-constraint", "none", "--pass-band", "0.3")
         self.assertEqual(free["closed_materials"], 3)
+
+
+class Closure(ToolTestCase):
+    """m3c reports closedness from the filters' guarantee unless --check-closure; both
+    must say what an independent check of the written surface finds."""
+
+    def figures(self, source, name, *extra):
+        output, figures, _ = self.mesh(source, name, *extra)
+        return read_surface(output), figures
+
+    def test_guaranteed_closure_is_what_the_check_finds(self):
+        flat = os.path.join(self.inputs, "closure-slice.vti")
+        write_vti(flat, self.labels[10:11].copy())
+        runs = [(self.vti, []), (self.vti, ["--smooth-iterations", "10"]),
+                (self.vti, ["--decimate", "0.6"]), (self.vti, ["--labels", "1,3"]),
+                (flat, []), (flat, ["--smooth-iterations", "10"])]
+        for number, (source, extra) in enumerate(runs):
+            with self.subTest(source=os.path.basename(source), options=extra):
+                surface, guaranteed = self.figures(source, f"guaranteed{number}.vtp", *extra)
+                _, checked = self.figures(source, f"checked{number}.vtp", "--check-closure",
+                                          *extra)
+                self.assertFalse(guaranteed["closure_checked"])
+                self.assertTrue(checked["closure_checked"])
+                summary = [(m["label"], m["closed"], m["unmatched_edges"])
+                           for m in guaranteed["materials"]]
+                self.assertEqual(summary, [(m["label"], m["closed"], m["unmatched_edges"])
+                                           for m in checked["materials"]])
+                self.assertEqual(guaranteed["closed_materials"], len(summary))
+                if surface.GetNumberOfPolys() > 0:
+                    open_edges = open_edges_by_material(surface)
+                    self.assertEqual({label: 0 for label, _, _ in summary},
+                                     {label: count for label, count in open_edges.items()
+                                      if label != guaranteed["background"]})
 
 
 @unittest.skipUnless(os.path.exists(JHU_ATLAS), "mricron atlases not installed")
