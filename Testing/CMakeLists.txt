@@ -49,6 +49,7 @@ vtk_module_autoinit(
     VTK::IOXML)
 gtest_discover_tests(MultiMaterialTests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
 
+add_subdirectory(Repository)
 add_subdirectory(Tool)
 if (MULTIMATERIAL_WRAP_PYTHON AND TARGET m3c)
   add_subdirectory(Python) # compares with the tool's output

@@ -1,0 +1,7 @@
+# Tests of the repository itself, run with Debian's Python.
+
+# Every Markdown document a file cites is in the repository (a clone reads on its own).
+add_test(NAME repository_markdown_references
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_markdown_references.py
+    ${PROJECT_SOURCE_DIR})
+set_tests_properties(repository_markdown_references PROPERTIES TIMEOUT 60 SKIP_RETURN_CODE 77)
