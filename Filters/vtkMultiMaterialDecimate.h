@@ -31,10 +31,10 @@
  * without exceeding MaximumError, or when no allowed step remains, whichever comes first.
  * GetAchievedReduction() reports the outcome.
  *
- * Output (CONVENTIONS.md): shared points of the input type; triangles only; cell data and
- * point data of the kept cells and points carried over (BoundaryLabels included);
- * "NodeType" recomputed; field data passed. Input of line segments (2D, M3S) is passed
- * through unchanged with AchievedReduction 0.
+ * Output (Documentation/Conventions.md): shared points of the input type; triangles only;
+ * cell data and point data of the kept cells and points carried over (BoundaryLabels
+ * included); "NodeType" recomputed; field data passed. Input of line segments (2D, M3S) is
+ * passed through unchanged with AchievedReduction 0.
  *
  * The work is threaded with vtkSMPTools (costs and checks); the output is identical for
  * any number of threads.

@@ -9,7 +9,7 @@
  * of size 1, the M3S variant). Nodes lie at mid-edges, face centres and cube centres of
  * the grid; no threshold interpolation takes place.
  *
- * Output contract (see CONVENTIONS.md):
+ * Output contract (see Documentation/Conventions.md):
  * - shared points; triangles only (3D) or line segments only (2D);
  * - cell data "BoundaryLabels" (2 components, the input label type): the two labels a
  *   cell separates, component 0 < component 1 except that the background label is

@@ -67,7 +67,7 @@ struct CubeCase
   /// neighbours in this cube (the nodes it shares a triangle with) hold all of its
   /// materials, or NoJunction. A face centre's materials are those of its face's corners,
   /// the same in both cubes that share the face, and no such neighbour lies in both: its
-  /// edge-or-corner class (M3C.md) follows from the sum of the two cubes' counts.
+  /// edge-or-corner class (Documentation/Method.md) follows from the sum of the two cubes' counts.
   std::array<std::uint8_t, NumberOfCubeNodes - FirstFaceNode> Holders{};
 };
 

@@ -1222,8 +1222,8 @@ private:
     }
   }
 
-  // Neighbours of junction node w whose materials include all of w's (M3C.md: an edge
-  // node has exactly two), among `neighbours` without `skip`.
+  // Neighbours of junction node w whose materials include all of w's (Documentation/Method.md:
+  // an edge node has exactly two), among `neighbours` without `skip`.
   int Holding(MaterialSet wMaterials, const std::vector<Id>& neighbours, Id skip) const
   {
     int holding = 0;

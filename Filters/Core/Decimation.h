@@ -1,12 +1,12 @@
-// Decimation of a multi-material surface (M3C.md, "Decimation") that keeps the output
-// contract of CONVENTIONS.md: every material stays closed with its topology, junction
-// curves and corner nodes stay, no interface appears or vanishes, no triangle flips or
-// crosses another.
+// Decimation of a multi-material surface (Documentation/Method.md, "Decimation") that keeps
+// the output contract of Documentation/Conventions.md: every material stays closed with its
+// topology, junction curves and corner nodes stay, no interface appears or vanishes, no
+// triangle flips or crosses another.
 //
 // Both methods remove one node per step by moving it onto a neighbour (a half-edge
 // collapse, which re-triangulates the node's hole as a fan from that neighbour) or, for
 // the quadric method, by merging two nodes at a new position:
-// - VertexRemoval (Schroeder-Zarge-Lorensen as in M3C.md): a simple node is judged by its
+// - VertexRemoval (Schroeder-Zarge-Lorensen as in Method.md): a simple node is judged by its
 //   distance to the area-weighted average plane of its triangles, an edge node by its
 //   distance to the segment joining its two junction neighbours; the hole becomes the fan
 //   of best minimum triangle quality among the neighbours allowed below.

@@ -34,7 +34,7 @@ struct MaterialTable
   std::vector<long long> Labels;
   std::uint32_t Background = 0;
   /// Per material: its rank by label with the background last (the output's component
-  /// order, CONVENTIONS.md).
+  /// order, Documentation/Conventions.md).
   std::vector<std::uint32_t> OutputOrder;
   /// Every label present in the image -> its material (the background's for labels not
   /// selected), sorted by label.

@@ -3,7 +3,7 @@
 //
 // Plain C++, no VTK. In 3D the cells are triangles, in 2D line segments; every cell
 // separates the two materials of its BoundaryLabels pair and is oriented from component 0
-// into component 1 (see shared/CONVENTIONS.md).
+// into component 1 (see Documentation/Conventions.md).
 #ifndef m3c_MeshMeasures_h
 #define m3c_MeshMeasures_h
 

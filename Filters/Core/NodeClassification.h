@@ -1,7 +1,8 @@
-// Node classes of a multi-material surface (M3C.md): a node's material set is the union of
-// the material pairs of the cells around it. Simple: two materials. Edge: three or more,
-// with exactly two neighbours whose sets hold all of the node's materials (the node lies
-// on a junction curve). Corner: any other node with three or more materials.
+// Node classes of a multi-material surface (Documentation/Method.md, "Node classes"): a
+// node's material set is the union of the material pairs of the cells around it. Simple:
+// two materials. Edge: three or more, with exactly two neighbours whose sets hold all of the
+// node's materials (the node lies on a junction curve). Corner: any other node with three
+// or more materials.
 // Shared by the extractor, the smoothing and the decimation filters. Plain C++.
 #ifndef m3c_NodeClassification_h
 #define m3c_NodeClassification_h

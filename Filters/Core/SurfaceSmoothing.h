@@ -1,5 +1,5 @@
-// Junction-aware smoothing of a multi-material surface (M3C.md, "Smoothing"), no VTK
-// pipeline.
+// Junction-aware smoothing of a multi-material surface (Documentation/Method.md,
+// "Smoothing"), no VTK pipeline.
 //
 // Points move, cells never change. Both methods are built on one averaging operator W:
 // a free point goes to the mean of its stencil (a simple node's neighbours, an edge

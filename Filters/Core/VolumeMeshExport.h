@@ -1,7 +1,7 @@
 // From a multi-material surface to the input of a tetrahedral mesher.
 //
 // Plain C++, no VTK. The surface is the output of vtkMultiMaterialMarchingCubes (or of a
-// filter that keeps its contract, shared/CONVENTIONS.md): triangles over shared points,
+// filter that keeps its contract, Documentation/Conventions.md): triangles over shared points,
 // each separating the two materials of its BoundaryLabels pair and oriented from
 // component 0 into component 1. BuildPiecewiseLinearComplex() turns it into a
 // piecewise-linear complex (PLC): every triangle once, tagged with a facet marker that

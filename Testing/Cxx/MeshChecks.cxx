@@ -1145,8 +1145,9 @@ PointIncidence BuildIncidence(
   return incidence;
 }
 
-// M3C.md's classes: 2 materials simple (0); 3+ materials with exactly two neighbours (over
-// a cell edge) whose material sets contain all of them edge (1); otherwise corner (2).
+// The node classes of Documentation/Method.md: 2 materials simple (0); 3+ materials with
+// exactly two neighbours (over a cell edge) whose material sets contain all of them edge
+// (1); otherwise corner (2).
 // -1 for a point with fewer than two materials, which has no class.
 std::vector<int> ReferenceNodeTypes(const CellList& cells, const PointIncidence& incidence)
 {

@@ -1,4 +1,4 @@
-// Test-side checkers of the output contract in shared/CONVENTIONS.md.
+// Test-side checkers of the output contract in Documentation/Conventions.md.
 //
 // Written independently of the filters so that a test does not grade a filter with the
 // filter's own logic: the node classification, the closure check and the intersection
@@ -64,10 +64,10 @@ struct InvariantReport
   std::vector<m3c::MaterialMeasure> materials; // from MeasureMaterials
 };
 
-/// Checks the invariants every filter output keeps (shared/CONVENTIONS.md): triangles
+/// Checks the invariants every filter output keeps (Documentation/Conventions.md): triangles
 /// only or segments only; BoundaryLabels (2 components, comp0 != comp1, comp0 < comp1
 /// unless comp1 is the background, comp0 never the background); NodeType (unsigned char)
-/// equal to an independent classification after M3C.md; when expectClosed, every
+/// equal to an independent classification after Documentation/Method.md; when expectClosed, every
 /// non-background material closed, consistently oriented and of positive volume; no
 /// duplicate or degenerate cells, no coincident or unused points; and when
 /// checkIntersections (3D), no improperly intersecting triangles.

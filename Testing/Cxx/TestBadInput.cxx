@@ -1,7 +1,7 @@
 // The bad-input matrix of vtkMultiMaterialMarchingCubes and of the surface filters
 // (vtkMultiMaterialSmooth, vtkMultiMaterialDecimate): every degenerate, extreme or malformed input
-// either gives an output that keeps the contract of CONVENTIONS.md or a clear error (an ErrorEvent,
-// RequestData failing, an empty output), never a crash or hang.
+// either gives an output that keeps the contract of Documentation/Conventions.md or a clear
+// error (an ErrorEvent, RequestData failing, an empty output), never a crash or hang.
 #include "MeshChecks.h"
 #include "vtkMultiMaterialDecimate.h"
 #include "vtkMultiMaterialMarchingCubes.h"

@@ -1,5 +1,5 @@
 // vtkMultiMaterialDecimate and its core (Decimation.h): the output contract of
-// CONVENTIONS.md after decimation, what decimation must keep (material pairs, each
+// Documentation/Conventions.md after decimation, what decimation must keep (material pairs, each
 // material's components and Euler characteristic, corner nodes, distance to the input),
 // thread independence, the atlases, the phantoms' baselines and bad input.
 #include "BaselineCompare.h"

@@ -1,6 +1,6 @@
 // vtkMultiMaterialMarchingCubes on synthetic label images: the output contract of
-// CONVENTIONS.md on random volumes and planes, thread-count independence, streaming by
-// blocks, properties, label types and errors.
+// Documentation/Conventions.md on random volumes and planes, thread-count independence,
+// streaming by blocks, properties, label types and errors.
 #include "BaselineCompare.h"
 #include "MeshChecks.h"
 #include "NodeClassification.h"

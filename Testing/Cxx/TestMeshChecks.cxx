@@ -373,7 +373,7 @@ bool HasProblem(const mmtest::InvariantReport& report, const std::string& fragme
 
 // Voxel boundary surface of a label volume (grid-vertex coordinates, one quad per face
 // between different labels, the outside counting as the background), oriented and labelled
-// per CONVENTIONS.md. Each quad is split along the diagonal from its first corner.
+// per Documentation/Conventions.md. Each quad is split along the diagonal from its first corner.
 MeshSpec VoxelSurface(int nx, int ny, int nz, const std::function<long long(int, int, int)>& label,
   long long background)
 {

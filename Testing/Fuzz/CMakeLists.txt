@@ -1,5 +1,5 @@
 # libFuzzer harnesses (clang only): bytes -> label cubes / small volumes / images / image
-# files -> the core and the filter, aborting on any violation of CONVENTIONS.md. ctest
+# files -> the core and the filter, aborting on any violation of Documentation/Conventions.md. ctest
 # runs each for a bounded time on a copy of its seed corpus and replays the stored
 # regression inputs. See README.md for the build line.
 if (NOT MULTIMATERIAL_BUILD_FUZZERS)

@@ -1,8 +1,9 @@
 // libFuzzer harness of the algorithm core (no pipeline): bytes -> one cube, one square, a
 // small volume or a small plane of material indices. Checks the case properties that
 // TestCubeCases checks exhaustively (here also on raw, uncompressed ranks) and, for the
-// sweep, the mesh invariants of CONVENTIONS.md and the node classes of M3C.md. A violation prints
-// what failed and aborts, so that libFuzzer keeps the input.
+// sweep, the mesh invariants of Documentation/Conventions.md and the node classes of
+// Documentation/Method.md. A violation prints what failed and aborts, so that libFuzzer
+// keeps the input.
 #include "ByteStream.h"
 #include "CaseChecks.h"
 #include "CubeCases.h"

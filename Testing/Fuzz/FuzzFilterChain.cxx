@@ -3,7 +3,7 @@
 // mirrored direction matrix) and random properties of vtkMultiMaterialMarchingCubes,
 // then sometimes vtkMultiMaterialSmooth and sometimes vtkMultiMaterialDecimate with random
 // settings. Either the extractor fails with an error and an empty output, or every output
-// keeps every invariant of CONVENTIONS.md (mmtest::CheckInvariants), what its filter
+// keeps every invariant of Documentation/Conventions.md (mmtest::CheckInvariants), what its filter
 // promises besides, and is the same with sequential execution.
 #include "ByteStream.h"
 #include "DecimationChecks.h"
