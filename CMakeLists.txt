@@ -6,6 +6,8 @@
 # - the plugin tree (MULTIMATERIAL_BUILD_PARAVIEW_PLUGIN=ON): the ParaView 5.11 plugin of
 #   Plugin/, which builds the module against ParaView's own VTK 9.2, and its tests.
 # Inside a VTK source tree the top-level vtk.module makes this a remote module instead.
+#
+# SPDX-License-Identifier: BSD-3-Clause
 cmake_minimum_required(VERSION 3.16)
 
 if (NOT CMAKE_SOURCE_DIR STREQUAL CMAKE_CURRENT_SOURCE_DIR)
