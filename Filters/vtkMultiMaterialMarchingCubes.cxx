@@ -375,6 +375,14 @@ vtkMultiMaterialMarchingCubes::vtkMultiMaterialMarchingCubes()
 
 vtkMultiMaterialMarchingCubes::~vtkMultiMaterialMarchingCubes() = default;
 
+bool vtkMultiMaterialMarchingCubes::LabelArrayNamed()
+{
+  vtkInformation* chosen = this->GetInputArrayInformation(0);
+  const char* name =
+    chosen->Has(vtkDataObject::FIELD_NAME()) ? chosen->Get(vtkDataObject::FIELD_NAME()) : nullptr;
+  return name && *name;
+}
+
 namespace
 {
 // The label lists behind the priority and selection properties; true when changed.
@@ -549,6 +557,11 @@ int vtkMultiMaterialMarchingCubes::RequestData(
   }
 
   vtkDataArray* scalars = this->GetInputArrayToProcess(0, inputVector);
+  if (!scalars && !this->LabelArrayNamed())
+  {
+    // ParaView sets an empty name when the proxy is made before the input has arrays.
+    scalars = input->GetPointData()->GetScalars();
+  }
   if (!scalars)
   {
     vtkErrorMacro("No label array: the input has no point scalars, or the array chosen with "

@@ -28,6 +28,10 @@
  * extent: a block of the image gives exactly its part of the whole-image surface, with
  * closing faces only on the borders of the whole extent.
  *
+ * The labels are the input's active point scalars unless SetInputArrayToProcess names
+ * another point array; an empty name (what ParaView sets when the filter is made before
+ * its input has arrays) means the active scalars too.
+ *
  * The work is threaded with vtkSMPTools and the output is identical for any number of
  * threads.
  */
@@ -135,6 +139,9 @@ protected:
   int NumberOfMaterials = 0;
 
 private:
+  // True when SetInputArrayToProcess chose the label array by a non-empty name.
+  bool LabelArrayNamed();
+
   vtkMultiMaterialMarchingCubes(const vtkMultiMaterialMarchingCubes&) = delete;
   void operator=(const vtkMultiMaterialMarchingCubes&) = delete;
 };

@@ -2,6 +2,7 @@
 // (vtkMultiMaterialSmooth, vtkMultiMaterialDecimate): every degenerate, extreme or malformed input
 // either gives an output that keeps the contract of CONVENTIONS.md or a clear error (an ErrorEvent,
 // RequestData failing, an empty output), never a crash or hang.
+#include "BaselineCompare.h"
 #include "MeshChecks.h"
 #include "vtkMultiMaterialDecimate.h"
 #include "vtkMultiMaterialMarchingCubes.h"
@@ -605,10 +606,27 @@ TEST_F(BadInput, SelectedArray)
   ExpectError(Extract(image,
     [](auto* f)
     { f->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "missing"); }));
+  // An empty name, as ParaView sets it when the filter is made before the input has
+  // arrays, means the active scalars: here the junk, which gives an error.
+  ExpectError(Extract(image,
+    [](auto* f) { f->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, ""); }));
   // A cell array of the right name is not a point label array.
   ExpectError(Extract(image,
     [](auto* f)
     { f->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_CELLS, "tissue"); }));
+}
+
+// An empty array name means the active scalars: the same surface as by default.
+TEST_F(BadInput, EmptyArrayNameMeansTheActiveScalars)
+{
+  auto image = ThreeBoxes<vtkTypeInt32Array>(1, 2, 3);
+  const auto byDefault = Extract(image);
+  const auto unnamed = Extract(image,
+    [](auto* f) { f->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, ""); });
+  ExpectContract(unnamed, 0, { 0, 1, 2, 3 });
+  EXPECT_EQ(mmtest::CompareMeshes(unnamed.Mesh, byDefault.Mesh, 0.0, { "BoundaryLabels" },
+              { "NodeType" }),
+    "");
 }
 
 // ---- Many materials ------------------------------------------------------------------

@@ -5,7 +5,9 @@ Usage: pvbatch test_plugin_reader.py PLUGIN ATLAS COUNTS WORK_DIR
 Reads the compressed atlas itself (ParaView's own NIfTI reader takes uncompressed files
 only), meshes it with the stored counts of the C++ suite and every material closed, and
 refuses a NIfTI file with an unknown datatype - which VTK's NIfTI reader runs off its
-type table on - with one error and an empty output, the process going on.
+type table on - with one error and an empty output, the process going on. The extractor
+made on a reader that has not run yet (its label-array list empty, the name ParaView
+sets empty) meshes the active scalars, as an updated one does.
 """
 
 import gzip
@@ -30,6 +32,11 @@ triangles, points = stored_counts(counts_file, atlas)
 assert surface.GetNumberOfCells() == triangles and surface.GetNumberOfPoints() == points, (
     surface.GetNumberOfCells(), surface.GetNumberOfPoints())
 assert not any(open_edges_by_material(surface).values())
+
+fresh = simple.MultiMaterialImageReader(FileName=atlas)
+early = servermanager.Fetch(simple.MultiMaterialMarchingCubes(Input=fresh))
+assert early.GetNumberOfCells() == triangles and early.GetNumberOfPoints() == points, (
+    early.GetNumberOfCells(), early.GetNumberOfPoints())
 
 # The atlas' header with the datatype patched to one the reader does not know.
 with gzip.open(atlas, "rb") as stream:
