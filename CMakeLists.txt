@@ -5,7 +5,8 @@
 #   installed VTK (Debian's VTK 9.1), its Python package, the m3c tool and the tests;
 # - the plugin tree (MULTIMATERIAL_BUILD_PARAVIEW_PLUGIN=ON): the ParaView 5.11 plugin of
 #   Plugin/, which builds the module against ParaView's own VTK 9.2, and its tests.
-# Inside a VTK source tree the top-level vtk.module makes this a remote module instead.
+# Inside a VTK source tree the top-level vtk.module (a link to Filters/vtk.module, so the
+# two cannot differ) makes this a remote module instead.
 #
 # SPDX-License-Identifier: BSD-3-Clause
 cmake_minimum_required(VERSION 3.16)

@@ -5,3 +5,10 @@ add_test(NAME repository_markdown_references
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_markdown_references.py
     ${PROJECT_SOURCE_DIR})
 set_tests_properties(repository_markdown_references PROPERTIES TIMEOUT 60 SKIP_RETURN_CODE 77)
+
+# One vtk.module, naming every VTK module that the sources include (the installed VTK
+# lists each module's headers).
+add_test(NAME repository_module_dependencies
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_module_dependencies.py
+    ${PROJECT_SOURCE_DIR} "${VTK_DIR}/VTK-vtk-module-properties.cmake")
+set_tests_properties(repository_module_dependencies PROPERTIES TIMEOUT 60)
