@@ -47,7 +47,15 @@ vtk_module_autoinit(
     VTK::FiltersGeneral
     VTK::IOImage
     VTK::IOXML)
-gtest_discover_tests(MultiMaterialTests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
+# The sanitizer build runs 5-10 times slower: the exhaustive case test
+# (CubeCases.AllWeakOrderingsCloseEveryMaterial) took 900 s there under load.
+if (CMAKE_CXX_FLAGS MATCHES "-fsanitize=address")
+  set(multimaterial_test_timeout 1800)
+else ()
+  set(multimaterial_test_timeout 900)
+endif ()
+gtest_discover_tests(MultiMaterialTests DISCOVERY_TIMEOUT 60
+  PROPERTIES TIMEOUT ${multimaterial_test_timeout})
 
 add_subdirectory(Repository)
 add_subdirectory(Tool)

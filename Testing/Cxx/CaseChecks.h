@@ -207,17 +207,18 @@ inline std::string CubeCaseProblem(
     {
       continue;
     }
-    std::set<int> atNode, onFace;
+    // Sets of the ranks 0 to 7 as bit masks: this runs for every one of the 545,835 cubes.
+    unsigned atNode = 0, onFace = 0;
     for (const auto& t : cube.Triangles)
     {
       if (t.Node[0] == node || t.Node[1] == node || t.Node[2] == node)
       {
-        atNode.insert({ t.From, t.To });
+        atNode |= (1u << t.From) | (1u << t.To);
       }
     }
     for (const int corner : m3c::CubeFaceCorners(face))
     {
-      onFace.insert(r[corner]);
+      onFace |= 1u << r[corner];
     }
     if (atNode != onFace)
     {

@@ -1017,7 +1017,13 @@ TEST(FindIntersectingTriangles, MillionTriangleVoxelBallIsClean)
   std::cout << "[ timing ] voxel ball intersection search (exact test): " << searchSeconds << " s"
             << std::endl;
   EXPECT_TRUE(pairs.empty());
+  // A bound against a search gone quadratic (hours), not a speed test; the sanitizer
+  // build is 5-10 times slower (22.7 s there under load).
+#if defined(__SANITIZE_ADDRESS__)
+  EXPECT_LT(searchSeconds, 120.0);
+#else
   EXPECT_LT(searchSeconds, 20.0);
+#endif
 
   start = std::chrono::steady_clock::now();
   const mmtest::InvariantReport report = mmtest::CheckInvariants(mesh, 0);
