@@ -54,8 +54,8 @@ std::string NiftiHeaderProblem(const std::string& path)
     return "unsupported or damaged NIfTI-2 signature";
   }
   const unsigned char* magic = header + 344;
-  const bool nifti1 = magic[0] == 'n' && (magic[1] == '+' || magic[1] == 'i') &&
-    magic[2] == '1' && magic[3] == '\0';
+  const bool nifti1 =
+    magic[0] == 'n' && (magic[1] == '+' || magic[1] == 'i') && magic[2] == '1' && magic[3] == '\0';
   if (read < (nifti2 ? nifti2Size : nifti1Size))
   {
     return "truncated NIfTI header";
@@ -75,9 +75,7 @@ std::string NiftiHeaderProblem(const std::string& path)
   };
   // The layouts differ: dim[8] is int16 from byte 40 (NIfTI-1, Analyze) or int64 from 16.
   auto dimension = [&](int i)
-  {
-    return nifti2 ? field(16 + 8 * i, std::int64_t()) : field(40 + 2 * i, std::int16_t());
-  };
+  { return nifti2 ? field(16 + 8 * i, std::int64_t()) : field(40 + 2 * i, std::int16_t()); };
   swap = dimension(0) < 0 || dimension(0) > 7; // NIFTI_NEEDS_SWAP, as the reader decides
   if (field(0, std::int32_t()) != (nifti2 ? nifti2Size : nifti1Size))
   {
@@ -101,9 +99,9 @@ std::string NiftiHeaderProblem(const std::string& path)
   }
 
   // The datatypes vtkNIFTIImageReader maps to VTK types, with their bits per voxel.
-  static constexpr int datatypeBits[][2] = { { 2, 8 }, { 4, 16 }, { 8, 32 }, { 16, 32 },
-    { 32, 64 }, { 64, 64 }, { 128, 24 }, { 256, 8 }, { 512, 16 }, { 768, 32 }, { 1024, 64 },
-    { 1280, 64 }, { 1792, 128 }, { 2304, 32 } };
+  static constexpr int datatypeBits[][2] = { { 2, 8 }, { 4, 16 }, { 8, 32 }, { 16, 32 }, { 32, 64 },
+    { 64, 64 }, { 128, 24 }, { 256, 8 }, { 512, 16 }, { 768, 32 }, { 1024, 64 }, { 1280, 64 },
+    { 1792, 128 }, { 2304, 32 } };
   const int datatype = field(nifti2 ? 12 : 70, std::int16_t());
   const int bitpix = field(nifti2 ? 14 : 72, std::int16_t());
   const auto type = std::find_if(std::begin(datatypeBits), std::end(datatypeBits),

@@ -7,7 +7,6 @@
 #include <vtkImageData.h>
 #include <vtkPolyData.h>
 
-
 #ifndef M3C_VERSION
 #define M3C_VERSION "unknown"
 #endif

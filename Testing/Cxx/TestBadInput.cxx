@@ -609,7 +609,8 @@ TEST_F(BadInput, SelectedArray)
   // An empty name, as ParaView sets it when the filter is made before the input has
   // arrays, means the active scalars: here the junk, which gives an error.
   ExpectError(Extract(image,
-    [](auto* f) { f->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, ""); }));
+    [](auto* f)
+    { f->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, ""); }));
   // A cell array of the right name is not a point label array.
   ExpectError(Extract(image,
     [](auto* f)
@@ -622,10 +623,11 @@ TEST_F(BadInput, EmptyArrayNameMeansTheActiveScalars)
   auto image = ThreeBoxes<vtkTypeInt32Array>(1, 2, 3);
   const auto byDefault = Extract(image);
   const auto unnamed = Extract(image,
-    [](auto* f) { f->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, ""); });
+    [](auto* f)
+    { f->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, ""); });
   ExpectContract(unnamed, 0, { 0, 1, 2, 3 });
-  EXPECT_EQ(mmtest::CompareMeshes(unnamed.Mesh, byDefault.Mesh, 0.0, { "BoundaryLabels" },
-              { "NodeType" }),
+  EXPECT_EQ(
+    mmtest::CompareMeshes(unnamed.Mesh, byDefault.Mesh, 0.0, { "BoundaryLabels" }, { "NodeType" }),
     "");
 }
 
