@@ -341,7 +341,7 @@ struct VolumeSurface<Material>::Internals
   std::vector<Block> Blocks;
   std::vector<int> BlockOfRow; // row j -> block index within a layer
   int BlocksPerLayer = 1;
-  std::size_t NumberOfPoints = 0, NumberOfTriangles = 0;
+  std::size_t NumberOfPoints = 0, NumberOfTriangles = 0, NumberOfSurfaceCubes = 0;
 
   const Block& BlockOf(std::size_t j, std::size_t k) const
   {
@@ -672,6 +672,7 @@ bool VolumeSurface<Material>::Count()
     block.FirstTriangle = d.NumberOfTriangles;
     d.NumberOfPoints += block.Points;
     d.NumberOfTriangles += block.Triangles;
+    d.NumberOfSurfaceCubes += block.Cubes.size();
   }
   return true;
 }
@@ -686,6 +687,12 @@ template <typename Material>
 std::size_t VolumeSurface<Material>::GetNumberOfTriangles() const
 {
   return this->Impl->NumberOfTriangles;
+}
+
+template <typename Material>
+std::size_t VolumeSurface<Material>::GetNumberOfSurfaceCubes() const
+{
+  return this->Impl->NumberOfSurfaceCubes;
 }
 
 template <typename Material>

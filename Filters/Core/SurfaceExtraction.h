@@ -53,6 +53,8 @@ public:
   bool Count();
   std::size_t GetNumberOfPoints() const;
   std::size_t GetNumberOfTriangles() const;
+  /// Cubes with more than one material among their corners, after Count().
+  std::size_t GetNumberOfSurfaceCubes() const;
 
   /// Second pass, after Count(), into caller-allocated arrays: 3 coordinates per point,
   /// 3 point ids per triangle, 2 materials per triangle (component 0, component 1), and
@@ -67,6 +69,19 @@ private:
   struct Internals;
   std::unique_ptr<Internals> Impl;
 };
+
+/// Labels fragmented like the intensities of an MRI or CT rather than a segmentation's:
+/// the surface crosses at least FragmentedMinimumCubes cubes (fewer say little) with more
+/// than FragmentedTrianglesPerCube triangles per cube on average. Measured on real images
+/// (Documentation/MultiMaterialMarchingCubes.md, "Intensity images"): segmentations give
+/// 2.3 to 6.0, T1 templates 14 to 20.
+constexpr std::size_t FragmentedMinimumCubes = 10000;
+constexpr double FragmentedTrianglesPerCube = 10.0;
+inline bool LooksFragmented(std::size_t triangles, std::size_t surfaceCubes)
+{
+  return surfaceCubes >= FragmentedMinimumCubes &&
+    double(triangles) > FragmentedTrianglesPerCube * double(surfaceCubes);
+}
 
 template <typename Material>
 struct PlaneContours
