@@ -32,6 +32,7 @@
 #include <unistd.h>
 
 #include <cmath>
+#include <cstdio>
 #include <memory>
 #include <string>
 #include <type_traits>
@@ -56,6 +57,7 @@ struct Job
   long long Background;
   int PointsType;
   double MemoryLimit; // bytes the output may take
+  bool AllowFragmented;
 };
 
 // The planes of the whole extent's border where nodes lie (half a voxel outside the image
@@ -193,6 +195,22 @@ public:
 private:
   int Axis(int k) const { return this->Work.FlatAxis < 0 ? k : (this->Work.FlatAxis + 1 + k) % 3; }
 
+  // What the first pass found when the labels look like an image's intensities.
+  template <typename Material>
+  std::string FragmentedMessage(const m3c::VolumeSurface<Material>& surface) const
+  {
+    char perCube[32];
+    std::snprintf(perCube, sizeof(perCube), "%.1f",
+      double(surface.GetNumberOfTriangles()) / double(surface.GetNumberOfSurfaceCubes()));
+    return "the labels look like the intensities of an MRI or CT, not a segmentation: " +
+      std::to_string(this->Table.MaterialOfLabel.size()) + " distinct labels would give " +
+      std::to_string(surface.GetNumberOfTriangles()) + " triangles, " + perCube +
+      " per cube the surface crosses (segmentations give at most about 6, this filter "
+      "refuses more than " +
+      std::to_string(static_cast<int>(m3c::FragmentedTrianglesPerCube)) +
+      "); turn AllowFragmentedLabels on (m3c: --allow-fragmented-labels) to mesh them anyway";
+  }
+
   template <typename Value, typename Material>
   bool Mesh(const m3c::LabelBlock<Value>& block)
   {
@@ -264,6 +282,12 @@ private:
       {
         this->Aborted = true;
         return true;
+      }
+      if (!this->Work.AllowFragmented &&
+        m3c::LooksFragmented(surface.GetNumberOfTriangles(), surface.GetNumberOfSurfaceCubes()))
+      {
+        this->Error = this->FragmentedMessage(surface);
+        return false;
       }
       const vtkIdType numberOfTriangles = static_cast<vtkIdType>(surface.GetNumberOfTriangles());
       // Fail before allocating rather than be killed: what the output and the write pass
@@ -612,6 +636,7 @@ int vtkMultiMaterialMarchingCubes::RequestData(
   job.Priority = this->PriorityLabels;
   job.Selected = this->SelectedLabels;
   job.Background = this->BackgroundLabel;
+  job.AllowFragmented = this->AllowFragmentedLabels;
   job.MemoryLimit = this->MaximumOutputMemory > 0
     ? this->MaximumOutputMemory * double(1 << 20)
     : double(sysconf(_SC_AVPHYS_PAGES)) * double(sysconf(_SC_PAGESIZE));
@@ -675,6 +700,7 @@ void vtkMultiMaterialMarchingCubes::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "CloseBoundary: " << (this->CloseBoundary ? "On" : "Off") << "\n";
   os << indent << "OutputPointsPrecision: " << this->OutputPointsPrecision << "\n";
   os << indent << "MaximumOutputMemory: " << this->MaximumOutputMemory << " MiB\n";
+  os << indent << "AllowFragmentedLabels: " << (this->AllowFragmentedLabels ? "On" : "Off") << "\n";
   os << indent << "PriorityLabels:";
   for (const long long label : this->PriorityLabels)
   {

@@ -117,6 +117,22 @@ public:
   vtkGetMacro(MaximumOutputMemory, double);
   ///@}
 
+  ///@{
+  /**
+   * Mesh labels even when they look like the intensities of an MRI or CT rather than a
+   * segmentation (default off). Such an image meshes as hundreds of materials, each
+   * voxel nearly its own region: tens of millions of triangles and gigabytes of memory.
+   * Off, a 3D image whose surface (counted in the first pass, before the output is
+   * allocated) crosses at least 10,000 cubes with more than 10 triangles per cube on
+   * average is refused with an error that gives these figures. Segmentations, even of
+   * small cells meeting at many junctions, give at most about 6; T1 templates 14 to 20.
+   * A piece of a streamed image is judged on its own block.
+   */
+  vtkSetMacro(AllowFragmentedLabels, bool);
+  vtkGetMacro(AllowFragmentedLabels, bool);
+  vtkBooleanMacro(AllowFragmentedLabels, bool);
+  ///@}
+
   /**
    * Number of distinct materials (background included) seen in the last run.
    */
@@ -134,6 +150,7 @@ protected:
   bool CloseBoundary = true;
   int OutputPointsPrecision = DEFAULT_PRECISION;
   double MaximumOutputMemory = 0.0;
+  bool AllowFragmentedLabels = false;
   std::vector<long long> PriorityLabels;
   std::vector<long long> SelectedLabels;
   int NumberOfMaterials = 0;

@@ -167,6 +167,21 @@
         </Documentation>
       </DoubleVectorProperty>
 
+      <IntVectorProperty name="AllowFragmentedLabels"
+                         label="Allow Fragmented Labels"
+                         command="SetAllowFragmentedLabels"
+                         number_of_elements="1"
+                         default_values="0">
+        <BooleanDomain name="bool"/>
+        <Documentation>
+          Mesh labels even when they look like the intensities of an MRI or CT rather
+          than a segmentation. Off (default), a 3D image whose surface crosses at least
+          10,000 cubes with more than 10 triangles per cube (segmentations give at most
+          about 6) is refused with an error after the first pass, before the output is
+          allocated, instead of meshing hundreds of materials into gigabytes.
+        </Documentation>
+      </IntVectorProperty>
+
       <IntVectorProperty name="NumberOfMaterials"
                          command="GetNumberOfMaterials"
                          information_only="1">

@@ -632,7 +632,7 @@ TEST_F(BadInput, EmptyArrayNameMeansTheActiveScalars)
 // ---- Many materials ------------------------------------------------------------------
 
 // Every point its own label (plus an offset, modulo `distinct`): the densest case, every
-// cube holds eight materials.
+// cube holds eight materials. Fragmented on purpose: meshed with AllowFragmentedLabels.
 vtkSmartPointer<vtkImageData> Confetti(int n, int distinct)
 {
   return MakeImage<vtkTypeInt32Array>(n, n, n,
@@ -647,7 +647,8 @@ vtkSmartPointer<vtkImageData> Confetti(int n, int distinct)
 void CheckManyMaterials(int n, int distinct, bool checkIntersections, double timeBound)
 {
   SCOPED_TRACE(std::to_string(distinct) + " labels in " + std::to_string(n) + "^3");
-  const Outcome outcome = Extract(Confetti(n, distinct));
+  const Outcome outcome =
+    Extract(Confetti(n, distinct), [](auto* filter) { filter->AllowFragmentedLabelsOn(); });
   mmtest::InvariantOptions options;
   options.checkIntersections = checkIntersections;
   std::set<long long> expected{ 0 };

@@ -162,7 +162,8 @@ TEST(Extraction, JunctionDenseVolumesKeepTheContractForAnyThreadCount)
 {
   // Hundreds of labels (16-bit materials) in small cells with noise: most surface cubes
   // hold three or more materials, so most nodes are classed from the cube cases' holder
-  // counts, at the grid's borders too when the boundary is left open.
+  // counts, at the grid's borders too when the boundary is left open. The noise makes the
+  // labels as fragmented as an MRI's intensities, which the filter refuses by default.
   const int dims[3] = { 31, 26, 23 };
   const auto labels = RandomLabels(dims, 300, 0.3, 21);
   auto image = MakeImage<vtkTypeUInt16Array>(dims, labels);
@@ -170,6 +171,7 @@ TEST(Extraction, JunctionDenseVolumesKeepTheContractForAnyThreadCount)
   {
     vtkNew<vtkMultiMaterialMarchingCubes> m3c;
     m3c->SetCloseBoundary(closed);
+    m3c->AllowFragmentedLabelsOn();
     vtkSMPTools::Initialize(1);
     const auto one = Extract(image, m3c);
     vtkSMPTools::Initialize(2);

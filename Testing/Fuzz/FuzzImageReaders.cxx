@@ -147,6 +147,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
 
   vtkNew<vtkMultiMaterialMarchingCubes> filter;
   filter->SetInputData(image);
+  // Fuzzed voxels are as fragmented as noise; mesh them rather than stop at the guard.
+  filter->AllowFragmentedLabelsOn();
   filter->Update();
   filter->SetCloseBoundary(false);
   filter->SetSelectedLabel(0, 1);
