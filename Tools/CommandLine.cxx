@@ -289,6 +289,11 @@ void AddExtractionOptions(CLI::App& app, Options& options)
     [&](const std::string& text) { options.Priority = ParseLabelList(text); });
   AddValue(app, "--labels", "a,b,...", "mesh only these labels; the others count as background",
     [&](const std::string& text) { options.Labels = ParseLabelList(text); });
+  AddFlag(app, "--allow-fragmented-labels",
+    "mesh labels that look like the intensities of an MRI\n"
+    "or CT (refused by default: more than 10 triangles per\n"
+    "surface cube, where segmentations give at most about 6)",
+    options.AllowFragmentedLabels);
 }
 
 void AddSmoothingOptions(CLI::App& app, Options& options)
@@ -468,6 +473,7 @@ Options DefaultOptions()
   Options options;
   vtkNew<vtkMultiMaterialMarchingCubes> extract;
   options.Background = extract->GetBackgroundLabel();
+  options.AllowFragmentedLabels = extract->GetAllowFragmentedLabels();
   vtkNew<vtkMultiMaterialSmooth> smooth;
   options.SmoothMethod = smooth->GetSmoothingMethod();
   options.Relaxation = smooth->GetRelaxationFactor();

@@ -50,6 +50,7 @@ struct Options
   long long Background = 0;
   std::vector<long long> Priority;
   std::vector<long long> Labels;
+  bool AllowFragmentedLabels = false;
 
   // vtkMultiMaterialSmooth; SmoothIterations 0 (the tool's default) leaves it out
   int SmoothIterations = 0;

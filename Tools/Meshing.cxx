@@ -82,6 +82,7 @@ MeshResult Mesh(vtkImageData* image, const Options& options)
   vtkNew<vtkMultiMaterialMarchingCubes> extract;
   extract->SetInputData(image);
   extract->SetBackgroundLabel(options.Background);
+  extract->SetAllowFragmentedLabels(options.AllowFragmentedLabels);
   extract->SetNumberOfPriorityLabels(static_cast<int>(options.Priority.size()));
   for (std::size_t i = 0; i < options.Priority.size(); ++i)
   {

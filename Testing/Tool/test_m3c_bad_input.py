@@ -389,6 +389,38 @@ class NonLabelImages(BadInputCase):
         self.assert_error([path, "-o", "OUT"], 1, mentions="background")
 
 
+class IntensityImages(BadInputCase):
+    """An MRI given instead of its segmentation: refused after the extractor's first pass,
+    meshed with --allow-fragmented-labels."""
+
+    T1 = "/usr/share/mricron/templates/ch2.nii.gz"
+
+    def setUp(self):
+        super().setUp()
+        if not os.path.exists(self.T1):
+            self.fail(f"{self.T1} is missing: install Debian's mricron-data")
+
+    def test_t1_template_is_refused(self):
+        line = self.assert_error([self.T1, "-o", "OUT"], 1,
+                                 mentions="--allow-fragmented-labels")
+        self.assertIn("249 distinct labels", line)
+        self.assertIn("83759441 triangles", line)
+        self.assertIn("per cube the surface crosses", line)
+
+    def test_block_of_the_template_is_meshed_when_allowed(self):
+        reader = vtk.vtkNIFTIImageReader()
+        reader.SetFileName(self.T1)
+        reader.Update()
+        nx, ny, nz = reader.GetOutput().GetDimensions()
+        t1 = numpy_support.vtk_to_numpy(reader.GetOutput().GetPointData().GetScalars())
+        block = t1.reshape(nz, ny, nx)[74:106, 92:124, 74:106]  # 32^3 inside the head
+        path = self.input_path("t1-block.vti")
+        write_vti(path, block)
+        self.assert_error([path, "-o", "OUT"], 1, mentions="--allow-fragmented-labels")
+        _, figures = self.assert_surface(path, "--quiet", "--allow-fragmented-labels")
+        self.assertEqual(figures["material_count"], len(set(block.ravel().tolist()) - {0}))
+
+
 class ExtremeButValidImages(BadInputCase):
     def test_one_material_fills_the_volume(self):
         path = self.input_path("full.vti")
@@ -464,7 +496,8 @@ class ExtremeButValidImages(BadInputCase):
                 labels = ((index * 7919) % distinct + 1).astype(np.int32).reshape(n, n, n)
                 path = self.input_path(f"confetti-{distinct}.vti")
                 write_vti(path, labels)
-                _, figures = self.assert_surface(path, "--quiet")
+                # Confetti is fragmented on purpose.
+                _, figures = self.assert_surface(path, "--quiet", "--allow-fragmented-labels")
                 self.assertEqual(figures["material_count"], distinct)
 
     def test_label_lists_naming_absent_labels(self):

@@ -100,6 +100,12 @@ class Defaults(unittest.TestCase):
                 else:
                     self.assertEqual(stated, value, msg=described[option])
 
+    def test_flags_turn_on_what_the_classes_leave_off(self):
+        described = help_by_option()
+        extract = multimaterial.vtkMultiMaterialMarchingCubes()
+        self.assertIn("--allow-fragmented-labels", described)
+        self.assertFalse(extract.GetAllowFragmentedLabels())
+
     def test_smoothing_and_decimation_are_off_by_default_in_the_tool(self):
         described = help_by_option()
         self.assertEqual(tool_default(described["--smooth-iterations"]), "0")
