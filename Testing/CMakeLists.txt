@@ -15,6 +15,7 @@ add_executable(MultiMaterialTests
   Cxx/TestDecimate.cxx
   Cxx/TestExtraction.cxx
   Cxx/TestImages.cxx
+  Cxx/TestIntensityImages.cxx
   Cxx/TestLargeArrays.cxx
   Cxx/TestMaterialRegions.cxx
   Cxx/TestMeshChecks.cxx
