@@ -1,6 +1,6 @@
 # pvbatch tests of the plugin and of the Python package built against ParaView's VTK.
 # ParaView's Python modules come from the unpacked python3-paraview (ParaView_PREFIX_PATH,
-# see Tools/paraview-prefix.sh); pvbatch needs an X display to render, hence xvfb-run;
+# see Scripts/paraview-prefix.sh); pvbatch needs an X display to render, hence xvfb-run;
 # the MPI test runs two ranks.
 find_program(MULTIMATERIAL_PVBATCH pvbatch REQUIRED)
 find_program(MULTIMATERIAL_XVFB_RUN xvfb-run REQUIRED)

@@ -6,7 +6,7 @@
 # MULTIMATERIAL_PARAVIEW=1 makes the tree the ParaView plugin tree instead (build-paraview/
 # in run-tests.sh): it installs the `paraview` package without its recommendations
 # (python3-paraview, recommended, would remove python3-vtk9 and libvtk9-dev) and unpacks
-# ParaView's development files into the tree's prefix/ (Tools/paraview-prefix.sh).
+# ParaView's development files into the tree's prefix/ (Scripts/paraview-prefix.sh).
 set -euo pipefail
 
 source_dir=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
@@ -56,7 +56,7 @@ if command -v ccache >/dev/null; then
 fi
 if [ "${MULTIMATERIAL_PARAVIEW:-0}" = 1 ]; then
   install_missing --no-install-recommends -- paraview openmpi-bin
-  "$source_dir/Tools/paraview-prefix.sh" "$build_dir/prefix"
+  "$source_dir/Scripts/paraview-prefix.sh" "$build_dir/prefix"
   options+=(-DCMAKE_BUILD_TYPE=Release -DMULTIMATERIAL_BUILD_PARAVIEW_PLUGIN=ON
     "-DParaView_DIR=$build_dir/prefix/usr/lib/x86_64-linux-gnu/cmake/paraview-5.11")
 elif [ "${MULTIMATERIAL_FUZZ:-0}" = 1 ]; then

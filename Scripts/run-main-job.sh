@@ -5,7 +5,7 @@
 set -euo pipefail
 
 source_dir=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
-"$source_dir/Tools/setup.sh" m3c
+"$source_dir/Scripts/setup.sh" m3c
 
 output_dir="$source_dir/build/aal"
 mkdir -p "$output_dir"

@@ -7,18 +7,18 @@
 set -euo pipefail
 
 source_dir=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
-"$source_dir/Tools/setup.sh"
+"$source_dir/Scripts/setup.sh"
 (cd "$source_dir/build" && ctest --output-on-failure -j"$(nproc)" --timeout 1200)
 
 MULTIMATERIAL_PARAVIEW=1 MULTIMATERIAL_BUILD_DIR="$source_dir/build-paraview" \
-  "$source_dir/Tools/setup.sh"
+  "$source_dir/Scripts/setup.sh"
 (cd "$source_dir/build-paraview" && ctest --output-on-failure --timeout 1200)
 
 MULTIMATERIAL_SANITIZE=1 MULTIMATERIAL_BUILD_DIR="$source_dir/build-asan" \
-  "$source_dir/Tools/setup.sh" MultiMaterialTests
+  "$source_dir/Scripts/setup.sh" MultiMaterialTests
 (cd "$source_dir/build-asan" && ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 \
   UBSAN_OPTIONS=print_stacktrace=1 ctest --output-on-failure -j"$(nproc)" --timeout 1800)
 
 MULTIMATERIAL_FUZZ=1 MULTIMATERIAL_BUILD_DIR="$source_dir/build-fuzz" \
-  "$source_dir/Tools/setup.sh" FuzzCubeCases FuzzFilterChain FuzzImageReaders
+  "$source_dir/Scripts/setup.sh" FuzzCubeCases FuzzFilterChain FuzzImageReaders
 (cd "$source_dir/build-fuzz" && ctest --output-on-failure -L '^fuzz$' -j"$(nproc)" --timeout 600)
