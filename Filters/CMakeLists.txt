@@ -42,10 +42,12 @@ set(private_sources
   MetaImageHeaderCheck.cxx
   NiftiHeaderCheck.cxx
   NrrdHeaderCheck.cxx
+  PieceGhosts.cxx
   SurfaceInput.cxx
   VtkMessageText.cxx)
 set(private_headers
   ImageHeaderChecks.h
+  PieceGhosts.h
   SurfaceInput.h
   VtkMessageText.h)
 

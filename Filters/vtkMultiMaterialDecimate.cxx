@@ -2,6 +2,7 @@
 
 #include "Decimation.h"
 #include "NodeClassification.h"
+#include "PieceGhosts.h"
 #include "SurfaceInput.h"
 
 #include "vtkCellArray.h"
@@ -16,6 +17,7 @@
 #include "vtkPolyData.h"
 #include "vtkSMPTools.h"
 #include "vtkSmartPointer.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkUnsignedCharArray.h"
 
 #include <algorithm>
@@ -25,6 +27,22 @@
 #include <vector>
 
 vtkStandardNewMacro(vtkMultiMaterialDecimate);
+
+int vtkMultiMaterialDecimate::RequestUpdateExtent(
+  vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  this->Superclass::RequestUpdateExtent(request, inputVector, outputVector);
+  const m3c::PieceRequest piece = m3c::RequestedPiece(outputVector->GetInformationObject(0));
+  if (piece.Pieces > 1 && piece.Piece == 0)
+  {
+    // The first piece decimates the whole surface (the class description says why).
+    vtkInformation* inInfo = inputVector[0]->GetInformationObject(0);
+    inInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER(), 0);
+    inInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES(), 1);
+    inInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_GHOST_LEVELS(), 0);
+  }
+  return 1;
+}
 
 vtkMultiMaterialDecimate::vtkMultiMaterialDecimate() = default;
 vtkMultiMaterialDecimate::~vtkMultiMaterialDecimate() = default;
@@ -76,6 +94,10 @@ int vtkMultiMaterialDecimate::RequestData(
   {
     vtkErrorMacro("Needs a vtkPolyData input.");
     return 0;
+  }
+  if (m3c::RequestedPiece(outputVector->GetInformationObject(0)).Piece > 0)
+  {
+    return 1; // the first piece holds the whole surface
   }
   const vtkIdType numberOfPoints = input->GetNumberOfPoints();
   const vtkIdType triangles = input->GetNumberOfPolys();

@@ -42,6 +42,11 @@
  * Errors (vtkErrorMacro, empty output): no "BoundaryLabels" with 2 components per cell,
  * vertices, strips, polygons other than triangles, or lines mixed with triangles,
  * non-finite points.
+ *
+ * Pieces: the filter does not yet decimate a piece of a distributed surface on its own
+ * (the seams would crack). Asked for one piece of several, it asks its input for the
+ * whole surface on the first piece, decimates it there and gives the other pieces an
+ * empty output, so the gathered result is the serial one (Documentation/Pieces.md).
  */
 
 #ifndef vtkMultiMaterialDecimate_h
@@ -125,6 +130,7 @@ protected:
   ~vtkMultiMaterialDecimate() override;
 
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
   int DecimationMethod = EDGE_COLLAPSE;
   double TargetReduction = 0.9;

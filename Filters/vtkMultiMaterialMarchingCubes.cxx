@@ -2,6 +2,7 @@
 
 #include "LabelGrid.h"
 #include "NodeClassification.h"
+#include "PieceGhosts.h"
 #include "SurfaceExtraction.h"
 #include "SurfaceInput.h"
 
@@ -10,7 +11,6 @@
 #include "vtkCellData.h"
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
-#include "vtkExtentTranslator.h"
 #include "vtkFieldData.h"
 #include "vtkIdTypeArray.h"
 #include "vtkImageData.h"
@@ -249,16 +249,19 @@ private:
         }
       }
       determinant = vtkMath::Determinant3x3(columns[0], columns[1], columns[2]);
+      // Doubled index coordinates of the whole image (a block's start as an offset), so
+      // that blocks compute shared points from the same numbers.
       for (int r = 0; r < 3; ++r)
       {
-        double translation = this->Work.Origin[r];
         for (int k = 0; k < 3; ++k)
         {
-          const int axis = this->Axis(k);
           settings.IndexToWorld[r][k] = 0.5 * columns[k][r];
-          translation += columns[k][r] * (this->Work.Extent[2 * axis] - padLow[k]);
         }
-        settings.IndexToWorld[r][3] = translation;
+        settings.IndexToWorld[r][3] = this->Work.Origin[r];
+      }
+      for (int k = 0; k < 3; ++k)
+      {
+        settings.IndexOffset[k] = 2.0 * (this->Work.Extent[2 * this->Axis(k)] - padLow[k]);
       }
     }
     settings.Mirrored = determinant < 0.0;
@@ -499,28 +502,27 @@ int vtkMultiMaterialMarchingCubes::FillInputPortInformation(int, vtkInformation*
 int vtkMultiMaterialMarchingCubes::RequestUpdateExtent(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
-  // A requested piece is a block of the image. VTK's extent translator splits the point
-  // extent so that neighbouring blocks share the points of their seam: every cube lies in
-  // exactly one block, and seam nodes are placed identically by both.
-  vtkInformation* outInfo = outputVector->GetInformationObject(0);
+  // A requested piece is a block of the image, grown by the requested ghost levels (in
+  // points); neighbouring blocks share the points of their seam, so every cube lies in
+  // exactly one block of ghost level 0, and seam nodes are placed identically by both.
   vtkInformation* inInfo = inputVector[0]->GetInformationObject(0);
   if (!inInfo->Has(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()))
   {
     return 1;
   }
-  const int piece = outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER());
-  const int pieces = outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES());
+  const m3c::PieceRequest request = m3c::RequestedPiece(outputVector->GetInformationObject(0));
   int whole[6], extent[6];
   inInfo->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), whole);
-  std::copy(whole, whole + 6, extent);
-  vtkNew<vtkExtentTranslator> translator;
-  if (pieces > 1 &&
-    !translator->PieceToExtentThreadSafe(
-      piece, pieces, 0, whole, extent, vtkExtentTranslator::BLOCK_MODE, 0))
+  if (!m3c::BlockOfPiece(request, request.GhostLevels, whole, extent))
   {
     extent[1] = extent[0] - 1; // more pieces than the image can be split into
   }
   inInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(), extent, 6);
+  // Exactly this extent: a reader that splits its image into pieces itself (VTK's XML
+  // readers) would otherwise cut its own piece, split along other axes, out of it.
+  inInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER(), 0);
+  inInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES(), 1);
+  inInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_GHOST_LEVELS(), 0);
   return 1;
 }
 
@@ -689,6 +691,15 @@ int vtkMultiMaterialMarchingCubes::RequestData(
   spacing->InsertNextTuple(job.Spacing);
   output->GetFieldData()->AddArray(spacing);
   output->GetFieldData()->AddArray(BorderPlanes(job, wholeExtent, this->CloseBoundary));
+  const m3c::PieceRequest request = m3c::RequestedPiece(outputVector->GetInformationObject(0));
+  int block[6];
+  if (request.Pieces > 1 && request.GhostLevels > 0 &&
+    m3c::BlockOfPiece(request, 0, wholeExtent, block))
+  {
+    m3c::MarkGhostCells(output, input, block, wholeExtent, job.FlatAxis);
+    output->GetInformation()->Set(
+      vtkDataObject::DATA_NUMBER_OF_GHOST_LEVELS(), request.GhostLevels);
+  }
   this->UpdateProgress(1.0);
   return 1;
 }

@@ -1,6 +1,7 @@
 #include "vtkMultiMaterialSmooth.h"
 
 #include "NodeClassification.h"
+#include "PieceGhosts.h"
 #include "SurfaceInput.h"
 #include "SurfaceSmoothing.h"
 
@@ -14,6 +15,7 @@
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkSmartPointer.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkUnsignedCharArray.h"
 
 #include <algorithm>
@@ -21,6 +23,20 @@
 #include <cmath>
 
 vtkStandardNewMacro(vtkMultiMaterialSmooth);
+
+int vtkMultiMaterialSmooth::RequestUpdateExtent(
+  vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  this->Superclass::RequestUpdateExtent(request, inputVector, outputVector);
+  const m3c::PieceRequest piece = m3c::RequestedPiece(outputVector->GetInformationObject(0));
+  if (piece.Pieces > 1)
+  {
+    inputVector[0]->GetInformationObject(0)->Set(
+      vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_GHOST_LEVELS(),
+      piece.GhostLevels + this->GetGhostLevelsNeeded());
+  }
+  return 1;
+}
 
 int vtkMultiMaterialSmooth::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
@@ -168,6 +184,7 @@ int vtkMultiMaterialSmooth::RequestData(
     output->GetPointData()->RemoveArray("NodeType");
     output->GetPointData()->AddArray(computed);
   }
+  m3c::DropGhostCells(output);
   this->UpdateProgress(1.0);
   return 1;
 }

@@ -33,6 +33,15 @@
  * the input's precision; point data "NodeType" is passed on (computed when missing).
  * The work is threaded with vtkSMPTools and the output is identical for any number of
  * threads.
+ *
+ * Pieces: asked for one piece of several (pvbatch or pvserver over MPI ranks, or a
+ * streamed pipeline), the filter asks its input for GetGhostLevelsNeeded() more ghost
+ * levels than requested of it. vtkMultiMaterialMarchingCubes meshes its block grown by
+ * that many voxels and marks the cells of the neighbours' cubes as ghost cells; the
+ * filter smooths them too, so every point of the piece's own cells moves as in the run
+ * on the whole surface, then drops the ghost cells and the points only they used.
+ * Appending the pieces and merging coincident points gives the smoothing of the whole
+ * surface (Documentation/Pieces.md).
  */
 
 #ifndef vtkMultiMaterialSmooth_h
@@ -140,11 +149,21 @@ public:
    */
   vtkGetVector4Macro(PartTimes, double);
 
+  /**
+   * The ghost levels (voxels) a piece needs around it so that its own points move as in
+   * the whole surface: a pass moves a point from neighbours at most one cube away, so
+   * NumberOfIterations levels for the passes, and GuardGhostLevels more for the guards,
+   * which judge final positions a few cells around a point.
+   */
+  int GetGhostLevelsNeeded() const { return this->NumberOfIterations + GuardGhostLevels; }
+  static constexpr int GuardGhostLevels = 8;
+
 protected:
   vtkMultiMaterialSmooth() = default;
   ~vtkMultiMaterialSmooth() override = default;
 
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
   int SmoothingMethod = WINDOWED_SINC;
   int NumberOfIterations = 40;

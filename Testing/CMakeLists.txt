@@ -6,6 +6,7 @@ add_executable(MultiMaterialTests
   Cxx/BaselineCompare.cxx
   Cxx/DecimationChecks.cxx
   Cxx/Filters/TestMultiMaterialImageReader.cxx
+  Cxx/Filters/TestPieces.cxx
   Cxx/MeshChecks.cxx
   Cxx/TestAtlases.cxx
   Cxx/TestBadInput.cxx

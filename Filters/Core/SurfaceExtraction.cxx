@@ -470,6 +470,7 @@ struct VolumeSurface<Material>::Internals
     const std::size_t nx = this->Cubes[0], ny = this->Cubes[1], nz = this->Cubes[2];
     const auto& ownership = Ownership();
     const auto& m = this->Settings.IndexToWorld;
+    const double* offset = this->Settings.IndexOffset;
     const std::uint32_t* order = this->Settings.OutputOrder.data();
     long long ids[NumberOfCubeNodes];
     std::size_t nextTriangle = block.FirstTriangle;
@@ -530,7 +531,9 @@ struct VolumeSurface<Material>::Internals
         {
           const int n = __builtin_ctz(owned);
           const auto& local = ownership.Position[n];
-          const double x = 2.0 * i + local[0], y = 2.0 * j + local[1], z = 2.0 * k + local[2];
+          const double x = 2.0 * i + local[0] + offset[0];
+          const double y = 2.0 * j + local[1] + offset[1];
+          const double z = 2.0 * k + local[2] + offset[2];
           Real* out = points + 3 * ids[n];
           for (int r = 0; r < 3; ++r)
           {
@@ -732,10 +735,12 @@ PlaneContours<Material> ExtractPlaneContours(
     {
       id = static_cast<long long>(result.Points.size() / 3);
       const auto local = SquareNodePosition(node);
-      const double x = 2.0 * i + local[0], y = 2.0 * j + local[1];
+      const double x = 2.0 * i + local[0] + settings.IndexOffset[0];
+      const double y = 2.0 * j + local[1] + settings.IndexOffset[1];
       for (int r = 0; r < 3; ++r)
       {
-        result.Points.push_back(m[r][0] * x + m[r][1] * y + m[r][3]);
+        result.Points.push_back(
+          m[r][0] * x + m[r][1] * y + m[r][2] * settings.IndexOffset[2] + m[r][3]);
       }
     }
     return id;

@@ -27,6 +27,11 @@ struct ExtractionSettings
   /// World position = IndexToWorld * (2i, 2j, 2k, 1) for grid point (i, j, k) of the
   /// material grid: nodes have integer "doubled" index coordinates.
   double IndexToWorld[3][4] = { { 0.5, 0, 0, 0 }, { 0, 0.5, 0, 0 }, { 0, 0, 0.5, 0 } };
+  /// Added to the doubled index coordinates before IndexToWorld: where the grid's first
+  /// point lies in the doubled index space of the whole image. A block of the image then
+  /// places a point it shares with a neighbour from the same numbers, so bit for bit where
+  /// the neighbour and the whole image do.
+  double IndexOffset[3] = { 0, 0, 0 };
   /// Per material: its place in the output's component order. A boundary's component 0
   /// is the material with the smaller value, and triangles are oriented from it.
   std::vector<std::uint32_t> OutputOrder;
@@ -92,7 +97,7 @@ struct PlaneContours
 };
 
 /// M3S over a plane of dims[0] x dims[1] materials (u fastest); IndexToWorld maps
-/// (2u, 2v, 0). Segments a -> b are oriented so that (b - a) x n points from component 0
+/// (2u, 2v, 0) + IndexOffset. Segments a -> b are oriented so that (b - a) x n points from component 0
 /// into component 1, n being the world image of the third index axis (flipped when
 /// Mirrored). Serial: planes are small.
 template <typename Material>

@@ -1,10 +1,11 @@
-"""mpirun -np N pvbatch: every rank meshes its piece of the atlas; the gathered pieces,
-with their seam points merged, must be the serial surface.
+"""mpirun -np N pvbatch: every rank meshes and smooths its piece of the atlas; the
+gathered pieces, with their seam points merged, must be the serial surface and the
+serial smoothing; decimation gives the serial result on the first rank.
 
 Usage: mpirun -np N pvbatch test_plugin_mpi.py PLUGIN WORK_DIR
 
 WORK_DIR holds the serial test's atlas image (atlas.vti, read in pieces by ParaView's
-XML reader) and its surface (serial.vtp).
+XML reader) and its surfaces (serial.vtp, serial-smoothed.vtp, serial-decimated.vtp).
 """
 
 import os
@@ -22,37 +23,67 @@ assert ranks > 1, "run under mpirun with several ranks"
 simple.LoadPlugin(plugin, remote=False)
 image = simple.XMLImageDataReader(FileName=[os.path.join(work_dir, "atlas.vti")])
 image.UpdatePipeline()  # the label array list needs the data
+
+
+def serial_surface(name):
+    reader = vtkXMLPolyDataReader()
+    reader.SetFileName(os.path.join(work_dir, name))
+    reader.Update()
+    assert reader.GetOutput().GetNumberOfCells() > 0, name
+    return reader.GetOutput()
+
+
+def gathered(proxy):
+    """The ranks' pieces of proxy's output, appended with their seam points merged, and
+    the number of cells of each piece."""
+    proxy.UpdatePipeline()
+    pieces = vtkAppendPolyData()
+    for rank in range(ranks):
+        pieces.AddInputData(servermanager.Fetch(proxy, rank))
+    pieces.Update()
+    merge = vtkCleanPolyData()  # the pieces share the points of their seams
+    merge.SetInputConnection(pieces.GetOutputPort())
+    merge.PointMergingOn()
+    merge.SetTolerance(0.0)
+    merge.Update()
+    return merge.GetOutput(), [pieces.GetInput(rank).GetNumberOfCells() for rank in range(ranks)]
+
+
+def assert_same_surface(merged, serial, what):
+    assert merged.GetNumberOfPoints() == serial.GetNumberOfPoints(), (
+        what, merged.GetNumberOfPoints(), serial.GetNumberOfPoints())
+    assert set(np.unique(boundary_labels(merged))) == set(np.unique(boundary_labels(serial)))
+    open_edges = open_edges_by_material(merged)
+    assert not any(open_edges.values()), (what, open_edges)
+    merged_points, merged_triangles = canonical_triangles(merged)
+    serial_points, serial_triangles = canonical_triangles(serial)
+    np.testing.assert_array_equal(merged_points, serial_points, err_msg=what)
+    np.testing.assert_array_equal(merged_triangles, serial_triangles, err_msg=what)
+    return len(open_edges) - 1
+
+
 m3c = simple.MultiMaterialMarchingCubes(Input=image)
-m3c.UpdatePipeline()
-
-serial_reader = vtkXMLPolyDataReader()
-serial_reader.SetFileName(os.path.join(work_dir, "serial.vtp"))
-serial_reader.Update()
-serial = serial_reader.GetOutput()
-assert serial.GetNumberOfCells() > 0
-
-pieces = vtkAppendPolyData()
-for rank in range(ranks):
-    pieces.AddInputData(servermanager.Fetch(m3c, rank))
-pieces.Update()
-piece_cells = [pieces.GetInput(rank).GetNumberOfCells() for rank in range(ranks)]
+serial = serial_surface("serial.vtp")
+merged, piece_cells = gathered(m3c)
 assert all(0 < cells < serial.GetNumberOfCells() for cells in piece_cells), piece_cells
 assert sum(piece_cells) == serial.GetNumberOfCells(), (piece_cells, serial.GetNumberOfCells())
-
-merge = vtkCleanPolyData()  # the pieces share the points of their seams
-merge.SetInputConnection(pieces.GetOutputPort())
-merge.PointMergingOn()
-merge.SetTolerance(0.0)
-merge.Update()
-merged = merge.GetOutput()
-
-assert merged.GetNumberOfPoints() == serial.GetNumberOfPoints()
-assert set(np.unique(boundary_labels(merged))) == set(np.unique(boundary_labels(serial)))
-open_edges = open_edges_by_material(merged)
-assert not any(open_edges.values()), open_edges
-merged_points, merged_triangles = canonical_triangles(merged)
-serial_points, serial_triangles = canonical_triangles(serial)
-np.testing.assert_array_equal(merged_points, serial_points)
-np.testing.assert_array_equal(merged_triangles, serial_triangles)
+regions = assert_same_surface(merged, serial, "extraction")
 print(f"{ranks} ranks, pieces of {piece_cells} triangles: merged = serial "
-      f"({len(serial_triangles)} triangles, {len(open_edges) - 1} closed regions)")
+      f"({serial.GetNumberOfCells()} triangles, {regions} closed regions)")
+
+# Smoothing in pieces, each rank with ghost layers as deep as the run: the same points,
+# bit for bit, as the serial smoothing (Documentation/Pieces.md).
+smooth = simple.MultiMaterialSmooth(Input=m3c)
+merged, piece_cells = gathered(smooth)
+assert all(0 < cells < serial.GetNumberOfCells() for cells in piece_cells), piece_cells
+assert sum(piece_cells) == serial.GetNumberOfCells(), piece_cells
+assert_same_surface(merged, serial_surface("serial-smoothed.vtp"), "smoothing")
+print(f"smoothed pieces of {piece_cells} triangles: merged = serial smoothing")
+
+# Decimation: the whole surface on the first rank, the others empty.
+decimate = simple.MultiMaterialDecimate(Input=smooth)
+merged, piece_cells = gathered(decimate)
+serial_decimated = serial_surface("serial-decimated.vtp")
+assert piece_cells[0] == serial_decimated.GetNumberOfCells() and not any(piece_cells[1:]), piece_cells
+assert_same_surface(merged, serial_decimated, "decimation")
+print(f"decimated pieces of {piece_cells} triangles: the serial decimation")

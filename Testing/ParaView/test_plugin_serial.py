@@ -82,6 +82,7 @@ smooth = simple.MultiMaterialSmooth(Input=m3c)
 assert smooth.SmoothingMethod == "Windowed Sinc" and smooth.NumberOfIterations == 40
 assert smooth.ConstrainMotion == 1 and smooth.ConstraintDistance == 0
 smoothed = servermanager.Fetch(smooth)
+simple.SaveData(os.path.join(work_dir, "serial-smoothed.vtp"), proxy=smooth)  # for the MPI test
 assert smoothed.GetNumberOfCells() == surface.GetNumberOfCells()
 assert np.array_equal(boundary_labels(smoothed), pairs)
 assert not any(open_edges_by_material(smoothed).values())
@@ -95,6 +96,7 @@ decimate = simple.MultiMaterialDecimate(Input=smooth)
 assert decimate.DecimationMethod == "Edge Collapse" and abs(decimate.TargetReduction - 0.9) < 1e-12
 assert decimate.PreventIntersections == 1
 decimated = servermanager.Fetch(decimate)
+simple.SaveData(os.path.join(work_dir, "serial-decimated.vtp"), proxy=decimate)
 decimate.UpdatePropertyInformation()
 reached = decimate.GetProperty("AchievedReduction").GetElement(0)
 # The last step may take a few triangles more than the target leaves (a junction edge's).

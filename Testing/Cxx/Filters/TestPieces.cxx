@@ -1,0 +1,316 @@
+// The filters on pieces of a distributed surface (Documentation/Pieces.md): ghost cells
+// of the extractor's blocks, and smoothing that moves every point of a piece as the run
+// on the whole surface does; decimation of the whole surface on the first piece.
+#include "../TestImages.h"
+#include "vtkMultiMaterialDecimate.h"
+#include "vtkMultiMaterialMarchingCubes.h"
+#include "vtkMultiMaterialSmooth.h"
+
+#include <vtkArrayCalculator.h>
+#include <vtkCellArray.h>
+#include <vtkCellData.h>
+#include <vtkDataSetAttributes.h>
+#include <vtkNew.h>
+#include <vtkPointData.h>
+#include <vtkPolyData.h>
+#include <vtkSmartPointer.h>
+#include <vtkTypeInt32Array.h>
+#include <vtkUnsignedCharArray.h>
+#include <vtkXMLImageDataReader.h>
+#include <vtkXMLImageDataWriter.h>
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <map>
+#include <set>
+#include <string>
+
+namespace
+{
+using Position = std::array<double, 3>;
+// A cell by the extractor's positions of its points (sorted) and its two labels.
+using CellKey = std::pair<std::vector<Position>, std::array<long long, 2>>;
+
+// The extractor's position of every point: the array "Original" where the pipeline
+// computed it before smoothing, else the points themselves.
+Position OriginalPosition(vtkPolyData* mesh, vtkIdType point)
+{
+  Position p;
+  if (vtkDataArray* original = mesh->GetPointData()->GetArray("Original"))
+  {
+    original->GetTuple(point, p.data());
+  }
+  else
+  {
+    mesh->GetPoint(point, p.data());
+  }
+  return p;
+}
+
+std::vector<CellKey> CellKeys(vtkPolyData* mesh, bool ghosts)
+{
+  std::vector<CellKey> keys;
+  vtkDataArray* labels = mesh->GetCellData()->GetArray("BoundaryLabels");
+  auto* ghost = vtkUnsignedCharArray::SafeDownCast(
+    mesh->GetCellData()->GetAbstractArray(vtkDataSetAttributes::GhostArrayName()));
+  vtkCellArray* cells = mesh->GetPolys();
+  vtkNew<vtkIdList> ids;
+  for (vtkIdType c = 0; c < cells->GetNumberOfCells(); ++c)
+  {
+    const bool isGhost = ghost && (ghost->GetValue(c) & vtkDataSetAttributes::DUPLICATECELL);
+    if (isGhost != ghosts)
+    {
+      continue;
+    }
+    cells->GetCellAtId(c, ids);
+    CellKey key;
+    for (vtkIdType v = 0; v < ids->GetNumberOfIds(); ++v)
+    {
+      key.first.push_back(OriginalPosition(mesh, ids->GetId(v)));
+    }
+    std::sort(key.first.begin(), key.first.end());
+    key.second = { static_cast<long long>(labels->GetComponent(c, 0)),
+      static_cast<long long>(labels->GetComponent(c, 1)) };
+    keys.push_back(key);
+  }
+  return keys;
+}
+
+// Random labels on a rotated, anisotropic grid with an offset origin, so that the
+// pieces' blocks are found from world coordinates the way real images need.
+vtkSmartPointer<vtkImageData> RandomVolume(unsigned seed)
+{
+  const int dims[3] = { 24, 21, 64 };
+  return mmtest::MakeImage<vtkTypeInt32Array>(
+    dims, mmtest::RandomLabels(dims, 7, 0.05, seed), mmtest::Rotated(seed % 2 == 0));
+}
+
+// The extractor, then its positions kept as point data "Original", then the smoother.
+struct SmoothingPipeline
+{
+  vtkNew<vtkMultiMaterialMarchingCubes> Extract;
+  vtkNew<vtkArrayCalculator> KeepPositions;
+  vtkNew<vtkMultiMaterialSmooth> Smooth;
+
+  SmoothingPipeline(vtkImageData* image, int iterations)
+  {
+    this->Extract->SetInputData(image);
+    this->KeepPositions->SetInputConnection(this->Extract->GetOutputPort());
+    this->KeepPositions->AddCoordinateVectorVariable("p", 0, 1, 2);
+    this->KeepPositions->SetFunction("p");
+    this->KeepPositions->SetResultArrayName("Original");
+    this->KeepPositions->SetResultArrayType(VTK_DOUBLE);
+    this->Smooth->SetInputConnection(this->KeepPositions->GetOutputPort());
+    this->Smooth->SetNumberOfIterations(iterations);
+  }
+
+  vtkSmartPointer<vtkPolyData> Run(int piece, int pieces)
+  {
+    this->Smooth->UpdatePiece(piece, pieces, 0);
+    auto output = vtkSmartPointer<vtkPolyData>::New();
+    output->DeepCopy(this->Smooth->GetOutput());
+    return output;
+  }
+};
+}
+
+TEST(Pieces, GhostCellsAreTheNeighboursCubesAndSeamNodesKeepTheirClass)
+{
+  auto image = RandomVolume(21);
+  vtkNew<vtkMultiMaterialMarchingCubes> whole;
+  whole->SetInputData(image);
+  whole->Update();
+  std::vector<CellKey> serial = CellKeys(whole->GetOutput(), false);
+  std::sort(serial.begin(), serial.end());
+  std::map<Position, int> serialTypes;
+  vtkDataArray* types = whole->GetOutput()->GetPointData()->GetArray("NodeType");
+  for (vtkIdType p = 0; p < whole->GetOutput()->GetNumberOfPoints(); ++p)
+  {
+    serialTypes[OriginalPosition(whole->GetOutput(), p)] = static_cast<int>(types->GetTuple1(p));
+  }
+
+  for (const int pieces : { 2, 3, 5 })
+  {
+    std::vector<CellKey> owned;
+    for (int piece = 0; piece < pieces; ++piece)
+    {
+      vtkNew<vtkMultiMaterialMarchingCubes> m3c;
+      m3c->SetInputData(image);
+      m3c->UpdatePiece(piece, pieces, 2);
+      vtkPolyData* part = m3c->GetOutput();
+      ASSERT_NE(
+        part->GetCellData()->GetAbstractArray(vtkDataSetAttributes::GhostArrayName()), nullptr);
+      const std::vector<CellKey> own = CellKeys(part, false);
+      const std::vector<CellKey> ghosts = CellKeys(part, true);
+      EXPECT_GT(ghosts.size(), 0u) << pieces << " pieces";
+      // Ghost cells are cells of the whole surface too.
+      for (const CellKey& ghost : ghosts)
+      {
+        EXPECT_TRUE(std::binary_search(serial.begin(), serial.end(), ghost));
+      }
+      owned.insert(owned.end(), own.begin(), own.end());
+      // With the neighbours' cells around them, the points of the piece's own cells (seam
+      // nodes among them) get the class they have in the whole surface.
+      vtkDataArray* partTypes = part->GetPointData()->GetArray("NodeType");
+      auto* ghost = vtkUnsignedCharArray::SafeDownCast(
+        part->GetCellData()->GetAbstractArray(vtkDataSetAttributes::GhostArrayName()));
+      std::set<vtkIdType> ownPoints;
+      vtkNew<vtkIdList> ids;
+      for (vtkIdType c = 0; c < part->GetNumberOfCells(); ++c)
+      {
+        if (!(ghost->GetValue(c) & vtkDataSetAttributes::DUPLICATECELL))
+        {
+          part->GetPolys()->GetCellAtId(c, ids);
+          ownPoints.insert(ids->begin(), ids->end());
+        }
+      }
+      for (const vtkIdType p : ownPoints)
+      {
+        const auto found = serialTypes.find(OriginalPosition(part, p));
+        ASSERT_NE(found, serialTypes.end());
+        EXPECT_EQ(found->second, static_cast<int>(partTypes->GetTuple1(p))) << pieces << " pieces";
+      }
+    }
+    // Every cell of the whole surface is owned by exactly one piece.
+    std::sort(owned.begin(), owned.end());
+    EXPECT_EQ(owned, serial) << pieces << " pieces";
+  }
+}
+
+TEST(Pieces, AReaderThatSplitsByPiecesItselfGivesExactlyTheBlock)
+{
+  // VTK's XML image reader cuts its own piece out of the requested extent when asked for
+  // a piece: the extractor must ask it for its block alone.
+  auto image = RandomVolume(3);
+  const std::string file = ::testing::TempDir() + "pieces-random-volume.vti";
+  vtkNew<vtkXMLImageDataWriter> writer;
+  writer->SetInputData(image);
+  writer->SetFileName(file.c_str());
+  ASSERT_EQ(writer->Write(), 1);
+  vtkNew<vtkXMLImageDataReader> reader;
+  reader->SetFileName(file.c_str());
+  vtkNew<vtkMultiMaterialMarchingCubes> whole;
+  whole->SetInputConnection(reader->GetOutputPort());
+  whole->Update();
+  std::vector<CellKey> serial = CellKeys(whole->GetOutput(), false);
+  std::sort(serial.begin(), serial.end());
+  for (const int ghostLevels : { 0, 3 })
+  {
+    for (const int pieces : { 2, 3 })
+    {
+      std::vector<CellKey> owned;
+      for (int piece = 0; piece < pieces; ++piece)
+      {
+        vtkNew<vtkMultiMaterialMarchingCubes> m3c;
+        m3c->SetInputConnection(reader->GetOutputPort());
+        m3c->UpdatePiece(piece, pieces, ghostLevels);
+        const std::vector<CellKey> own = CellKeys(m3c->GetOutput(), false);
+        owned.insert(owned.end(), own.begin(), own.end());
+      }
+      std::sort(owned.begin(), owned.end());
+      EXPECT_EQ(owned, serial) << pieces << " pieces, " << ghostLevels << " ghost levels";
+    }
+  }
+}
+
+TEST(Pieces, SmoothingAPieceMovesItsPointsAsTheWholeSurface)
+{
+  // Few enough that the ghost layers (Iterations + 8 voxels) leave part of the image out
+  // of every piece.
+  constexpr int Iterations = 8;
+  for (const unsigned seed : { 5u, 6u })
+  {
+    auto image = RandomVolume(seed);
+    SmoothingPipeline serialPipeline(image, Iterations);
+    const auto serial = serialPipeline.Run(0, 1);
+    std::map<Position, Position> smoothed;
+    for (vtkIdType p = 0; p < serial->GetNumberOfPoints(); ++p)
+    {
+      Position now;
+      serial->GetPoint(p, now.data());
+      smoothed[OriginalPosition(serial, p)] = now;
+    }
+    std::vector<CellKey> serialCells = CellKeys(serial, false);
+    std::sort(serialCells.begin(), serialCells.end());
+    ASSERT_GT(serialPipeline.Smooth->GetNumberOfPointsRestored() +
+        serialPipeline.Smooth->GetNumberOfFoldsPrevented(),
+      0)
+      << "the guards should act somewhere, so that the test covers them";
+
+    for (const int pieces : { 2, 3 })
+    {
+      std::vector<CellKey> cells;
+      double worst = 0;
+      for (int piece = 0; piece < pieces; ++piece)
+      {
+        SmoothingPipeline pipeline(image, Iterations);
+        const auto part = pipeline.Run(piece, pieces);
+        EXPECT_LT(pipeline.Extract->GetOutput()->GetNumberOfCells(), serial->GetNumberOfCells())
+          << "the piece with its ghost layers should not be the whole surface";
+        EXPECT_EQ(
+          part->GetCellData()->GetAbstractArray(vtkDataSetAttributes::GhostArrayName()), nullptr);
+        for (vtkIdType p = 0; p < part->GetNumberOfPoints(); ++p)
+        {
+          const auto found = smoothed.find(OriginalPosition(part, p));
+          ASSERT_NE(found, smoothed.end());
+          Position now;
+          part->GetPoint(p, now.data());
+          for (int k = 0; k < 3; ++k)
+          {
+            worst = std::max(worst, std::fabs(now[k] - found->second[k]));
+          }
+        }
+        const std::vector<CellKey> own = CellKeys(part, false);
+        cells.insert(cells.end(), own.begin(), own.end());
+      }
+      // A piece reads its neighbours in the order the whole surface does: the same
+      // arithmetic, so the same bits (the bound Documentation/Pieces.md states is 0).
+      EXPECT_EQ(worst, 0.0) << pieces << " pieces, seed " << seed;
+      std::sort(cells.begin(), cells.end());
+      EXPECT_EQ(cells, serialCells) << pieces << " pieces, seed " << seed;
+    }
+  }
+}
+
+TEST(Pieces, DecimationGivesTheWholeSurfaceOnTheFirstPiece)
+{
+  auto image = RandomVolume(8);
+  auto decimated = [&](int piece, int pieces)
+  {
+    vtkNew<vtkMultiMaterialMarchingCubes> m3c;
+    m3c->SetInputData(image);
+    vtkNew<vtkMultiMaterialSmooth> smooth;
+    smooth->SetInputConnection(m3c->GetOutputPort());
+    smooth->SetNumberOfIterations(10);
+    vtkNew<vtkMultiMaterialDecimate> decimate;
+    decimate->SetInputConnection(smooth->GetOutputPort());
+    decimate->SetTargetReduction(0.7);
+    decimate->UpdatePiece(piece, pieces, 0);
+    auto output = vtkSmartPointer<vtkPolyData>::New();
+    output->DeepCopy(decimate->GetOutput());
+    return output;
+  };
+  const auto serial = decimated(0, 1);
+  ASSERT_GT(serial->GetNumberOfCells(), 0);
+  for (const int pieces : { 2, 3 })
+  {
+    const auto first = decimated(0, pieces);
+    ASSERT_EQ(first->GetNumberOfPoints(), serial->GetNumberOfPoints()) << pieces << " pieces";
+    ASSERT_EQ(first->GetNumberOfCells(), serial->GetNumberOfCells()) << pieces << " pieces";
+    for (vtkIdType p = 0; p < serial->GetNumberOfPoints(); ++p)
+    {
+      Position a, b;
+      serial->GetPoint(p, a.data());
+      first->GetPoint(p, b.data());
+      ASSERT_EQ(a, b) << "point " << p << ", " << pieces << " pieces";
+    }
+    EXPECT_EQ(CellKeys(first, false), CellKeys(serial, false)) << pieces << " pieces";
+    for (int piece = 1; piece < pieces; ++piece)
+    {
+      EXPECT_EQ(decimated(piece, pieces)->GetNumberOfCells(), 0) << piece << " of " << pieces;
+    }
+  }
+}
