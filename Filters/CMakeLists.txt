@@ -6,35 +6,8 @@ set(classes
   vtkMultiMaterialSmooth
   vtkMultiMaterialVolumeMeshWriter)
 
-set(core_sources
-  Core/CellCrossings.cxx
-  Core/CubeCases.cxx
-  Core/Decimation.cxx
-  Core/LabelGrid.cxx
-  Core/MaterialClosure.cxx
-  Core/MaterialRegions.cxx
-  Core/MeshMeasures.cxx
-  Core/NodeClassification.cxx
-  Core/SurfaceExtraction.cxx
-  Core/SurfaceSmoothing.cxx
-  Core/VolumeMeshExport.cxx)
-
-set(core_headers
-  Core/CellCrossings.h
-  Core/CompressedLists.h
-  Core/CubeCases.h
-  Core/Decimation.h
-  Core/LabelGrid.h
-  Core/LargeArrays.h
-  Core/MaterialClosure.h
-  Core/MaterialRegions.h
-  Core/MeshMeasures.h
-  Core/NodeClassification.h
-  Core/SurfaceExtraction.h
-  Core/SurfaceSmoothing.h
-  Core/Vector3.h
-  Core/VolumeMeshExport.h
-  Core/WallClock.h)
+# The algorithm core, its own target (Core/CMakeLists.txt); the module links it privately.
+add_subdirectory(Core)
 
 # VTK-side helpers: the surface filters' input, the image reader's header checks, the
 # text of VTK messages (also used by the m3c tool).
@@ -51,9 +24,6 @@ set(private_headers
 
 vtk_module_add_module(MultiMaterial::FiltersMultiMaterial
   CLASSES ${classes}
-  SOURCES ${core_sources} ${private_sources}
-  PRIVATE_HEADERS ${core_headers} ${private_headers})
-
-# The core headers are used by the unit tests and the tool from the build tree.
-vtk_module_include(MultiMaterial::FiltersMultiMaterial
-  PUBLIC "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/Core>")
+  SOURCES ${private_sources}
+  PRIVATE_HEADERS ${private_headers})
+vtk_module_link(MultiMaterial::FiltersMultiMaterial PRIVATE MultiMaterial::Core)

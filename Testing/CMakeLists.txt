@@ -25,6 +25,7 @@ add_executable(MultiMaterialTests
 target_link_libraries(MultiMaterialTests
   PRIVATE
     MultiMaterial::FiltersMultiMaterial
+    MultiMaterial::Core
     GTest::gtest_main
     VTK::CommonCore
     VTK::CommonDataModel

@@ -37,7 +37,7 @@ set(m3c_modules
   VTK::RenderingCore
   VTK::RenderingFreeType
   VTK::RenderingOpenGL2)
-target_link_libraries(m3c PRIVATE ${m3c_modules} CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(m3c PRIVATE ${m3c_modules} MultiMaterial::Core CLI11::CLI11 nlohmann_json::nlohmann_json)
 vtk_module_autoinit(TARGETS m3c MODULES ${m3c_modules})
 
 install(TARGETS m3c RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")

@@ -9,8 +9,6 @@
 #ifndef m3c_CellCrossings_h
 #define m3c_CellCrossings_h
 
-#include "vtkFiltersMultiMaterialModule.h" // For export macro
-
 #include <cstddef>
 #include <memory>
 #include <vector>
@@ -30,7 +28,7 @@ constexpr double DefaultCrossingTolerance = 1e-8;
 /// of them meet beyond what they share); pairs sharing none are judged where their boxes
 /// overlap, in a uniform grid, so the cost grows linearly with the number of cells for
 /// meshes of even cell size. Degenerate cells (repeated ids) are ignored.
-class VTKFILTERSMULTIMATERIAL_EXPORT CrossingSearch
+class CrossingSearch
 {
 public:
   /// cellsAround: the cells around each point (CompressedLists.h), if the caller has
@@ -58,9 +56,9 @@ private:
 };
 
 /// A single search: every pair, or with `candidates` the pairs with a flagged cell.
-VTKFILTERSMULTIMATERIAL_EXPORT std::vector<std::size_t> FindCrossingCells(const double* points,
-  const long long* cellPoints, int cellSize, std::size_t numberOfCells,
-  double tolerance = DefaultCrossingTolerance, const std::vector<char>* candidates = nullptr);
+std::vector<std::size_t> FindCrossingCells(const double* points, const long long* cellPoints,
+  int cellSize, std::size_t numberOfCells, double tolerance = DefaultCrossingTolerance,
+  const std::vector<char>* candidates = nullptr);
 }
 
 #endif

@@ -9,8 +9,6 @@
 #ifndef m3c_CubeCases_h
 #define m3c_CubeCases_h
 
-#include "vtkFiltersMultiMaterialModule.h" // For export macro
-
 #include <array>
 #include <cstdint>
 #include <vector>
@@ -37,10 +35,10 @@ struct SquareCase
 
 /// The M3S pattern of a square: mid-edge nodes on edges whose ends differ, a centre node
 /// when three materials have their repeated one along an edge or when there are four.
-VTKFILTERSMULTIMATERIAL_EXPORT SquareCase ComputeSquareCase(const std::uint8_t ranks[4]);
+SquareCase ComputeSquareCase(const std::uint8_t ranks[4]);
 
 /// Doubled coordinates of square node 0..4.
-VTKFILTERSMULTIMATERIAL_EXPORT std::array<int, 2> SquareNodePosition(int node);
+std::array<int, 2> SquareNodePosition(int node);
 
 // ---- Cubes ----------------------------------------------------------------------------
 // Corner c has coordinate bit a = (c >> a) & 1 on axis a.
@@ -72,7 +70,7 @@ struct CubeCase
 };
 
 /// The M3C triangulation of a cube given the ranks of its 8 corners.
-VTKFILTERSMULTIMATERIAL_EXPORT CubeCase ComputeCubeCase(const std::uint8_t ranks[8]);
+CubeCase ComputeCubeCase(const std::uint8_t ranks[8]);
 
 /// The M3S pattern of cube face f, as the cube sees it: nodes are cube nodes, and Left
 /// and Right are seen from outside the cube.
@@ -80,17 +78,16 @@ struct CubeFaceSegment
 {
   std::uint8_t From, To, Left, Right;
 };
-VTKFILTERSMULTIMATERIAL_EXPORT std::vector<CubeFaceSegment> CubeFaceSegments(
-  const std::uint8_t ranks[8], int face);
+std::vector<CubeFaceSegment> CubeFaceSegments(const std::uint8_t ranks[8], int face);
 
 /// Doubled coordinates of cube node 0..18.
-VTKFILTERSMULTIMATERIAL_EXPORT std::array<int, 3> CubeNodePosition(int node);
+std::array<int, 3> CubeNodePosition(int node);
 
 /// The corners of cube face f in counter-clockwise order seen from the +axis side.
-VTKFILTERSMULTIMATERIAL_EXPORT std::array<int, 4> CubeFaceCorners(int face);
+std::array<int, 4> CubeFaceCorners(int face);
 
 /// The cube edge joining two corners that differ in one bit.
-VTKFILTERSMULTIMATERIAL_EXPORT int CubeEdgeOfCorners(int c0, int c1);
+int CubeEdgeOfCorners(int c0, int c1);
 }
 
 #endif

@@ -35,8 +35,6 @@
 #ifndef m3c_Decimation_h
 #define m3c_Decimation_h
 
-#include "vtkFiltersMultiMaterialModule.h" // For export macro
-
 #include <cstddef>
 #include <functional>
 #include <limits>
@@ -88,17 +86,17 @@ struct DecimatedSurface
 /// numbers per triangle (the two sides; any integers). Points in no triangle are dropped.
 /// Throws std::invalid_argument for ids out of range, more than 2^31 - 1 points or
 /// triangles, or non-finite coordinates.
-VTKFILTERSMULTIMATERIAL_EXPORT DecimatedSurface DecimateSurface(const double* points,
-  std::size_t numberOfPoints, const long long* triangles, std::size_t numberOfTriangles,
-  const long long* materials, const DecimationSettings& settings);
+DecimatedSurface DecimateSurface(const double* points, std::size_t numberOfPoints,
+  const long long* triangles, std::size_t numberOfTriangles, const long long* materials,
+  const DecimationSettings& settings);
 
 /// The intersection predicate of the decimation, exposed for unit tests: true when the
 /// two triangles come closer than `tolerance` anywhere except at the points they share
 /// by id (equal ids are the same point); a shared edge is allowed only with the two
 /// triangles on opposite sides of it or out of each other's plane. Degenerate triangles
 /// and triangles with all three ids in common count as touching.
-VTKFILTERSMULTIMATERIAL_EXPORT bool TrianglesTouch(const double a[3][3], const int aIds[3],
-  const double b[3][3], const int bIds[3], double tolerance);
+bool TrianglesTouch(const double a[3][3], const int aIds[3], const double b[3][3],
+  const int bIds[3], double tolerance);
 }
 
 #endif

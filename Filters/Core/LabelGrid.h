@@ -4,8 +4,6 @@
 #ifndef m3c_LabelGrid_h
 #define m3c_LabelGrid_h
 
-#include "vtkFiltersMultiMaterialModule.h" // For export macro
-
 #include <cstdint>
 #include <string>
 #include <utility>
@@ -25,7 +23,7 @@ struct LabelBlock
 /// The distinct labels of a block in increasing order. Fails, with a message, when a value
 /// is not an integer (NaN, infinite or fractional floating-point values).
 template <typename Value>
-VTKFILTERSMULTIMATERIAL_EXPORT bool CollectLabels(
+bool CollectLabels(
   const LabelBlock<Value>& block, std::vector<long long>& labels, std::string& error);
 
 struct MaterialTable
@@ -43,15 +41,14 @@ struct MaterialTable
 
 /// Priority: labels listed in `priority` first, in that order, then the others by
 /// increasing label. With `selected` non-empty, labels not in it become background.
-VTKFILTERSMULTIMATERIAL_EXPORT MaterialTable MakeMaterialTable(
-  const std::vector<long long>& present, long long background,
+MaterialTable MakeMaterialTable(const std::vector<long long>& present, long long background,
   const std::vector<long long>& priority, const std::vector<long long>& selected);
 
 /// Writes the block's materials into `grid`, whose dims are the block's plus padLow and
 /// padHigh layers per axis; the layers hold the background. Threaded.
 template <typename Value, typename Material>
-VTKFILTERSMULTIMATERIAL_EXPORT void FillMaterialGrid(const LabelBlock<Value>& block,
-  const MaterialTable& table, const int padLow[3], const int padHigh[3], Material* grid);
+void FillMaterialGrid(const LabelBlock<Value>& block, const MaterialTable& table,
+  const int padLow[3], const int padHigh[3], Material* grid);
 }
 
 #endif

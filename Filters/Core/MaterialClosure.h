@@ -6,8 +6,6 @@
 #ifndef m3c_MaterialClosure_h
 #define m3c_MaterialClosure_h
 
-#include "vtkFiltersMultiMaterialModule.h" // For export macro
-
 #include <cstddef>
 #include <utility>
 #include <vector>
@@ -22,9 +20,8 @@ namespace m3c
 /// cellPoints holds numCells * cellSize point ids, boundaryLabels numCells * 2 labels.
 /// The result is sorted by label and lists every non-background label that occurs.
 /// cellSize must be 2 or 3; any other value gives an empty result.
-VTKFILTERSMULTIMATERIAL_EXPORT std::vector<std::pair<long long, std::size_t>> CountUnmatchedEdges(
-  const long long* cellPoints, int cellSize, std::size_t numCells, const long long* boundaryLabels,
-  long long background);
+std::vector<std::pair<long long, std::size_t>> CountUnmatchedEdges(const long long* cellPoints,
+  int cellSize, std::size_t numCells, const long long* boundaryLabels, long long background);
 }
 
 #endif

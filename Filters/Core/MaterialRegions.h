@@ -6,8 +6,6 @@
 
 #include "CompressedLists.h"
 #include "LargeArrays.h"
-#include "vtkFiltersMultiMaterialModule.h" // For export macro
-
 #include <cstddef>
 #include <vector>
 
@@ -29,21 +27,20 @@ struct MaterialRegions
 /// cellsAround: the cells around each point (CompressedLists.h), if the caller has them;
 /// otherwise they are built here. Threaded; the numbering is the same for any number of
 /// threads (regions in the order of their first cell side).
-VTKFILTERSMULTIMATERIAL_EXPORT MaterialRegions NumberRegions(std::size_t numberOfPoints,
-  const long long* cellPoints, int cellSize, std::size_t numberOfCells, const long long* pairs,
-  const CompressedLists* cellsAround = nullptr);
+MaterialRegions NumberRegions(std::size_t numberOfPoints, const long long* cellPoints, int cellSize,
+  std::size_t numberOfCells, const long long* pairs, const CompressedLists* cellsAround = nullptr);
 
 /// The volume each region of a triangle surface encloses, from the triangles' orientation
 /// (a normal points out of its first material): positive for a closed region, whatever
 /// its shape.
-VTKFILTERSMULTIMATERIAL_EXPORT std::vector<double> RegionVolumes(const MaterialRegions& regions,
-  const double* points, const long long* cellPoints, std::size_t numberOfCells);
+std::vector<double> RegionVolumes(const MaterialRegions& regions, const double* points,
+  const long long* cellPoints, std::size_t numberOfCells);
 
 /// The vector area each region of a 2D surface encloses (3 components per region): for a
 /// closed region, its area times the unit normal of the plane around which its curve runs
 /// counter-clockwise. cellPoints: 2 ids per segment.
-VTKFILTERSMULTIMATERIAL_EXPORT std::vector<double> RegionAreas(const MaterialRegions& regions,
-  const double* points, const long long* cellPoints, std::size_t numberOfCells);
+std::vector<double> RegionAreas(const MaterialRegions& regions, const double* points,
+  const long long* cellPoints, std::size_t numberOfCells);
 }
 
 #endif

@@ -7,8 +7,6 @@
 #ifndef m3c_MeshMeasures_h
 #define m3c_MeshMeasures_h
 
-#include "vtkFiltersMultiMaterialModule.h" // For export macro
-
 #include <cstddef>
 #include <vector>
 
@@ -34,9 +32,9 @@ struct MaterialMeasure
 /// Returns one entry per label present in boundaryLabels except `background`, sorted by
 /// label. Throws std::invalid_argument for a cellSize other than 2 or 3 or a zero
 /// planeNormal in 2D, and std::out_of_range for a point id outside [0, numPoints).
-VTKFILTERSMULTIMATERIAL_EXPORT std::vector<MaterialMeasure> MeasureMaterials(const double* points,
-  std::size_t numPoints, const long long* cellPoints, int cellSize, std::size_t numCells,
-  const long long* boundaryLabels, long long background, const double planeNormal[3]);
+std::vector<MaterialMeasure> MeasureMaterials(const double* points, std::size_t numPoints,
+  const long long* cellPoints, int cellSize, std::size_t numCells, const long long* boundaryLabels,
+  long long background, const double planeNormal[3]);
 }
 
 #endif

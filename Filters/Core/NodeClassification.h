@@ -7,8 +7,6 @@
 #ifndef m3c_NodeClassification_h
 #define m3c_NodeClassification_h
 
-#include "vtkFiltersMultiMaterialModule.h" // For export macro
-
 #include <cstddef>
 #include <cstdint>
 
@@ -31,10 +29,9 @@ enum NodeType : std::uint8_t
 /// each point (CompressedLists.h), if the caller has them; otherwise they are built here.
 /// Threaded; the result does not depend on the number of threads.
 template <typename Material>
-VTKFILTERSMULTIMATERIAL_EXPORT void ClassifyNodes(std::size_t numberOfPoints,
-  const long long* cellPoints, int cellSize, std::size_t numberOfCells, const Material* pairs,
-  std::uint8_t* nodeTypes, long long* curveNeighbours = nullptr,
-  const CompressedLists* cellsAround = nullptr);
+void ClassifyNodes(std::size_t numberOfPoints, const long long* cellPoints, int cellSize,
+  std::size_t numberOfCells, const Material* pairs, std::uint8_t* nodeTypes,
+  long long* curveNeighbours = nullptr, const CompressedLists* cellsAround = nullptr);
 }
 
 #endif

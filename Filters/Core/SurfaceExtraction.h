@@ -12,8 +12,6 @@
 #define m3c_SurfaceExtraction_h
 
 #include "LargeArrays.h"
-#include "vtkFiltersMultiMaterialModule.h" // For export macro
-
 #include <cstddef>
 #include <cstdint>
 #include <functional>
@@ -40,7 +38,7 @@ struct ExtractionSettings
 };
 
 template <typename Material>
-class VTKFILTERSMULTIMATERIAL_EXPORT VolumeSurface
+class VolumeSurface
 {
 public:
   /// values: dims[0] * dims[1] * dims[2] materials, x fastest. Kept by pointer.
@@ -96,7 +94,7 @@ struct PlaneContours
 /// into component 1, n being the world image of the third index axis (flipped when
 /// Mirrored). Serial: planes are small.
 template <typename Material>
-VTKFILTERSMULTIMATERIAL_EXPORT PlaneContours<Material> ExtractPlaneContours(
+PlaneContours<Material> ExtractPlaneContours(
   const Material* values, const int dims[2], const ExtractionSettings& settings);
 }
 

@@ -19,8 +19,6 @@
 #ifndef m3c_SurfaceSmoothing_h
 #define m3c_SurfaceSmoothing_h
 
-#include "vtkFiltersMultiMaterialModule.h" // For export macro
-
 #include <array>
 #include <cstddef>
 #include <functional>
@@ -78,9 +76,9 @@ struct SmoothingReport
 /// per cell; pairs: 2 materials per cell (the same order for the same two materials), from
 /// which the node classes follow (NodeClassification.h). The input is assumed free of
 /// flipped or crossing cells: the guards keep what holds at the start.
-VTKFILTERSMULTIMATERIAL_EXPORT SmoothingReport SmoothSurface(double* points,
-  std::size_t numberOfPoints, const long long* cellPoints, int cellSize, std::size_t numberOfCells,
-  const long long* pairs, const SmoothingSettings& settings);
+SmoothingReport SmoothSurface(double* points, std::size_t numberOfPoints,
+  const long long* cellPoints, int cellSize, std::size_t numberOfCells, const long long* pairs,
+  const SmoothingSettings& settings);
 }
 
 #endif

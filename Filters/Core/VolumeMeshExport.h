@@ -12,8 +12,6 @@
 #ifndef m3c_VolumeMeshExport_h
 #define m3c_VolumeMeshExport_h
 
-#include "vtkFiltersMultiMaterialModule.h" // For export macro
-
 #include <cstddef>
 #include <ostream>
 #include <vector>
@@ -73,26 +71,23 @@ struct PiecewiseLinearComplex
 /// non-background material, or a material whose surface is not closed (the message names
 /// it). Throws std::runtime_error when no confirmed seed exists for a region (a surface
 /// that intersects itself).
-VTKFILTERSMULTIMATERIAL_EXPORT PiecewiseLinearComplex BuildPiecewiseLinearComplex(
-  const double* points, std::size_t numPoints, const long long* triangles, std::size_t numTriangles,
-  const long long* boundaryLabels, long long background);
+PiecewiseLinearComplex BuildPiecewiseLinearComplex(const double* points, std::size_t numPoints,
+  const long long* triangles, std::size_t numTriangles, const long long* boundaryLabels,
+  long long background);
 
 /// TetGen .smesh: nodes, facets with markers, holes, and regions whose attribute is the
 /// material label (run `tetgen -pA FILE.smesh`; -q, -a as wanted). The marker table is
 /// in the leading comments. Nodes are numbered from 1.
-VTKFILTERSMULTIMATERIAL_EXPORT void WriteTetGenSmesh(
-  const PiecewiseLinearComplex& complex, std::ostream& out);
+void WriteTetGenSmesh(const PiecewiseLinearComplex& complex, std::ostream& out);
 
 /// medit .mesh (MeshVersionFormatted 2, read by MMG, meshio, TetGen -p): vertices and
 /// triangles whose reference is the facet marker. The format has no region seeds; the
 /// marker table and the seeds are in comments.
-VTKFILTERSMULTIMATERIAL_EXPORT void WriteMedit(
-  const PiecewiseLinearComplex& complex, std::ostream& out);
+void WriteMedit(const PiecewiseLinearComplex& complex, std::ostream& out);
 
 /// Gmsh .msh 2.2 ASCII: triangles whose physical and elementary tags are the facet
 /// marker, with a physical name "interface A B" per marker.
-VTKFILTERSMULTIMATERIAL_EXPORT void WriteGmsh(
-  const PiecewiseLinearComplex& complex, std::ostream& out);
+void WriteGmsh(const PiecewiseLinearComplex& complex, std::ostream& out);
 }
 
 #endif

@@ -24,7 +24,7 @@ set(benchmark_modules
   VTK::IOXML)
 foreach (benchmark IN ITEMS BenchmarkExtraction BenchmarkSmoothing BenchmarkDecimation)
   add_executable(${benchmark} ${benchmark}.cxx)
-  target_link_libraries(${benchmark} PRIVATE BenchmarkCommon ${benchmark_modules})
+  target_link_libraries(${benchmark} PRIVATE BenchmarkCommon MultiMaterial::Core ${benchmark_modules})
   vtk_module_autoinit(TARGETS ${benchmark} MODULES ${benchmark_modules})
   set_target_properties(${benchmark} PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")
 endforeach ()

@@ -30,6 +30,7 @@ foreach (name IN LISTS multimaterial_fuzzers)
   target_link_libraries(${name}
     PRIVATE
       MultiMaterial::FiltersMultiMaterial
+      MultiMaterial::Core
       VTK::CommonCore
       VTK::CommonDataModel
       VTK::CommonExecutionModel
