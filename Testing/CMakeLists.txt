@@ -1,12 +1,12 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
+# The test oracles, a library of their own (Support/).
+add_subdirectory(Support)
+
 # One GoogleTest program for the C++ suite: the core (no pipeline) and the filters.
 add_executable(MultiMaterialTests
-  Cxx/BaselineCompare.cxx
-  Cxx/DecimationChecks.cxx
   Cxx/Filters/TestMultiMaterialImageReader.cxx
-  Cxx/MeshChecks.cxx
   Cxx/TestAtlases.cxx
   Cxx/TestBadInput.cxx
   Cxx/TestCellCrossings.cxx
@@ -14,7 +14,6 @@ add_executable(MultiMaterialTests
   Cxx/TestCubeCases.cxx
   Cxx/TestDecimate.cxx
   Cxx/TestExtraction.cxx
-  Cxx/TestImages.cxx
   Cxx/TestIntensityImages.cxx
   Cxx/TestLargeArrays.cxx
   Cxx/TestMaterialRegions.cxx
@@ -26,6 +25,7 @@ target_link_libraries(MultiMaterialTests
   PRIVATE
     MultiMaterial::FiltersMultiMaterial
     MultiMaterial::Core
+    MultiMaterialTestSupport
     GTest::gtest_main
     VTK::CommonCore
     VTK::CommonDataModel

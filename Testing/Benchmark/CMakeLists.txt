@@ -29,5 +29,4 @@ foreach (benchmark IN ITEMS BenchmarkExtraction BenchmarkSmoothing BenchmarkDeci
   set_target_properties(${benchmark} PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")
 endforeach ()
 # BenchmarkDecimation audits its results with the test suite's mesh checks.
-target_sources(BenchmarkDecimation PRIVATE ../Cxx/DecimationChecks.cxx ../Cxx/MeshChecks.cxx)
-target_include_directories(BenchmarkDecimation PRIVATE ../Cxx)
+target_link_libraries(BenchmarkDecimation PRIVATE MultiMaterialTestSupport)

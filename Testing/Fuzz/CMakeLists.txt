@@ -21,16 +21,16 @@ set(multimaterial_fuzzers
   FuzzImageReaders)
 
 foreach (name IN LISTS multimaterial_fuzzers)
-  add_executable(${name} ${name}.cxx ../Cxx/MeshChecks.cxx ../Cxx/DecimationChecks.cxx)
+  add_executable(${name} ${name}.cxx)
   # UBSan must abort (not just print) so that libFuzzer records the input.
   target_compile_options(${name} PRIVATE
     -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
   target_link_options(${name} PRIVATE -fsanitize=fuzzer,address,undefined)
-  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../Cxx)
   target_link_libraries(${name}
     PRIVATE
       MultiMaterial::FiltersMultiMaterial
       MultiMaterial::Core
+      MultiMaterialTestSupport
       VTK::CommonCore
       VTK::CommonDataModel
       VTK::CommonExecutionModel
