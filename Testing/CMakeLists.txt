@@ -6,21 +6,24 @@ add_subdirectory(Support)
 
 # One GoogleTest program for the C++ suite: the core (no pipeline) and the filters.
 add_executable(MultiMaterialTests
+  # The core units, one file each (Filters/Core/<Unit>.cxx)
+  Cxx/Core/TestCellCrossings.cxx
+  Cxx/Core/TestCompressedLists.cxx
+  Cxx/Core/TestCubeCases.cxx
+  Cxx/Core/TestLargeArrays.cxx
+  Cxx/Core/TestMaterialRegions.cxx
+  Cxx/Core/TestVolumeMeshExport.cxx
+  # The VTK classes, one file each, and the topics that span them
+  Cxx/Filters/TestAtlases.cxx
+  Cxx/Filters/TestBadInput.cxx
+  Cxx/Filters/TestIntensityImages.cxx
+  Cxx/Filters/TestMultiMaterialDecimate.cxx
   Cxx/Filters/TestMultiMaterialImageReader.cxx
-  Cxx/TestAtlases.cxx
-  Cxx/TestBadInput.cxx
-  Cxx/TestCellCrossings.cxx
-  Cxx/TestCompressedLists.cxx
-  Cxx/TestCubeCases.cxx
-  Cxx/TestDecimate.cxx
-  Cxx/TestExtraction.cxx
-  Cxx/TestIntensityImages.cxx
-  Cxx/TestLargeArrays.cxx
-  Cxx/TestMaterialRegions.cxx
-  Cxx/TestMeshChecks.cxx
-  Cxx/TestRegression.cxx
-  Cxx/TestSmoothing.cxx
-  Cxx/TestVolumeMeshExport.cxx)
+  Cxx/Filters/TestMultiMaterialMarchingCubes.cxx
+  Cxx/Filters/TestMultiMaterialSmooth.cxx
+  Cxx/Filters/TestRegression.cxx
+  # The test oracles of Support/
+  Cxx/Support/TestMeshChecks.cxx)
 target_link_libraries(MultiMaterialTests
   PRIVATE
     MultiMaterial::FiltersMultiMaterial
