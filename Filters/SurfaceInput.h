@@ -1,13 +1,14 @@
 // The VTK side shared by the filters: reading a multi-material surface (an extractor,
 // smoother or decimator output) into the plain arrays the core works on, with the checks
 // every surface filter makes on its input, and sizing their output arrays. Private to
-// the module.
+// the module (not installed); exported for its unit test.
 #ifndef m3c_SurfaceInput_h
 #define m3c_SurfaceInput_h
 
 #include "LargeArrays.h"
 
-#include "vtkType.h" // For vtkIdType
+#include "vtkFiltersMultiMaterialModule.h" // For export macro
+#include "vtkType.h"                       // For vtkIdType
 
 #include <string>
 
@@ -27,14 +28,15 @@ struct SurfaceArrays
 /// Fills `surface` from `input`: triangles only (Polys) or segments only (Lines of two
 /// points), a 2-component "BoundaryLabels" cell array of integral values, finite points.
 /// Returns an empty string on success, else what is wrong (for an error message).
-std::string ReadSurface(vtkPolyData* input, SurfaceArrays& surface);
+VTKFILTERSMULTIMATERIAL_EXPORT std::string ReadSurface(vtkPolyData* input, SurfaceArrays& surface);
 
 /// Sizes `array` to `tuples` tuples, its storage in huge pages where it is large
 /// (LargeArrays.h): for the filters' output arrays, before their values are written.
-void ResizeInHugePages(vtkDataArray* array, vtkIdType tuples);
+VTKFILTERSMULTIMATERIAL_EXPORT void ResizeInHugePages(vtkDataArray* array, vtkIdType tuples);
 
 /// The field-data array `name` of `input` with `components` components, or null.
-vtkDataArray* FieldArray(vtkPolyData* input, const char* name, int components);
+VTKFILTERSMULTIMATERIAL_EXPORT vtkDataArray* FieldArray(
+  vtkPolyData* input, const char* name, int components);
 }
 
 #endif

@@ -10,7 +10,9 @@ add_executable(MultiMaterialTests
   Cxx/Core/TestCellCrossings.cxx
   Cxx/Core/TestCompressedLists.cxx
   Cxx/Core/TestCubeCases.cxx
+  Cxx/Core/TestLabelGrid.cxx
   Cxx/Core/TestLargeArrays.cxx
+  Cxx/Core/TestMaterialClosure.cxx
   Cxx/Core/TestMaterialRegions.cxx
   Cxx/Core/TestVolumeMeshExport.cxx
   # The VTK classes, one file each, and the topics that span them
@@ -22,6 +24,7 @@ add_executable(MultiMaterialTests
   Cxx/Filters/TestMultiMaterialMarchingCubes.cxx
   Cxx/Filters/TestMultiMaterialSmooth.cxx
   Cxx/Filters/TestRegression.cxx
+  Cxx/Filters/TestSurfaceInput.cxx
   # The test oracles of Support/
   Cxx/Support/TestMeshChecks.cxx)
 target_link_libraries(MultiMaterialTests
