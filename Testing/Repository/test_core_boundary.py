@@ -45,17 +45,19 @@ for link in sorted(links - ALLOWED_LINKS):
     problems.append(f"the core target links {link}")
 
 
-def defined_symbols(path, *options):
-    """The demangled names of the global symbols that `path` defines."""
+def strong_symbols(path, *options):
+    """The demangled names of the global symbols that `path` defines, weak ones (inline
+    functions and template instances, which every user may define) left out."""
     listing = subprocess.run(["nm", "--defined-only", "--extern-only", "-C", *options, path],
                              check=True, capture_output=True, text=True).stdout
-    return {line.split(" ", 2)[2] for line in listing.splitlines() if line.count(" ") >= 2}
+    fields = (line.split(" ", 2) for line in listing.splitlines())
+    return {field[2] for field in fields if len(field) == 3 and field[1] in "BDGRST"}
 
 
-core_symbols = {symbol for symbol in defined_symbols(core_archive) if symbol.startswith("m3c::")}
+core_symbols = {symbol for symbol in strong_symbols(core_archive) if symbol.startswith("m3c::")}
 if not core_symbols:
     problems.append(f"{core_archive} defines no m3c:: symbol (not the core?)")
-for symbol in sorted(core_symbols & defined_symbols(module_library, "-D"))[:20]:
+for symbol in sorted(core_symbols & strong_symbols(module_library, "-D"))[:20]:
     problems.append(f"the module exports the core's {symbol}")
 
 print(f"Filters/Core: {len(core_files)} files; the core target links {sorted(links)}; "
