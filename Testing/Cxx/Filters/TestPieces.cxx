@@ -1,7 +1,7 @@
 // The filters on pieces of a distributed surface (Documentation/Pieces.md): ghost cells
 // of the extractor's blocks, and smoothing that moves every point of a piece as the run
 // on the whole surface does; decimation of the whole surface on the first piece.
-#include "../TestImages.h"
+#include "TestImages.h"
 #include "vtkMultiMaterialDecimate.h"
 #include "vtkMultiMaterialMarchingCubes.h"
 #include "vtkMultiMaterialSmooth.h"
