@@ -100,7 +100,10 @@ if (MULTIMATERIAL_BUILD_TOOL)
   add_subdirectory(Tools)
 endif ()
 
+include(CMake/Install.cmake)
+
 if (MULTIMATERIAL_BUILD_TESTING)
   enable_testing()
   add_subdirectory(Testing)
+  add_subdirectory(Testing/Install)
 endif ()

@@ -49,7 +49,11 @@ install_missing() {
 install_missing cmake make g++ ccache libvtk9-dev python3-vtk9 python3-numpy libgtest-dev \
   libcli11-dev nlohmann-json3-dev mricron-data clang libclang-rt-14-dev xvfb xauth tetgen
 
-options=(-DMULTIMATERIAL_BUILD_TESTING=ON)
+# Prefix /usr, as Debian's packages are built: GNUInstallDirs then picks the multiarch
+# library folder (lib/x86_64-linux-gnu) where Debian's VTK and ParaView live, and the .deb
+# made from build/ and build-paraview/ (Scripts/test-package.sh) installs there. Install
+# these trees through that package, or with `cmake --install DIR --prefix ...`.
+options=(-DMULTIMATERIAL_BUILD_TESTING=ON -DCMAKE_INSTALL_PREFIX=/usr)
 if command -v ccache >/dev/null; then
   options+=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache -DCMAKE_C_COMPILER_LAUNCHER=ccache)
   export CCACHE_BASEDIR="$source_dir" # cache hits across clones in other folders
