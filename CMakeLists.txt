@@ -51,6 +51,10 @@ if (MULTIMATERIAL_BUILD_PARAVIEW_PLUGIN)
     PLUGINS ${multimaterial_plugins}
     TARGET MultiMaterialPlugins
     INSTALL_EXPORT MultiMaterialPlugins
+    # One component holds the plugin and its copy of the module (what the .deb takes);
+    # the module's headers come from the VTK tree.
+    PLUGINS_COMPONENT paraview_plugins
+    INSTALL_HEADERS OFF
     CMAKE_DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/multimaterial-paraview"
     LIBRARY_SUBDIRECTORY "paraview-${ParaView_VERSION_MAJOR}.${ParaView_VERSION_MINOR}/plugins")
   if (MULTIMATERIAL_WRAP_PYTHON) # the same package for pvpython and pvbatch

@@ -3,7 +3,8 @@
 # whole suite in build/ (C++, tool, Python package), the ParaView plugin's pvbatch and MPI
 # tests in build-paraview/, the C++ suite again under AddressSanitizer and
 # UndefinedBehaviorSanitizer in build-asan/, then bounded libFuzzer runs and the stored
-# fuzz regressions in build-fuzz/ (clang).
+# fuzz regressions in build-fuzz/ (clang); last the .deb of build/ and build-paraview/
+# (Scripts/test-package.sh).
 set -euo pipefail
 
 source_dir=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
@@ -22,3 +23,6 @@ MULTIMATERIAL_SANITIZE=1 MULTIMATERIAL_BUILD_DIR="$source_dir/build-asan" \
 MULTIMATERIAL_FUZZ=1 MULTIMATERIAL_BUILD_DIR="$source_dir/build-fuzz" \
   "$source_dir/Scripts/setup.sh" FuzzCubeCases FuzzFilterChain FuzzImageReaders
 (cd "$source_dir/build-fuzz" && ctest --output-on-failure -L '^fuzz$' -j"$(nproc)" --timeout 600)
+
+# The .deb made from build/ and build-paraview/: installed, tried outside the trees, removed.
+"$source_dir/Scripts/test-package.sh"
