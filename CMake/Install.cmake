@@ -33,8 +33,10 @@ install(
   COMPONENT development)
 
 # The licence where Debian keeps one per package.
-install(FILES "${PROJECT_SOURCE_DIR}/LICENSE" DESTINATION "${CMAKE_INSTALL_DATAROOTDIR}/doc/multimaterial"
-  RENAME copyright COMPONENT runtime)
+install(FILES "${PROJECT_SOURCE_DIR}/LICENSE"
+  DESTINATION "${CMAKE_INSTALL_DATAROOTDIR}/doc/multimaterial"
+  RENAME copyright
+  COMPONENT runtime)
 
 # The .deb (`cpack` in this tree): everything this tree installs, and the plugin with its
 # own copy of the module from the plugin tree, built against ParaView's VTK 9.2.
@@ -55,8 +57,13 @@ set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
 set(CPACK_DEBIAN_PACKAGE_SECTION science)
 # The module and m3c link Debian's VTK 9.1 (libvtk9.1, the Python package python3-vtk9
 # for Python 3.11); the plugin links ParaView 5.11's own libraries (package paraview).
-set(CPACK_DEBIAN_PACKAGE_DEPENDS
-  "libvtk9.1 (>= 9.1.0), libvtk9.1 (<< 9.2), python3-vtk9 (>= 9.1.0), python3-vtk9 (<< 9.2), python3 (>= 3.11), python3 (<< 3.12), paraview (>= 5.11.0), paraview (<< 5.12), libc6, libstdc++6, libgcc-s1")
+set(multimaterial_package_depends
+  "libvtk9.1 (>= 9.1.0)" "libvtk9.1 (<< 9.2)"
+  "python3-vtk9 (>= 9.1.0)" "python3-vtk9 (<< 9.2)"
+  "python3 (>= 3.11)" "python3 (<< 3.12)"
+  "paraview (>= 5.11.0)" "paraview (<< 5.12)"
+  libc6 libstdc++6 libgcc-s1)
+list(JOIN multimaterial_package_depends ", " CPACK_DEBIAN_PACKAGE_DEPENDS)
 # C++ projects that find_package(MultiMaterial) need VTK's CMake files and headers.
 set(CPACK_DEBIAN_PACKAGE_SUGGESTS libvtk9-dev)
 include(CPack)
