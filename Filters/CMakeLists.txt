@@ -11,6 +11,7 @@ set(core_sources
   Core/CubeCases.cxx
   Core/Decimation.cxx
   Core/LabelGrid.cxx
+  Core/LabelTable.cxx
   Core/MaterialClosure.cxx
   Core/MaterialRegions.cxx
   Core/MeshMeasures.cxx
@@ -25,6 +26,7 @@ set(core_headers
   Core/CubeCases.h
   Core/Decimation.h
   Core/LabelGrid.h
+  Core/LabelTable.h
   Core/LargeArrays.h
   Core/MaterialClosure.h
   Core/MaterialRegions.h
@@ -37,8 +39,10 @@ set(core_headers
   Core/WallClock.h)
 
 # VTK-side helpers: the surface filters' input, the image reader's header checks, the
-# text of VTK messages (also used by the m3c tool).
+# label table files and arrays and the text of VTK messages (the last two also used by the
+# m3c tool).
 set(private_sources
+  LabelTableFiles.cxx
   MetaImageHeaderCheck.cxx
   NiftiHeaderCheck.cxx
   NrrdHeaderCheck.cxx
@@ -46,6 +50,7 @@ set(private_sources
   VtkMessageText.cxx)
 set(private_headers
   ImageHeaderChecks.h
+  LabelTableFiles.h
   SurfaceInput.h
   VtkMessageText.h)
 

@@ -1,6 +1,7 @@
 #include "vtkMultiMaterialMarchingCubes.h"
 
 #include "LabelGrid.h"
+#include "LabelTableFiles.h"
 #include "NodeClassification.h"
 #include "SurfaceExtraction.h"
 #include "SurfaceInput.h"
@@ -31,6 +32,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <memory>
@@ -397,7 +399,10 @@ vtkMultiMaterialMarchingCubes::vtkMultiMaterialMarchingCubes()
     0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, vtkDataSetAttributes::SCALARS);
 }
 
-vtkMultiMaterialMarchingCubes::~vtkMultiMaterialMarchingCubes() = default;
+vtkMultiMaterialMarchingCubes::~vtkMultiMaterialMarchingCubes()
+{
+  this->SetLabelTableFileName(nullptr);
+}
 
 bool vtkMultiMaterialMarchingCubes::LabelArrayNamed()
 {
@@ -437,6 +442,34 @@ bool SetListEntry(std::vector<long long>& list, int index, long long label)
 long long ListEntry(const std::vector<long long>& list, int index)
 {
   return index >= 0 && static_cast<std::size_t>(index) < list.size() ? list[index] : 0;
+}
+
+// The labels of the materials (background apart) that the table does not list.
+std::vector<long long> UnlistedLabels(
+  const m3c::LabelTable& table, const std::vector<long long>& labels, long long background)
+{
+  std::vector<long long> unlisted;
+  for (const long long label : labels)
+  {
+    if (label != background && table.find(label) == table.end())
+    {
+      unlisted.push_back(label);
+    }
+  }
+  std::sort(unlisted.begin(), unlisted.end());
+  return unlisted;
+}
+
+std::string LabelList(const std::vector<long long>& labels)
+{
+  const std::size_t shown = std::min<std::size_t>(labels.size(), 10);
+  std::string text;
+  for (std::size_t i = 0; i < shown; ++i)
+  {
+    text += (i ? ", " : "") + std::to_string(labels[i]);
+  }
+  return labels.size() > shown ? text + " and " + std::to_string(labels.size() - shown) + " more"
+                               : text;
 }
 }
 
@@ -655,6 +688,16 @@ int vtkMultiMaterialMarchingCubes::RequestData(
     (this->OutputPointsPrecision == DEFAULT_PRECISION && !axisAligned);
   job.PointsType = doublePoints ? VTK_DOUBLE : VTK_FLOAT;
 
+  // Read first, so that a bad table fails before the work.
+  const bool named = this->LabelTableFileName && *this->LabelTableFileName;
+  m3c::LabelTable labelTable;
+  std::string tableError;
+  if (named && !m3c::ReadLabelTable(this->LabelTableFileName, labelTable, tableError))
+  {
+    vtkErrorMacro(<< tableError << ".");
+    return 0;
+  }
+
   this->UpdateProgress(0.0);
   Extraction extraction(this, job, output);
   bool ok = false;
@@ -689,6 +732,18 @@ int vtkMultiMaterialMarchingCubes::RequestData(
   spacing->InsertNextTuple(job.Spacing);
   output->GetFieldData()->AddArray(spacing);
   output->GetFieldData()->AddArray(BorderPlanes(job, wholeExtent, this->CloseBoundary));
+  if (named)
+  {
+    const std::vector<long long> unlisted =
+      UnlistedLabels(labelTable, extraction.GetTable().Labels, this->BackgroundLabel);
+    if (!unlisted.empty())
+    {
+      vtkWarningMacro(<< "The label table '" << this->LabelTableFileName
+                      << "' has no entry for the labels " << LabelList(unlisted)
+                      << " of the image; they have no name.");
+    }
+    m3c::AddLabelTableArrays(labelTable, output->GetFieldData());
+  }
   this->UpdateProgress(1.0);
   return 1;
 }
@@ -701,6 +756,9 @@ void vtkMultiMaterialMarchingCubes::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "OutputPointsPrecision: " << this->OutputPointsPrecision << "\n";
   os << indent << "MaximumOutputMemory: " << this->MaximumOutputMemory << " MiB\n";
   os << indent << "AllowFragmentedLabels: " << (this->AllowFragmentedLabels ? "On" : "Off") << "\n";
+  os << indent
+     << "LabelTableFileName: " << (this->LabelTableFileName ? this->LabelTableFileName : "(none)")
+     << "\n";
   os << indent << "PriorityLabels:";
   for (const long long label : this->PriorityLabels)
   {

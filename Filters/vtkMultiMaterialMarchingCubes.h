@@ -19,7 +19,8 @@
  *   positive direction of the image's flat axis), (b - a) x n does;
  * - point data "NodeType" (unsigned char): 0 simple, 1 edge, 2 corner node;
  * - field data "BackgroundLabel" (1 value) and "VoxelSpacing" (3 values), which the
- *   smoothing and decimation filters read.
+ *   smoothing and decimation filters read; with a LabelTableFileName, the names and
+ *   colours of the labels in "LabelValues", "LabelNames" and "LabelColours".
  *
  * Ambiguous faces are resolved by connectivity priority: by default the smaller label
  * has the higher priority; SetPriorityLabel() lists labels that go first, in order.
@@ -133,6 +134,21 @@ public:
   vtkBooleanMacro(AllowFragmentedLabels, bool);
   ///@}
 
+  ///@{
+  /**
+   * A label table file that names the labels and gives their colours (default none):
+   * a mricron names file (.txt, with the palette of the same name and extension .lut
+   * beside it) or palette (.lut), an ITK-SNAP label description, or a FreeSurfer or
+   * 3D Slicer colour table (Documentation/LabelTables.md). The output's field data then
+   * carries LabelValues (64-bit integers), LabelNames (strings) and LabelColours (RGBA,
+   * unsigned char), one tuple per entry of the table in increasing label order. A table
+   * that cannot be read or is malformed is an error; labels of the image the table does
+   * not list are named in a warning.
+   */
+  vtkSetStringMacro(LabelTableFileName);
+  vtkGetStringMacro(LabelTableFileName);
+  ///@}
+
   /**
    * Number of distinct materials (background included) seen in the last run.
    */
@@ -151,6 +167,7 @@ protected:
   int OutputPointsPrecision = DEFAULT_PRECISION;
   double MaximumOutputMemory = 0.0;
   bool AllowFragmentedLabels = false;
+  char* LabelTableFileName = nullptr;
   std::vector<long long> PriorityLabels;
   std::vector<long long> SelectedLabels;
   int NumberOfMaterials = 0;

@@ -182,6 +182,21 @@
         </Documentation>
       </IntVectorProperty>
 
+      <StringVectorProperty name="LabelTableFileName"
+                            label="Label Table"
+                            command="SetLabelTableFileName"
+                            number_of_elements="1"
+                            panel_visibility="advanced">
+        <FileListDomain name="files"/>
+        <Documentation>
+          A label table file that names the labels and gives their colours: a mricron
+          names file (.txt, with the .lut palette of the same name beside it) or palette
+          (.lut), an ITK-SNAP label description, or a FreeSurfer or 3D Slicer colour
+          table. The output's field data then carries LabelValues, LabelNames and
+          LabelColours, one entry per label of the table. Empty (default): none.
+        </Documentation>
+      </StringVectorProperty>
+
       <IntVectorProperty name="NumberOfMaterials"
                          command="GetNumberOfMaterials"
                          information_only="1">

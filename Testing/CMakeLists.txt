@@ -4,6 +4,7 @@ include(GoogleTest)
 # One GoogleTest program for the C++ suite: the core (no pipeline) and the filters.
 add_executable(MultiMaterialTests
   Cxx/BaselineCompare.cxx
+  Cxx/Core/TestLabelTable.cxx
   Cxx/DecimationChecks.cxx
   Cxx/Filters/TestMultiMaterialImageReader.cxx
   Cxx/MeshChecks.cxx
