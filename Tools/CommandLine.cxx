@@ -1,5 +1,6 @@
 #include "CommandLine.h"
 
+#include "LabelTableFiles.h"
 #include "Messages.h"
 
 #include "vtkMultiMaterialDecimate.h"
@@ -289,6 +290,13 @@ void AddExtractionOptions(CLI::App& app, Options& options)
     [&](const std::string& text) { options.Priority = ParseLabelList(text); });
   AddValue(app, "--labels", "a,b,...", "mesh only these labels; the others count as background",
     [&](const std::string& text) { options.Labels = ParseLabelList(text); });
+  AddValue(app, "--label-table", "FILE",
+    "names and colours of the labels: mricron .txt/.lut,\n"
+    "ITK-SNAP label description, FreeSurfer or Slicer colour\n"
+    "table (default: found beside INPUT, e.g. aal.nii.txt)",
+    [&](const std::string& path) { options.LabelTable = NonEmpty(path, "--label-table"); });
+  app.add_flag("--no-label-table", "do not look for a label table beside INPUT")
+    ->disable_flag_override();
   AddFlag(app, "--allow-fragmented-labels",
     "mesh labels that look like the intensities of an MRI\n"
     "or CT (refused by default: more than 10 triangles per\n"
@@ -460,6 +468,10 @@ void CheckCombinations(const CLI::App& app, const Options& options)
   {
     UsageFail("--screenshot names the same file as -o or --stats");
   }
+  if (app.count("--label-table") > 0 && app.count("--no-label-table") > 0)
+  {
+    UsageFail("--label-table and --no-label-table exclude each other");
+  }
   if (!vtkMultiMaterialImageReader::GetFormatName(options.Input.c_str()))
   {
     UsageFail("unknown input extension of " + Quoted(options.Input) + "; expected " +
@@ -522,6 +534,11 @@ bool ParseCommandLine(int argc, char* argv[], Options& options)
     UsageFail(error.what());
   }
   CheckCombinations(app, options);
+  if (options.LabelTable.empty() && app.count("--no-label-table") == 0)
+  {
+    options.LabelTable = m3c::FindLabelTable(options.Input);
+    options.LabelTableFound = !options.LabelTable.empty();
+  }
   options.Writer = OutputFormatOf(options.Output);
   return true;
 }

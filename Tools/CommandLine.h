@@ -51,6 +51,9 @@ struct Options
   std::vector<long long> Priority;
   std::vector<long long> Labels;
   bool AllowFragmentedLabels = false;
+  /// The label table: given with --label-table or found beside the input ("" for none).
+  std::string LabelTable;
+  bool LabelTableFound = false; // found beside the input, not given
 
   // vtkMultiMaterialSmooth; SmoothIterations 0 (the tool's default) leaves it out
   int SmoothIterations = 0;

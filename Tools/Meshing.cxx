@@ -19,6 +19,7 @@
 #include <vtkPointData.h>
 #include <vtkPolyData.h>
 
+#include <cstdio>
 #include <utility>
 #include <vector>
 
@@ -83,6 +84,7 @@ MeshResult Mesh(vtkImageData* image, const Options& options)
   extract->SetInputData(image);
   extract->SetBackgroundLabel(options.Background);
   extract->SetAllowFragmentedLabels(options.AllowFragmentedLabels);
+  extract->SetLabelTableFileName(options.LabelTable.c_str());
   extract->SetNumberOfPriorityLabels(static_cast<int>(options.Priority.size()));
   for (std::size_t i = 0; i < options.Priority.size(); ++i)
   {
@@ -153,6 +155,13 @@ MeshResult Mesh(vtkImageData* image, const Options& options)
       (messages.Reason.empty() ? std::string("the filter failed") : messages.Reason));
   }
   TheProgressBar().Finish();
+  for (const std::string& warning : messages.Warnings)
+  {
+    if (!options.Quiet)
+    {
+      std::fprintf(stderr, "m3c: warning: %s\n", warning.c_str());
+    }
+  }
 
   MeshResult result;
   result.Surface = last->GetOutput();

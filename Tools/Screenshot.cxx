@@ -1,10 +1,13 @@
 #include "Screenshot.h"
 
+#include "LabelTableFiles.h"
+
 #include <vtkActor.h>
 #include <vtkCamera.h>
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
 #include <vtkDataArray.h>
+#include <vtkFieldData.h>
 #include <vtkIdList.h>
 #include <vtkIntArray.h>
 #include <vtkLookupTable.h>
@@ -26,15 +29,25 @@
 
 namespace
 {
-// One colour per material: hues a golden angle apart, so that materials with nearby
-// labels (often neighbours in an atlas) differ clearly.
-vtkSmartPointer<vtkLookupTable> MaterialColours(int count)
+// One colour per material, of the given labels in increasing order: the label table's
+// (opaque) where the surface carries one, else hues a golden angle apart, so that
+// materials with nearby labels (often neighbours in an atlas) differ clearly.
+vtkSmartPointer<vtkLookupTable> MaterialColours(
+  const std::map<long long, int>& indexOf, const m3c::LabelTable& labelTable)
 {
+  const int count = static_cast<int>(indexOf.size());
   auto table = vtkSmartPointer<vtkLookupTable>::New();
   table->SetNumberOfTableValues(count);
   table->SetTableRange(0, count - 1);
-  for (int i = 0; i < count; ++i)
+  for (const auto& [label, i] : indexOf)
   {
+    const auto entry = labelTable.find(label);
+    if (entry != labelTable.end())
+    {
+      const std::array<unsigned char, 4>& colour = entry->second.Colour;
+      table->SetTableValue(i, colour[0] / 255.0, colour[1] / 255.0, colour[2] / 255.0, 1.0);
+      continue;
+    }
     const double hue = std::fmod(i * 0.381966, 1.0);
     const double value = i % 3 == 0 ? 0.95 : (i % 3 == 1 ? 0.8 : 0.65);
     double rgb[3];
@@ -47,19 +60,18 @@ vtkSmartPointer<vtkLookupTable> MaterialColours(int count)
 // The surface to draw: the cells kept (all, or those not cut away), each with the index
 // of its material in increasing label order as cell scalars.
 vtkSmartPointer<vtkPolyData> ColouredCells(
-  vtkPolyData* surface, const m3c::ScreenshotOptions& options, int& materials)
+  vtkPolyData* surface, const m3c::ScreenshotOptions& options, std::map<long long, int>& indexOf)
 {
   vtkDataArray* labels = surface->GetCellData()->GetArray("BoundaryLabels");
   if (!labels || labels->GetNumberOfComponents() != 2)
   {
     throw std::runtime_error("the surface has no BoundaryLabels to colour by");
   }
-  std::map<long long, int> indexOf;
   for (vtkIdType cell = 0; cell < labels->GetNumberOfTuples(); ++cell)
   {
     indexOf.emplace(static_cast<long long>(labels->GetComponent(cell, 0)), 0);
   }
-  materials = 0;
+  int materials = 0;
   for (auto& entry : indexOf)
   {
     entry.second = materials++;
@@ -119,12 +131,12 @@ void m3c::SaveScreenshot(
   {
     throw std::runtime_error("the surface is empty");
   }
-  int materials = 0;
-  vtkSmartPointer<vtkPolyData> drawn = ColouredCells(surface, options, materials);
+  std::map<long long, int> indexOf;
+  vtkSmartPointer<vtkPolyData> drawn = ColouredCells(surface, options, indexOf);
 
   vtkNew<vtkPolyDataMapper> mapper;
   mapper->SetInputData(drawn);
-  mapper->SetLookupTable(MaterialColours(materials));
+  mapper->SetLookupTable(MaterialColours(indexOf, m3c::LabelTableArrays(surface->GetFieldData())));
   mapper->SetScalarModeToUseCellData();
   mapper->UseLookupTableScalarRangeOn();
   mapper->SetColorModeToMapScalars();

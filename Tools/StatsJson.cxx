@@ -1,9 +1,11 @@
 #include "StatsJson.h"
 
 #include "FileOutput.h"
+#include "LabelTableFiles.h"
 #include "Messages.h"
 
 #include <nlohmann/json.hpp>
+#include <vtkFieldData.h>
 #include <vtkImageData.h>
 #include <vtkPolyData.h>
 
@@ -24,12 +26,16 @@ Json Triple(const T* values)
   return Json::array({ values[0], values[1], values[2] });
 }
 
-Json MaterialJson(
-  const MaterialFigures& material, bool is2D, const char* cellName, double voxelVolume)
+Json MaterialJson(const MaterialFigures& material, bool is2D, const char* cellName,
+  double voxelVolume, const m3c::LabelTable& table)
 {
   const m3c::MaterialMeasure& measure = material.Measure;
   Json json;
   json["label"] = measure.label;
+  // null: no label table, or one without this label.
+  const auto entry = table.find(measure.label);
+  json["name"] = entry == table.end() ? Json() : Json(entry->second.Name);
+  json["colour"] = entry == table.end() ? Json() : Json(entry->second.Colour);
   json[cellName] = measure.cells;
   // 2D: the boundary's length and the enclosed area; the volumes' names say so.
   json[is2D ? "length" : "area"] = measure.area;
@@ -62,6 +68,7 @@ void WriteStats(const std::string& path, vtkImageData* image, const MeshResult& 
   json["background"] = options.Background;
   json["priority"] = options.Priority;
   json["selected_labels"] = options.Labels;
+  json["label_table"] = options.LabelTable.empty() ? Json() : Json(options.LabelTable);
   json["points"] = mesh.Surface->GetNumberOfPoints();
   json[cellName] = mesh.Surface->GetNumberOfCells();
   json["material_count"] = analysis.Materials.size();
@@ -70,9 +77,11 @@ void WriteStats(const std::string& path, vtkImageData* image, const MeshResult& 
   json["closure_checked"] = analysis.ClosureChecked;
   json[is2D ? "voxel_area" : "voxel_volume"] = analysis.VoxelVolume;
   json["materials"] = Json::array();
+  const m3c::LabelTable table = m3c::LabelTableArrays(mesh.Surface->GetFieldData());
   for (const MaterialFigures& material : analysis.Materials)
   {
-    json["materials"].push_back(MaterialJson(material, is2D, cellName, analysis.VoxelVolume));
+    json["materials"].push_back(
+      MaterialJson(material, is2D, cellName, analysis.VoxelVolume, table));
   }
   json["seconds"] = { { "read", timings.Read }, { "mesh", timings.Mesh },
     { "check", timings.Check }, { "write", timings.Write } };

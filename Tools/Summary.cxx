@@ -37,6 +37,10 @@ void PrintSummary(vtkImageData* image, const MeshResult& mesh, const Analysis& a
     dims[2], spacing[0], spacing[1], spacing[2]);
   std::printf(
     "  materials  %zu (background %lld)\n", analysis.Materials.size(), options.Background);
+  if (!options.LabelTable.empty())
+  {
+    std::printf("  names      %s\n", Quoted(options.LabelTable).c_str());
+  }
   if (!analysis.MissingSelectedLabels.empty())
   {
     std::printf("  missing    selected labels without surface: %s\n",

@@ -33,6 +33,10 @@ public:
         callData ? m3c::PlainMessage(static_cast<const char*>(callData)) : std::string();
       this->Errors.push_back(text.empty() ? std::string("unknown error") : text);
     }
+    else if (eventId == vtkCommand::WarningEvent && callData)
+    {
+      this->Warnings.push_back(m3c::PlainMessage(static_cast<const char*>(callData)));
+    }
   }
 
   void Watch(vtkObject* object)
@@ -44,6 +48,7 @@ public:
   void Unwatch(vtkObject* object) { object->RemoveObserver(this); }
 
   std::vector<std::string> Errors;
+  std::vector<std::string> Warnings;
 };
 
 class CapturingOutputWindow : public vtkOutputWindow
@@ -180,6 +185,7 @@ StepMessages RunWatched(
     errors.insert(errors.end(), GlobalOutputWindow->Errors.begin() + globalBefore,
       GlobalOutputWindow->Errors.end());
   }
+  messages.Warnings = collector->Warnings;
   messages.Failed = !errors.empty();
   if (!errors.empty() && !IsExecutiveFailure(errors.front()))
   {

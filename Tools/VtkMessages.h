@@ -27,6 +27,8 @@ struct StepMessages
   std::string Reason;
   /// With captureStderr: the first line printed to stderr (MetaIO prints its errors).
   std::string Printed;
+  /// The warnings of the watched objects, plain.
+  std::vector<std::string> Warnings;
 };
 
 /// Runs `step`, observing the errors and warnings of `watched` (so VTK prints none).

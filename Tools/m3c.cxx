@@ -13,6 +13,7 @@
 #include "FileOutput.h"
 #include "Input.h"
 #include "KeepFreedMemory.h"
+#include "LabelTableFiles.h"
 #include "Meshing.h"
 #include "Messages.h"
 #include "ProgressBar.h"
@@ -58,6 +59,18 @@ void RefuseFlatImageOutputs(vtkImageData* image, const Options& options)
   {
     Fail(options.VolumeMeshExports.front().Option +
       ": a 2D image gives line segments, not the closed surfaces a volume mesh needs");
+  }
+}
+
+// A bad label table fails before the image is read.
+void CheckLabelTable(const Options& options)
+{
+  m3c::LabelTable table;
+  std::string error;
+  if (!options.LabelTable.empty() && !m3c::ReadLabelTable(options.LabelTable, table, error))
+  {
+    Fail(error +
+      (options.LabelTableFound ? " (found beside the input; --no-label-table ignores it)" : ""));
   }
 }
 
@@ -130,6 +143,7 @@ int Run(int argc, char* argv[])
     TheProgressBar().Enable();
   }
 
+  CheckLabelTable(options);
   Timings timings;
   auto start = Clock::now();
   const vtkSmartPointer<vtkImageData> image = ReadImage(options.Input);

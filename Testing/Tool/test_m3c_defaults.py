@@ -106,6 +106,17 @@ class Defaults(unittest.TestCase):
         self.assertIn("--allow-fragmented-labels", described)
         self.assertFalse(extract.GetAllowFragmentedLabels())
 
+    def test_no_label_table_by_default_in_the_class_and_the_plugin(self):
+        # m3c looks for one beside its input (--no-label-table turns that off); the class
+        # and the plugin read one only when given.
+        described = help_by_option()
+        self.assertIn("--label-table", described)
+        self.assertIn("--no-label-table", described)
+        self.assertIsNone(multimaterial.vtkMultiMaterialMarchingCubes().GetLabelTableFileName())
+        names = [prop.get("name") for prop in ElementTree.parse(PLUGIN_XML).getroot().iter(
+            "StringVectorProperty") if prop.get("command") == "SetLabelTableFileName"]
+        self.assertEqual(names, ["LabelTableFileName"])
+
     def test_smoothing_and_decimation_are_off_by_default_in_the_tool(self):
         described = help_by_option()
         self.assertEqual(tool_default(described["--smooth-iterations"]), "0")

@@ -6,7 +6,8 @@ Usage: test_m3c_screenshot.py /path/to/m3c [unittest options]
 Meshes the JHU white-matter atlas (48 labels) and checks the pictures: the promised size,
 the surface covering a good part of the frame without touching its border (the camera
 frames all of it), many materials in distinct hues, a different picture with the cut,
-and one error line, a non-zero exit and no file for the failures.
+and one error line, a non-zero exit and no file for the failures. Two boxes with a label
+table beside them come out in the table's red and blue.
 """
 
 import os
@@ -17,7 +18,9 @@ import unittest
 
 import numpy as np
 from vtkmodules.util import numpy_support
+from vtkmodules.vtkCommonDataModel import vtkImageData
 from vtkmodules.vtkIOImage import vtkPNGReader
+from vtkmodules.vtkIOXML import vtkXMLImageDataWriter
 
 M3C = None  # set from the command line in __main__
 ATLAS = "/usr/share/mricron/templates/JHU-WhiteMatter-labels-2mm.nii.gz"
@@ -69,6 +72,34 @@ class ScreenshotTest(unittest.TestCase):
         hues = hues_of(picture[covered])
         counts = np.bincount((hues * 36).astype(int), minlength=36)
         self.assertGreaterEqual(np.count_nonzero(counts > 0.002 * covered.sum()), 10)
+
+    def test_label_table_colours(self):
+        labels = np.zeros((12, 12, 14), dtype=np.int16)
+        labels[2:10, 2:10, 2:7] = 1
+        labels[2:10, 2:10, 7:12] = 2
+        image = vtkImageData()
+        image.SetDimensions(14, 12, 12)
+        image.GetPointData().SetScalars(numpy_support.numpy_to_vtk(labels.ravel(), deep=True))
+        source = os.path.join(self.folder.name, "boxes.vti")
+        writer = vtkXMLImageDataWriter()
+        writer.SetFileName(source)
+        writer.SetInputData(image)
+        self.assertEqual(writer.Write(), 1)
+        with open(os.path.join(self.folder.name, "boxes.ctbl"), "w") as stream:
+            stream.write("1 red 255 0 0 255\n2 blue 0 0 255 255\n")
+        path = os.path.join(self.folder.name, "boxes.png")
+        result = subprocess.run([M3C, source, "-o", os.path.join(self.folder.name, "boxes.vtp"),
+                                 "-q", "--screenshot", path], stderr=subprocess.PIPE,
+                                encoding="utf-8")
+        self.assertEqual(result.returncode, 0, result.stderr)
+        picture = read_png(path)
+        covered = np.any(np.abs(picture - picture[0, 0]) > 0.02, axis=2)
+        hues = hues_of(picture[covered])
+        self.assertGreater(len(hues), 0.5 * covered.sum())  # shaded, still saturated
+        red = np.count_nonzero((hues < 0.02) | (hues > 0.98))
+        blue = np.count_nonzero(np.abs(hues - 2.0 / 3.0) < 0.02)
+        self.assertGreater(red + blue, 0.98 * len(hues))
+        self.assertGreater(min(red, blue), 0.1 * len(hues))
 
     def test_cut_away_shows_a_different_picture(self):
         whole = self.screenshot("whole.png")
