@@ -10,8 +10,10 @@ set(classes
 add_subdirectory(Core)
 
 # VTK-side helpers: the surface filters' input, the image reader's header checks, the
-# text of VTK messages (also used by the m3c tool).
+# label table files and arrays and the text of VTK messages (the last two also used by the
+# m3c tool).
 set(private_sources
+  LabelTableFiles.cxx
   MetaImageHeaderCheck.cxx
   NiftiHeaderCheck.cxx
   NrrdHeaderCheck.cxx
@@ -20,6 +22,7 @@ set(private_sources
   VtkMessageText.cxx)
 set(private_headers
   ImageHeaderChecks.h
+  LabelTableFiles.h
   PieceGhosts.h
   SurfaceInput.h
   VtkMessageText.h)

@@ -11,6 +11,7 @@ add_executable(MultiMaterialTests
   Cxx/Core/TestCompressedLists.cxx
   Cxx/Core/TestCubeCases.cxx
   Cxx/Core/TestLabelGrid.cxx
+  Cxx/Core/TestLabelTable.cxx
   Cxx/Core/TestLargeArrays.cxx
   Cxx/Core/TestMaterialClosure.cxx
   Cxx/Core/TestMaterialRegions.cxx

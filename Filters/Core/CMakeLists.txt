@@ -7,6 +7,7 @@ add_library(MultiMaterialCore STATIC
   CubeCases.cxx
   Decimation.cxx
   LabelGrid.cxx
+  LabelTable.cxx
   MaterialClosure.cxx
   MaterialRegions.cxx
   MeshMeasures.cxx
