@@ -58,6 +58,13 @@ if command -v ccache >/dev/null; then
   options+=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache -DCMAKE_C_COMPILER_LAUNCHER=ccache)
   export CCACHE_BASEDIR="$source_dir" # cache hits across clones in other folders
 fi
+# The sanitizer trees leave out UBSan's dynamic-type check (vptr): the core is linked into
+# a test program twice (into the module, its symbols hidden, and into the program for the
+# unit tests), so the type information of its classes exists twice, and the check reports
+# an object of one copy against the other copy's type (VTK's thread-local storage in the
+# crossing search, first seen when the core became its own target). Every other check
+# stays on.
+no_vptr="-fno-sanitize=vptr"
 if [ "${MULTIMATERIAL_PARAVIEW:-0}" = 1 ]; then
   install_missing --no-install-recommends -- paraview openmpi-bin
   "$source_dir/Scripts/paraview-prefix.sh" "$build_dir/prefix"
@@ -66,14 +73,14 @@ if [ "${MULTIMATERIAL_PARAVIEW:-0}" = 1 ]; then
 elif [ "${MULTIMATERIAL_FUZZ:-0}" = 1 ]; then
   # clang with libFuzzer's coverage instrumentation and the sanitizers, fuzzers only.
   export CC=clang CXX=clang++
-  fuzz="-fsanitize=address,undefined,fuzzer-no-link -fno-sanitize-recover=all -fno-omit-frame-pointer"
+  fuzz="-fsanitize=address,undefined,fuzzer-no-link $no_vptr -fno-sanitize-recover=all -fno-omit-frame-pointer"
   options+=(-DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS=$fuzz" "-DCMAKE_C_FLAGS=$fuzz"
     -DMULTIMATERIAL_BUILD_FUZZERS=ON -DMULTIMATERIAL_BUILD_TOOL=OFF -DMULTIMATERIAL_BUILD_BENCHMARK=OFF
     -DMULTIMATERIAL_WRAP_PYTHON=OFF)
 elif [ "${MULTIMATERIAL_SANITIZE:-0}" = 1 ]; then
   # AddressSanitizer and UndefinedBehaviorSanitizer over the C++ test suite; any report
   # aborts the test that triggers it.
-  sanitize="-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer"
+  sanitize="-fsanitize=address,undefined $no_vptr -fno-sanitize-recover=undefined -fno-omit-frame-pointer"
   options+=(-DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS=$sanitize" "-DCMAKE_C_FLAGS=$sanitize"
     "-DCMAKE_EXE_LINKER_FLAGS=-fsanitize=address,undefined"
     "-DCMAKE_SHARED_LINKER_FLAGS=-fsanitize=address,undefined"
