@@ -109,5 +109,9 @@ include(CMake/Install.cmake)
 if (MULTIMATERIAL_BUILD_TESTING)
   enable_testing()
   add_subdirectory(Testing)
-  add_subdirectory(Testing/Install)
+  # Installing needs the whole tree built; the sanitizer and fuzz trees, which build no
+  # tool, build only their test programs.
+  if (MULTIMATERIAL_BUILD_TOOL)
+    add_subdirectory(Testing/Install)
+  endif ()
 endif ()

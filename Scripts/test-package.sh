@@ -58,7 +58,8 @@ unset LD_LIBRARY_PATH
 checks="$source_dir/Testing/Install:$source_dir/Testing/Python" # test helpers only
 
 echo "== m3c"
-m3c --help | grep -q -- "--background"
+m3c --help >"$work/help.txt" # not piped into grep -q, whose early exit would be SIGPIPE
+grep -q -- "--background" "$work/help.txt"
 m3c "$phantom" -o "$work/m3c.vtp" >/dev/null
 
 echo "== python3"
