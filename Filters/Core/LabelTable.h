@@ -33,8 +33,8 @@ enum class LabelTableFormat
 /// text whose format is recognised from its first entry. False, with a message naming the
 /// line, for anything not a well-formed table: unknown lines, duplicate labels, colours
 /// out of range, binary bytes, no entries at all.
-bool ParseLabelTable(const std::string& bytes,
-  const std::string& fileName, LabelTable& table, LabelTableFormat& format, std::string& error);
+bool ParseLabelTable(const std::string& bytes, const std::string& fileName, LabelTable& table,
+  LabelTableFormat& format, std::string& error);
 
 /// Gives the entries of `table` that have no colour the palette's colour of their label.
 void AddPaletteColours(const LabelTable& palette, LabelTable& table);

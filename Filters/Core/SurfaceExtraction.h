@@ -95,8 +95,8 @@ struct PlaneContours
 };
 
 /// M3S over a plane of dims[0] x dims[1] materials (u fastest); IndexToWorld maps
-/// (2u, 2v, 0) + IndexOffset. Segments a -> b are oriented so that (b - a) x n points from component 0
-/// into component 1, n being the world image of the third index axis (flipped when
+/// (2u, 2v, 0) + IndexOffset. Segments a -> b are oriented so that (b - a) x n points from
+/// component 0 into component 1, n being the world image of the third index axis (flipped when
 /// Mirrored). Serial: planes are small.
 template <typename Material>
 PlaneContours<Material> ExtractPlaneContours(

@@ -2,9 +2,9 @@
 // Debian's mricron-data and hand-made tables of the other formats give their names and
 // colours; malformed tables are refused with a message naming the file and line; the
 // extractor carries the table as field data, which smoothing and decimation keep.
-#include "TestImages.h"
 #include "LabelTable.h"
 #include "LabelTableFiles.h"
+#include "TestImages.h"
 #include "vtkMultiMaterialDecimate.h"
 #include "vtkMultiMaterialMarchingCubes.h"
 #include "vtkMultiMaterialSmooth.h"
