@@ -624,6 +624,12 @@ public:
     {
       throw std::invalid_argument("more than 2^31 - 1 points or triangles");
     }
+    if (!settings.LockedPoints.empty() && settings.LockedPoints.size() != numberOfPoints)
+    {
+      throw std::invalid_argument("LockedPoints holds " +
+        std::to_string(settings.LockedPoints.size()) + " flags for " +
+        std::to_string(numberOfPoints) + " points");
+    }
     this->X.resize(numberOfPoints);
     for (std::size_t p = 0; p < numberOfPoints; ++p)
     {
@@ -724,6 +730,7 @@ private:
     }
   }
 
+  // Corner nodes, and the locked points with them.
   void ClassifyCorners(
     const long long* triangles, const long long* materials, const CompressedLists& around)
   {
@@ -740,7 +747,8 @@ private:
     this->Corner.resize(this->X.size());
     for (std::size_t p = 0; p < types.size(); ++p)
     {
-      this->Corner[p] = types[p] == CornerNode;
+      this->Corner[p] = types[p] == CornerNode ||
+        (!this->Settings.LockedPoints.empty() && this->Settings.LockedPoints[p]);
     }
   }
 
@@ -1297,6 +1305,26 @@ private:
     return true;
   }
 
+  // Every corner of the new triangles strictly inside the settings' bounds.
+  bool StaysInBounds(const Scratch& s) const
+  {
+    const std::array<double, 6>& bounds = this->Settings.Bounds;
+    for (const PlacedTriangle& n : s.Fresh)
+    {
+      for (const V3& corner : n.Corners)
+      {
+        for (int k = 0; k < 3; ++k)
+        {
+          if (!(bounds[2 * k] < corner[k] && corner[k] < bounds[2 * k + 1]))
+          {
+            return false;
+          }
+        }
+      }
+    }
+    return true;
+  }
+
   static void BoxOf(const PlacedTriangle& n, double margin, double box[6])
   {
     box[0] = std::min({ n.Corners[0][0], n.Corners[1][0], n.Corners[2][0] }) - margin;
@@ -1632,7 +1660,7 @@ private:
   {
     this->Changed(u, option, s.Fresh);
     if (!this->KeepsTopology(u, option, s) || !this->KeepsNodeTypes(u, option.Keep, s) ||
-      !this->KeepsShape(s) || !this->KeepsRegions(u, option, s))
+      !this->KeepsShape(s) || !this->StaysInBounds(s) || !this->KeepsRegions(u, option, s))
     {
       return false;
     }
@@ -1760,7 +1788,7 @@ private:
   LargeArray<V3> X;
   LargeArray<std::array<Id, 3>> Tri;
   LargeArray<std::array<Id, 3>> Keys;
-  LargeArray<std::uint8_t> Corner;
+  LargeArray<std::uint8_t> Corner; // corner nodes and locked points: never move
   LargeArray<std::uint8_t> TriAlive, Alive, Stuck;
   int Round = 0;
   LargeArray<int> LockRound;  // the last round in which a step locked the point (see Run)

@@ -14,7 +14,8 @@
 //   the merged node; two simple nodes merge at the quadric optimum, two nodes of one
 //   junction curve at the best point of their edge, otherwise the node moves onto the
 //   neighbour.
-// Constraints shared by both: corner nodes never move; a node may move onto a neighbour
+// Constraints shared by both: corner nodes and locked points never move, new triangles
+// stay inside the given bounds (both for pieces); a node may move onto a neighbour
 // only when the edge between them carries every material pair around the node (so
 // junction nodes move along their curve only and no new adjacency appears); the link
 // condition holds for every material's surface and for every pair's sheet (with its
@@ -35,6 +36,7 @@
 #ifndef m3c_Decimation_h
 #define m3c_Decimation_h
 
+#include <array>
 #include <cstddef>
 #include <functional>
 #include <limits>
@@ -59,7 +61,18 @@ struct DecimationSettings
   // Refuse steps whose new triangles would touch other triangles. Off saves the grid and
   // the searches in it but gives up the guarantee of no intersections.
   bool PreventCrossings = true;
-  bool SinglePrecision = false;         // output points are floats: moved points round first
+  bool SinglePrecision = false; // output points are floats: moved points round first
+  // Empty, or one flag per input point: a locked point is never moved or removed, as a
+  // corner node is (a neighbour may still move onto it). Pieces lock their seams.
+  std::vector<bool> LockedPoints;
+  // Every new triangle keeps its corners strictly inside this box (low x, high x, low y,
+  // high y, low z, high z). A piece passes its block shrunk by more than any piece's
+  // triangles reach out of their own block: then new triangles of two pieces never meet
+  // each other, nor the other piece's old ones (Documentation/Pieces.md).
+  std::array<double, 6> Bounds = { -std::numeric_limits<double>::infinity(),
+    std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity(),
+    std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity(),
+    std::numeric_limits<double>::infinity() };
   std::function<void(double)> Progress; // fraction done, may be empty
   std::function<bool()> AbortRequested; // may be empty
 };
@@ -85,7 +98,7 @@ struct DecimatedSurface
 /// points: 3 doubles per point; triangles: 3 point ids each; materials: 2 material
 /// numbers per triangle (the two sides; any integers). Points in no triangle are dropped.
 /// Throws std::invalid_argument for ids out of range, more than 2^31 - 1 points or
-/// triangles, or non-finite coordinates.
+/// triangles, non-finite coordinates, or LockedPoints neither empty nor one per point.
 DecimatedSurface DecimateSurface(const double* points, std::size_t numberOfPoints,
   const long long* triangles, std::size_t numberOfTriangles, const long long* materials,
   const DecimationSettings& settings);

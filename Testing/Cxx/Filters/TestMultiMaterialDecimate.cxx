@@ -6,6 +6,7 @@
 #include "Decimation.h"
 #include "DecimationChecks.h"
 #include "MeshChecks.h"
+#include "NodeClassification.h"
 #include "TestImages.h"
 #include "vtkMultiMaterialDecimate.h"
 #include "vtkMultiMaterialMarchingCubes.h"
@@ -545,6 +546,241 @@ TEST(DecimationCore, CoreRejectsBadArrays)
   const double infinite[9] = { 0, 0, 0, 1, 0, 0, 0, INFINITY, 0 };
   const long long good[3] = { 0, 1, 2 };
   EXPECT_THROW(m3c::DecimateSurface(infinite, 3, good, 1, materials, {}), std::invalid_argument);
+}
+
+// Pieces lock their seams: a locked point stays where it is and stays in the output, so an
+// edge between two locked points stays too, while the rest of the surface decimates.
+TEST(DecimationCore, LockedPointsStayInPlace)
+{
+  const mmtest::CoreArrays arrays = mmtest::CoreArraysOf(Extract(BallVolume(20, 4, 0.0, 6)));
+  const std::size_t numberOfPoints = arrays.Points.size() / 3;
+  double low = INFINITY, high = -INFINITY;
+  for (std::size_t p = 0; p < numberOfPoints; ++p)
+  {
+    low = std::min(low, arrays.Points[3 * p]);
+    high = std::max(high, arrays.Points[3 * p]);
+  }
+  // A slab across the middle, as a seam band is.
+  const double middle = 0.5 * (low + high), halfWidth = 0.05 * (high - low);
+  m3c::DecimationSettings settings;
+  settings.LockedPoints.resize(numberOfPoints);
+  std::size_t locked = 0;
+  for (std::size_t p = 0; p < numberOfPoints; ++p)
+  {
+    settings.LockedPoints[p] = std::fabs(arrays.Points[3 * p] - middle) <= halfWidth;
+    locked += settings.LockedPoints[p];
+  }
+  ASSERT_GT(locked, 50u);
+  for (const auto method :
+    { m3c::DecimationMethod::EdgeCollapse, m3c::DecimationMethod::VertexRemoval })
+  {
+    settings.Method = method;
+    const auto result = m3c::DecimateSurface(arrays.Points.data(), numberOfPoints,
+      arrays.Triangles.data(), arrays.Triangles.size() / 3, arrays.Labels.data(), settings);
+    EXPECT_LT(result.Triangles.size(), arrays.Triangles.size() / 3);
+    std::size_t kept = 0;
+    for (std::size_t i = 0; i < result.KeptPoints.size(); ++i)
+    {
+      const long long input = result.KeptPoints[i];
+      if (settings.LockedPoints[input])
+      {
+        ++kept;
+        for (int k = 0; k < 3; ++k)
+        {
+          EXPECT_EQ(result.Points[3 * i + k], arrays.Points[3 * input + k]) << "point " << input;
+        }
+      }
+    }
+    EXPECT_EQ(kept, locked);
+  }
+  settings.LockedPoints.pop_back();
+  EXPECT_THROW(m3c::DecimateSurface(arrays.Points.data(), numberOfPoints, arrays.Triangles.data(),
+                 arrays.Triangles.size() / 3, arrays.Labels.data(), settings),
+    std::invalid_argument);
+}
+
+// New triangles keep their corners inside the bounds: every output triangle with a corner
+// outside is an input triangle, unchanged.
+TEST(DecimationCore, NewTrianglesStayInsideTheBounds)
+{
+  const mmtest::CoreArrays arrays = mmtest::CoreArraysOf(Extract(BallVolume(20, 4, 0.0, 6)));
+  const std::size_t numberOfPoints = arrays.Points.size() / 3;
+  m3c::DecimationSettings settings;
+  settings.Bounds = { -INFINITY, 9.7, 3.2, INFINITY, -INFINITY, INFINITY };
+  const auto result = m3c::DecimateSurface(arrays.Points.data(), numberOfPoints,
+    arrays.Triangles.data(), arrays.Triangles.size() / 3, arrays.Labels.data(), settings);
+  std::size_t inside = 0, outside = 0;
+  for (std::size_t t = 0; t < result.KeptTriangles.size(); ++t)
+  {
+    bool out = false;
+    for (int k = 0; k < 3; ++k)
+    {
+      const double* p = &result.Points[3 * result.Triangles[3 * t + k]];
+      out = out || !(p[0] < 9.7 && p[1] > 3.2);
+    }
+    if (!out)
+    {
+      ++inside;
+      continue;
+    }
+    ++outside;
+    const long long input = result.KeptTriangles[t];
+    for (int k = 0; k < 3; ++k)
+    {
+      const long long output = result.Triangles[3 * t + k];
+      ASSERT_EQ(result.KeptPoints[output], arrays.Triangles[3 * input + k]) << "triangle " << input;
+      for (int c = 0; c < 3; ++c)
+      {
+        EXPECT_EQ(result.Points[3 * output + c], arrays.Points[3 * result.KeptPoints[output] + c]);
+      }
+    }
+  }
+  // Most of the surface lies outside and stays; inside, decimation went on.
+  EXPECT_GT(outside, arrays.Triangles.size() / 3 / 2);
+  EXPECT_GT(inside, 0u);
+  EXPECT_GT(result.KeptTriangles.size(), outside);
+  EXPECT_LT(result.KeptTriangles.size(), arrays.Triangles.size() / 3 - 1000);
+}
+
+// A surface from the core's arrays, points renumbered to those the triangles use, with
+// BoundaryLabels and NodeType as the filters write them.
+vtkSmartPointer<vtkPolyData> SurfaceOf(const std::vector<double>& points,
+  const std::vector<long long>& triangles, const std::vector<long long>& labels)
+{
+  std::map<long long, vtkIdType> renumbered;
+  for (const long long p : triangles)
+  {
+    renumbered.emplace(p, 0);
+  }
+  vtkNew<vtkPoints> kept;
+  kept->SetDataTypeToDouble();
+  for (auto& [input, output] : renumbered)
+  {
+    output = kept->InsertNextPoint(&points[3 * input]);
+  }
+  vtkNew<vtkCellArray> cells;
+  vtkNew<vtkTypeInt32Array> boundaryLabels;
+  boundaryLabels->SetName("BoundaryLabels");
+  boundaryLabels->SetNumberOfComponents(2);
+  std::vector<long long> connectivity, pairs;
+  for (std::size_t t = 0; t < triangles.size() / 3; ++t)
+  {
+    const vtkIdType ids[3] = { renumbered[triangles[3 * t]], renumbered[triangles[3 * t + 1]],
+      renumbered[triangles[3 * t + 2]] };
+    cells->InsertNextCell(3, ids);
+    connectivity.insert(connectivity.end(), ids, ids + 3);
+    boundaryLabels->InsertNextTuple2(labels[2 * t], labels[2 * t + 1]);
+    pairs.push_back(std::min(labels[2 * t], labels[2 * t + 1]));
+    pairs.push_back(std::max(labels[2 * t], labels[2 * t + 1]));
+  }
+  vtkNew<vtkUnsignedCharArray> types;
+  types->SetName("NodeType");
+  types->SetNumberOfValues(kept->GetNumberOfPoints());
+  m3c::ClassifyNodes<long long>(static_cast<std::size_t>(kept->GetNumberOfPoints()),
+    connectivity.data(), 3, triangles.size() / 3, pairs.data(), types->GetPointer(0));
+  auto surface = vtkSmartPointer<vtkPolyData>::New();
+  surface->SetPoints(kept);
+  surface->SetPolys(cells);
+  surface->GetCellData()->AddArray(boundaryLabels);
+  surface->GetPointData()->AddArray(types);
+  return surface;
+}
+
+// The plan for pieces (Documentation/Pieces.md): each piece decimates its own triangles
+// with the points it shares with the other locked and its new triangles kept inside its
+// half, shrunk by more than the other piece's triangles reach into it; the two results
+// then form one surface that keeps the contract, and a second run over it releases the
+// seam.
+TEST(DecimationCore, TwoPiecesWithLockedSeamsFormOneSurface)
+{
+  vtkNew<vtkMultiMaterialSmooth> smooth;
+  smooth->SetInputData(Extract(BallVolume(28, 5, 0.0, 7)));
+  smooth->Update();
+  vtkPolyData* input = smooth->GetOutput();
+  const mmtest::CoreArrays arrays = mmtest::CoreArraysOf(input);
+  const std::size_t numberOfPoints = arrays.Points.size() / 3;
+  const std::size_t numberOfTriangles = arrays.Triangles.size() / 3;
+  // Two pieces split at x = cut by triangle centroid, as the extractor's blocks split by
+  // cube; smoothing moved points across the cut.
+  const double cut = 13.3;
+  std::vector<long long> triangles[2], labels[2];
+  std::vector<int> pieceOf(numberOfPoints, -1);
+  std::vector<bool> seam(numberOfPoints, false);
+  double reach = 0; // how far a piece's points lie beyond its side of the cut
+  for (std::size_t t = 0; t < numberOfTriangles; ++t)
+  {
+    const long long* ids = &arrays.Triangles[3 * t];
+    const double centroid =
+      (arrays.Points[3 * ids[0]] + arrays.Points[3 * ids[1]] + arrays.Points[3 * ids[2]]) / 3;
+    const int piece = centroid < cut ? 0 : 1;
+    triangles[piece].insert(triangles[piece].end(), ids, ids + 3);
+    labels[piece].insert(labels[piece].end(), &arrays.Labels[2 * t], &arrays.Labels[2 * t + 2]);
+    for (int k = 0; k < 3; ++k)
+    {
+      const double x = arrays.Points[3 * ids[k]];
+      reach = std::max(reach, piece == 0 ? x - cut : cut - x);
+      seam[ids[k]] = seam[ids[k]] || (pieceOf[ids[k]] >= 0 && pieceOf[ids[k]] != piece);
+      pieceOf[ids[k]] = piece;
+    }
+  }
+  ASSERT_GT(std::count(seam.begin(), seam.end(), true), 20);
+  ASSERT_GT(reach, 0.0);
+  const double margin = 1.01 * reach + 1e-9;
+  std::vector<double> points = arrays.Points;
+  std::vector<long long> joined, joinedLabels;
+  for (int piece = 0; piece < 2; ++piece)
+  {
+    m3c::DecimationSettings settings;
+    settings.LockedPoints = seam;
+    settings.Bounds[piece == 0 ? 1 : 0] = piece == 0 ? cut - margin : cut + margin;
+    const auto result = m3c::DecimateSurface(arrays.Points.data(), numberOfPoints,
+      triangles[piece].data(), triangles[piece].size() / 3, labels[piece].data(), settings);
+    EXPECT_LT(result.Triangles.size(), triangles[piece].size() / 3);
+    for (std::size_t i = 0; i < result.KeptPoints.size(); ++i)
+    {
+      std::copy_n(&result.Points[3 * i], 3, &points[3 * result.KeptPoints[i]]);
+    }
+    for (const long long p : result.Triangles)
+    {
+      joined.push_back(result.KeptPoints[p]);
+    }
+    for (const long long t : result.KeptTriangles)
+    {
+      joinedLabels.insert(joinedLabels.end(), &labels[piece][2 * t], &labels[piece][2 * t + 2]);
+    }
+  }
+  const auto pieces = SurfaceOf(points, joined, joinedLabels);
+  const double firstPhase = 1.0 - double(joined.size() / 3) / double(numberOfTriangles);
+  {
+    SCOPED_TRACE("both pieces decimated, seam locked");
+    EXPECT_GT(firstPhase, 0.6);
+    ExpectKept(Reference(input), pieces, firstPhase);
+  }
+  // The second run starts from the joined pieces and removes what is left to reach 90%.
+  const mmtest::CoreArrays again = mmtest::CoreArraysOf(pieces);
+  m3c::DecimationSettings release;
+  release.TargetReduction = 1.0 - 0.1 * double(numberOfTriangles) / double(joined.size() / 3);
+  const auto released = m3c::DecimateSurface(again.Points.data(), again.Points.size() / 3,
+    again.Triangles.data(), again.Triangles.size() / 3, again.Labels.data(), release);
+  std::vector<long long> releasedTriangles, releasedLabels;
+  for (const long long p : released.Triangles)
+  {
+    releasedTriangles.push_back(released.KeptPoints[p]);
+  }
+  for (const long long t : released.KeptTriangles)
+  {
+    releasedLabels.insert(releasedLabels.end(), &again.Labels[2 * t], &again.Labels[2 * t + 2]);
+  }
+  std::vector<double> releasedPoints = again.Points;
+  for (std::size_t i = 0; i < released.KeptPoints.size(); ++i)
+  {
+    std::copy_n(&released.Points[3 * i], 3, &releasedPoints[3 * released.KeptPoints[i]]);
+  }
+  const double overall = 1.0 - double(released.Triangles.size() / 3) / double(numberOfTriangles);
+  SCOPED_TRACE("seam released");
+  EXPECT_NEAR(overall, 0.9, 0.02);
+  ExpectKept(
+    Reference(input), SurfaceOf(releasedPoints, releasedTriangles, releasedLabels), overall);
 }
 
 TEST(DecimationCore, EarOfAnOpenSurfaceGoesOnlyWithoutABound)
