@@ -1,6 +1,7 @@
-// The filters on pieces of a distributed surface (Documentation/Pieces.md): ghost cells
-// of the extractor's blocks, and smoothing that moves every point of a piece as the run
-// on the whole surface does; decimation of the whole surface on the first piece.
+// The filters on pieces of a distributed surface (Documentation/Pieces.md), on volumes
+// and on planes: ghost cells of the extractor's blocks, and smoothing that moves every
+// point of a piece as the run on the whole surface does, on one thread or two;
+// decimation of the whole surface on the first piece.
 #include "TestImages.h"
 #include "vtkMultiMaterialDecimate.h"
 #include "vtkMultiMaterialMarchingCubes.h"
@@ -13,6 +14,7 @@
 #include <vtkNew.h>
 #include <vtkPointData.h>
 #include <vtkPolyData.h>
+#include <vtkSMPTools.h>
 #include <vtkSmartPointer.h>
 #include <vtkTypeInt32Array.h>
 #include <vtkUnsignedCharArray.h>
@@ -50,13 +52,19 @@ Position OriginalPosition(vtkPolyData* mesh, vtkIdType point)
   return p;
 }
 
+// Triangles, or the segments of a plane.
+vtkCellArray* CellsOf(vtkPolyData* mesh)
+{
+  return mesh->GetNumberOfPolys() > 0 ? mesh->GetPolys() : mesh->GetLines();
+}
+
 std::vector<CellKey> CellKeys(vtkPolyData* mesh, bool ghosts)
 {
   std::vector<CellKey> keys;
   vtkDataArray* labels = mesh->GetCellData()->GetArray("BoundaryLabels");
   auto* ghost = vtkUnsignedCharArray::SafeDownCast(
     mesh->GetCellData()->GetAbstractArray(vtkDataSetAttributes::GhostArrayName()));
-  vtkCellArray* cells = mesh->GetPolys();
+  vtkCellArray* cells = CellsOf(mesh);
   vtkNew<vtkIdList> ids;
   for (vtkIdType c = 0; c < cells->GetNumberOfCells(); ++c)
   {
@@ -88,6 +96,14 @@ vtkSmartPointer<vtkImageData> RandomVolume(unsigned seed)
     dims, mmtest::RandomLabels(dims, 7, 0.05, seed), mmtest::Rotated(seed % 2 == 0));
 }
 
+// The same in one plane: the extractor's segments.
+vtkSmartPointer<vtkImageData> RandomPlane(unsigned seed)
+{
+  const int dims[3] = { 61, 47, 1 };
+  return mmtest::MakeImage<vtkTypeInt32Array>(
+    dims, mmtest::RandomLabels(dims, 6, 0.05, seed), mmtest::Rotated(seed % 2 == 0));
+}
+
 // The extractor, then its positions kept as point data "Original", then the smoother.
 struct SmoothingPipeline
 {
@@ -115,11 +131,11 @@ struct SmoothingPipeline
     return output;
   }
 };
-}
 
-TEST(Pieces, GhostCellsAreTheNeighboursCubesAndSeamNodesKeepTheirClass)
+// Every piece's ghost cells are cells of the whole surface, every cell of it is owned by
+// exactly one piece, and seam nodes keep their class.
+void ExpectGhostCellsOfTheWholeSurface(vtkImageData* image)
 {
-  auto image = RandomVolume(21);
   vtkNew<vtkMultiMaterialMarchingCubes> whole;
   whole->SetInputData(image);
   whole->Update();
@@ -163,7 +179,7 @@ TEST(Pieces, GhostCellsAreTheNeighboursCubesAndSeamNodesKeepTheirClass)
       {
         if (!(ghost->GetValue(c) & vtkDataSetAttributes::DUPLICATECELL))
         {
-          part->GetPolys()->GetCellAtId(c, ids);
+          CellsOf(part)->GetCellAtId(c, ids);
           ownPoints.insert(ids->begin(), ids->end());
         }
       }
@@ -177,6 +193,15 @@ TEST(Pieces, GhostCellsAreTheNeighboursCubesAndSeamNodesKeepTheirClass)
     // Every cell of the whole surface is owned by exactly one piece.
     std::sort(owned.begin(), owned.end());
     EXPECT_EQ(owned, serial) << pieces << " pieces";
+  }
+}
+}
+
+TEST(Pieces, GhostCellsAreTheNeighboursCubesAndSeamNodesKeepTheirClass)
+{
+  for (const auto& image : { RandomVolume(21), RandomPlane(22) })
+  {
+    ExpectGhostCellsOfTheWholeSurface(image);
   }
 }
 
@@ -221,9 +246,9 @@ TEST(Pieces, SmoothingAPieceMovesItsPointsAsTheWholeSurface)
   // Few enough that the ghost layers (Iterations + 8 voxels) leave part of the image out
   // of every piece.
   constexpr int Iterations = 8;
-  for (const unsigned seed : { 5u, 6u })
+  for (const unsigned seed : { 5u, 6u, 7u })
   {
-    auto image = RandomVolume(seed);
+    auto image = seed < 7 ? RandomVolume(seed) : RandomPlane(seed);
     SmoothingPipeline serialPipeline(image, Iterations);
     const auto serial = serialPipeline.Run(0, 1);
     std::map<Position, Position> smoothed;
@@ -246,8 +271,12 @@ TEST(Pieces, SmoothingAPieceMovesItsPointsAsTheWholeSurface)
       double worst = 0;
       for (int piece = 0; piece < pieces; ++piece)
       {
+        // Pieces on one thread and on two, against the whole surface on the default
+        // number: the threads must not change a bit either.
+        vtkSMPTools::Initialize(1 + piece % 2);
         SmoothingPipeline pipeline(image, Iterations);
         const auto part = pipeline.Run(piece, pieces);
+        vtkSMPTools::Initialize(0);
         EXPECT_LT(pipeline.Extract->GetOutput()->GetNumberOfCells(), serial->GetNumberOfCells())
           << "the piece with its ghost layers should not be the whole surface";
         EXPECT_EQ(
