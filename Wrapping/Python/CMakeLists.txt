@@ -1,5 +1,6 @@
 # The Python package `multimaterial`: the wrapped module plus an __init__.py that exports
-# every class of it, so a class added to Filters/CMakeLists.txt needs nothing here.
+# every class of it, so a class added to Filters/CMakeLists.txt needs nothing here, and
+# the pure-Python module label_names (material names in colour legends).
 # In the build tree the package lands in build/${MULTIMATERIAL_PYTHONPATH} (the folder
 # to put on PYTHONPATH); `cmake --install` puts it where VTK keeps its own Python modules
 # (Debian: lib/python3/dist-packages).
@@ -31,7 +32,11 @@ file(GENERATE
 """Multi-material surface meshing of label images (M3C, Wu and Sullivan 2003) for VTK.
 
     from multimaterial import vtkMultiMaterialMarchingCubes
+
+multimaterial.label_names puts the names of a label table in VTK's and ParaView's legends.
 """
 from .vtkFiltersMultiMaterial import *
 ]])
-install(FILES "${CMAKE_BINARY_DIR}/${package_dir}/__init__.py" DESTINATION "${package_dir}")
+configure_file(label_names.py "${CMAKE_BINARY_DIR}/${package_dir}/label_names.py" COPYONLY)
+install(FILES "${CMAKE_BINARY_DIR}/${package_dir}/__init__.py"
+  "${CMAKE_BINARY_DIR}/${package_dir}/label_names.py" DESTINATION "${package_dir}")
