@@ -65,13 +65,14 @@ def label_lookup_table(data):
 def apply_label_names(display):
     """Colours a ParaView display of a surface by material with the names and colours of
     its label table: BoundaryLabels component 0, categories, one annotation and indexed
-    colour per label (ParaView's categorical colours are opaque). The display's input is
-    fetched once to read the table: the whole surface travels to the client. Returns the
+    colour per label (ParaView's categorical colours are opaque). The table is read from
+    the first rank's piece of the display's input, which travels to the client for it
+    (the whole surface in a serial session; every piece carries the table). Returns the
     colour map (shared by every display coloured by BoundaryLabels); show the legend
     with display.SetScalarBarVisibility(view, True)."""
     from paraview import servermanager, simple
 
-    entries = label_entries(servermanager.Fetch(display.Input))
+    entries = label_entries(servermanager.Fetch(display.Input, 0))
     if not entries:
         raise ValueError("the surface carries no label table (LabelValues, LabelNames, "
                          "LabelColours): set Label Table on Multi-Material Marching Cubes")
