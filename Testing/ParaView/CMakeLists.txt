@@ -23,7 +23,7 @@ set_tests_properties(paraview_plugin_serial PROPERTIES FIXTURES_SETUP paraview_s
 add_test(NAME paraview_plugin_mpi
   COMMAND "${MULTIMATERIAL_MPIEXEC}" --allow-run-as-root -np 2
     "${MULTIMATERIAL_PVBATCH}" "${CMAKE_CURRENT_SOURCE_DIR}/test_plugin_mpi.py"
-    $<TARGET_FILE:MultiMaterial> "${work_dir}")
+    $<TARGET_FILE:MultiMaterial> /usr/share/mricron/templates/aal.nii.txt "${work_dir}")
 set_tests_properties(paraview_plugin_mpi PROPERTIES FIXTURES_REQUIRED paraview_serial_surface)
 
 # The checked image reader on the compressed atlas and on a malformed header.

@@ -1,8 +1,10 @@
 """mpirun -np N pvbatch: every rank meshes and smooths its piece of the atlas; the
 gathered pieces, with their seam points merged, must be the serial surface and the
-serial smoothing; decimation gives the serial result on the first rank.
+serial smoothing; decimation gives the serial result on the first rank. Every piece
+carries the label table (LabelTable) of the serial surface, and apply_label_names names
+the materials from it.
 
-Usage: mpirun -np N pvbatch test_plugin_mpi.py PLUGIN WORK_DIR
+Usage: mpirun -np N pvbatch test_plugin_mpi.py PLUGIN LABEL_TABLE WORK_DIR
 
 WORK_DIR holds the serial test's atlas image (atlas.vti, read in pieces by ParaView's
 XML reader) and its surfaces (serial.vtp, serial-smoothed.vtp, serial-decimated.vtp).
@@ -17,7 +19,9 @@ from vtkmodules.vtkFiltersCore import vtkAppendPolyData, vtkCleanPolyData
 from vtkmodules.vtkIOXML import vtkXMLPolyDataReader
 
 from mesh_checks import boundary_labels, canonical_triangles, open_edges_by_material
-plugin, work_dir = sys.argv[1:]
+from multimaterial.label_names import apply_label_names, label_entries
+
+plugin, table_file, work_dir = sys.argv[1:]
 ranks = servermanager.vtkProcessModule.GetProcessModule().GetNumberOfLocalPartitions()
 assert ranks > 1, "run under mpirun with several ranks"
 simple.LoadPlugin(plugin, remote=False)
@@ -39,7 +43,9 @@ def gathered(proxy):
     proxy.UpdatePipeline()
     pieces = vtkAppendPolyData()
     for rank in range(ranks):
-        pieces.AddInputData(servermanager.Fetch(proxy, rank))
+        piece = servermanager.Fetch(proxy, rank)
+        assert label_entries(piece) == serial_table, (rank, proxy.GetXMLName())
+        pieces.AddInputData(piece)
     pieces.Update()
     merge = vtkCleanPolyData()  # the pieces share the points of their seams
     merge.SetInputConnection(pieces.GetOutputPort())
@@ -62,8 +68,10 @@ def assert_same_surface(merged, serial, what):
     return len(open_edges) - 1
 
 
-m3c = simple.MultiMaterialMarchingCubes(Input=image)
+m3c = simple.MultiMaterialMarchingCubes(Input=image, LabelTable=table_file)
 serial = serial_surface("serial.vtp")
+serial_table = label_entries(serial)  # the serial test's, through the .vtp file
+assert len(serial_table) == 116, len(serial_table)
 merged, piece_cells = gathered(m3c)
 assert all(0 < cells < serial.GetNumberOfCells() for cells in piece_cells), piece_cells
 assert sum(piece_cells) == serial.GetNumberOfCells(), (piece_cells, serial.GetNumberOfCells())
@@ -87,3 +95,7 @@ serial_decimated = serial_surface("serial-decimated.vtp")
 assert piece_cells[0] == serial_decimated.GetNumberOfCells() and not any(piece_cells[1:]), piece_cells
 assert_same_surface(merged, serial_decimated, "decimation")
 print(f"decimated pieces of {piece_cells} triangles: the serial decimation")
+
+colour_map = apply_label_names(simple.Show(decimate, simple.CreateRenderView()))
+assert list(colour_map.Annotations) == [text for entry in serial_table
+                                        for text in (str(entry.value), entry.name)]

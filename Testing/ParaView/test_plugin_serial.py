@@ -5,7 +5,9 @@ Usage: pvbatch test_plugin_serial.py PLUGIN PARAVIEW_PLUGINS_DIR ATLAS COUNTS WO
 Checks the proxy's defaults, the stored counts of the C++ suite (the same triangles as
 Debian's VTK 9.1 build), closedness and the BoundaryLabels rules, per-material extraction
 with a Threshold on BoundaryLabels, the automatic colouring by BoundaryLabels and a
-screenshot with many colours. Writes the image and the surface to WORK_DIR/atlas.vti and serial.vtp for the MPI test.
+screenshot with many colours; the atlas's label table (LabelTable, the .txt beside the
+atlas) through smoothing and decimation, and its names and colours in the legend after
+multimaterial.label_names.apply_label_names. Writes the image and the surface to WORK_DIR/atlas.vti and serial.vtp for the MPI test.
 """
 
 import os
@@ -16,7 +18,9 @@ from paraview import servermanager, simple
 from vtkmodules.util import numpy_support
 from vtkmodules.vtkIOImage import vtkPNGReader
 
+from label_tables import mricron_table
 from mesh_checks import boundary_labels, label_convention_violations, open_edges_by_material
+from multimaterial.label_names import apply_label_names, label_entries
 from pv_atlas import load_plugins, open_atlas, stored_counts
 
 plugin, paraview_plugins_dir, atlas, counts_file, work_dir = sys.argv[1:]
@@ -28,6 +32,9 @@ assert list(m3c.LabelArray) == ["POINTS", "NIfTIImage"], m3c.LabelArray
 assert m3c.BackgroundLabel == 0 and m3c.CloseBoundary == 1
 assert len(m3c.SelectedLabels) == 0 and len(m3c.PriorityLabels) == 0
 assert m3c.OutputPointsPrecision == "Default"
+assert m3c.LabelTable == ""
+table_file = atlas[:-len(".gz")] + ".txt" if atlas.endswith(".gz") else atlas + ".txt"
+m3c.LabelTable = table_file
 m3c.UpdatePipeline()
 surface = servermanager.Fetch(m3c)
 
@@ -106,6 +113,45 @@ decimated_pairs = boundary_labels(decimated)
 assert label_convention_violations(decimated_pairs, 0) == 0
 assert set(np.unique(decimated_pairs).tolist()) == set(np.unique(pairs).tolist())
 assert not any(open_edges_by_material(decimated).values())
+
+# The label table on every stage's field data: AAL's 116 labels with their names and the
+# colours of aal.nii.lut.
+table = mricron_table(table_file)
+assert len(table) == 116 and table[1][0] == "Precentral_L", (len(table), table.get(1))
+for stage in (surface, smoothed, decimated):
+    entries = label_entries(stage)
+    assert [entry.value for entry in entries] == sorted(table), [e.value for e in entries]
+    assert all((entry.name, entry.colour) == table[entry.value] for entry in entries)
+
+# The legend after apply_label_names: BoundaryLabels component 0 (the material of every
+# outer triangle) as categories, each label annotated with its name and coloured as in the
+# table. Read from the objects that draw: the display's lookup table and the scalar bar's.
+legend_view = simple.CreateRenderView(ViewSize=[640, 480])
+decimated_display = simple.Show(decimate, legend_view)
+colour_map = apply_label_names(decimated_display)
+decimated_display.SetScalarBarVisibility(legend_view, True)
+assert list(decimated_display.ColorArrayName) == ["CELLS", "BoundaryLabels"]
+assert colour_map.VectorMode == "Component" and colour_map.VectorComponent == 0
+legend = simple.GetScalarBar(colour_map, legend_view)
+legend_table = legend.GetClientSideObject().GetRepresentation().GetScalarBarActor().GetLookupTable()
+assert legend_table is decimated_display.LookupTable.GetClientSideObject()
+assert legend_table.GetIndexedLookup() and legend_table.GetVectorComponent() == 0
+annotated = {legend_table.GetAnnotatedValue(i).ToInt(): legend_table.GetAnnotation(i)
+             for i in range(legend_table.GetNumberOfAnnotatedValues())}
+assert annotated == {label: name for label, (name, _) in table.items()}, annotated
+for label, (_, colour) in table.items():
+    drawn = [0.0] * 3
+    legend_table.GetColor(float(label), drawn)
+    assert np.allclose(drawn, np.array(colour[:3]) / 255), (label, drawn, colour)
+simple.ResetCamera(legend_view)
+simple.SaveScreenshot(os.path.join(work_dir, "plugin-aal-legend.png"), legend_view,
+                      ImageResolution=[640, 480])
+unnamed = simple.MultiMaterialMarchingCubes(Input=reader, SelectedLabels=[material])
+try:
+    apply_label_names(simple.Show(unnamed, legend_view))
+    raise AssertionError("a surface without a label table was given names")
+except ValueError as error:
+    assert "Label Table" in str(error), error
 
 view = simple.CreateRenderView(ViewSize=[640, 480], OrientationAxesVisibility=0)
 display = simple.Show(m3c, view)
