@@ -8,7 +8,9 @@ Builds label images with numpy, runs vtkMultiMaterialMarchingCubes (and the smoo
 filter after it) from Python and checks
 the output contract: exact counts on an analytic phantom, closedness and orientation of
 every material by oriented-edge matching, the BoundaryLabels conventions, and (given
-m3c) the same surface as the command-line tool on the same input.
+m3c) the same surface as the command-line tool on the same input; a label table's names
+and colours through smoothing and decimation, and as the lookup table of
+multimaterial.label_names.
 """
 
 import gzip
@@ -21,6 +23,7 @@ import unittest
 
 import numpy as np
 from vtkmodules.util import numpy_support
+from vtkmodules.vtkCommonCore import VTK_COLOR_MODE_MAP_SCALARS
 from vtkmodules.vtkCommonDataModel import vtkDataObject, vtkImageData
 from vtkmodules.vtkIOImage import vtkNIFTIImageWriter
 from vtkmodules.vtkIOXML import vtkXMLImageDataWriter, vtkXMLPolyDataReader
@@ -30,6 +33,7 @@ from mesh_checks import (boundary_labels, label_convention_violations, open_edge
 from multimaterial import (vtkMultiMaterialDecimate, vtkMultiMaterialImageReader,
                            vtkMultiMaterialMarchingCubes, vtkMultiMaterialSmooth,
                            vtkMultiMaterialVolumeMeshWriter)
+from multimaterial.label_names import label_entries, label_lookup_table
 
 # An m3c path as first argument (unittest's own options start with "-").
 M3C = sys.argv.pop(1) if len(sys.argv) > 1 and not sys.argv[1].startswith("-") else None
@@ -245,6 +249,54 @@ class PythonPackageTest(unittest.TestCase):
         pairs = boundary_labels(m3c.GetOutput())
         self.assertEqual(set(np.unique(pairs)), {5, 7, 9})
         self.assertEqual(open_edges_by_material(m3c.GetOutput()), {5: 0, 7: 0, 9: 0})
+
+    def test_label_table_names_and_colours_reach_the_lookup_table(self):
+        # A 3D Slicer colour table (index name R G B A) naming the phantom's labels but 9,
+        # one of them half transparent.
+        table = {1: ("Box", (200, 10, 10, 255)), 2: ("Left_ball", (10, 200, 10, 255)),
+                 5: ("Outside", (0, 0, 0, 0)), 7: ("Right_ball", (10, 10, 200, 128))}
+        with tempfile.TemporaryDirectory() as folder:
+            table_file = os.path.join(folder, "phantom.ctbl")
+            with open(table_file, "w") as ctbl:
+                for label, (name, colour) in table.items():
+                    ctbl.write(f"{label} {name} {' '.join(map(str, colour))}\n")
+            m3c = vtkMultiMaterialMarchingCubes()
+            m3c.SetInputData(to_image(junction_phantom()))
+            m3c.SetBackgroundLabel(5)
+            m3c.SetLabelTableFileName(table_file)
+            smooth = vtkMultiMaterialSmooth()
+            smooth.SetInputConnection(m3c.GetOutputPort())
+            decimate = vtkMultiMaterialDecimate()
+            decimate.SetInputConnection(smooth.GetOutputPort())
+            decimate.SetTargetReduction(0.5)
+            decimate.Update()
+        expected = [(label, name, colour) for label, (name, colour) in sorted(table.items())]
+        for stage in (m3c, smooth, decimate):
+            self.assertEqual([tuple(entry) for entry in label_entries(stage.GetOutput())],
+                             expected, stage.GetClassName())
+
+        surface = decimate.GetOutput()
+        lookup = label_lookup_table(surface)
+        self.assertTrue(lookup.GetIndexedLookup())
+        self.assertEqual(lookup.GetVectorMode(), lookup.COMPONENT)
+        self.assertEqual(lookup.GetVectorComponent(), 0)
+        self.assertEqual({lookup.GetAnnotatedValue(i).ToInt(): lookup.GetAnnotation(i)
+                          for i in range(lookup.GetNumberOfAnnotatedValues())},
+                         {label: name for label, name, _ in expected})
+        # What a mapper draws: each triangle in the colour of its component-0 material,
+        # opacity included; label 9, which the table does not name, in the NaN colour.
+        drawn = numpy_support.vtk_to_numpy(lookup.MapScalars(
+            surface.GetCellData().GetArray("BoundaryLabels"), VTK_COLOR_MODE_MAP_SCALARS, 0))
+        materials = boundary_labels(surface)[:, 0]
+        self.assertEqual(set(np.unique(materials)), {1, 2, 7, 9})
+        for label, (_, colour) in table.items():
+            self.assertTrue(np.all(drawn[materials == label] == colour), label)
+        nan_colour = np.round(np.array(lookup.GetNanColor()) * 255)
+        self.assertTrue(np.all(drawn[materials == 9] == nan_colour))
+
+        _, unnamed = mesh(to_image(junction_phantom()), BackgroundLabel=5)
+        self.assertEqual(label_entries(unnamed), [])
+        self.assertIsNone(label_lookup_table(unnamed))
 
 
 if __name__ == "__main__":
