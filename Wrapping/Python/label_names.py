@@ -47,7 +47,8 @@ def label_entries(data):
 def label_lookup_table(data):
     """A categorical vtkLookupTable of BoundaryLabels component 0: each label of data's
     table annotated with its name (its value when the table has no names) and drawn in
-    its colour, opacity included. None when data carries no table."""
+    its colour, opacity included. None when data carries no table. A mapper needs
+    SetColorModeToMapScalars() too: it takes unsigned char labels as colours otherwise."""
     entries = label_entries(data)
     if not entries:
         return None
