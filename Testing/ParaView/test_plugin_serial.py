@@ -7,7 +7,8 @@ Debian's VTK 9.1 build), closedness and the BoundaryLabels rules, per-material e
 with a Threshold on BoundaryLabels, the automatic colouring by BoundaryLabels and a
 screenshot with many colours; the atlas's label table (LabelTable, the .txt beside the
 atlas) through smoothing and decimation, and its names and colours in the legend after
-multimaterial.label_names.apply_label_names. Writes the image and the surface to WORK_DIR/atlas.vti and serial.vtp for the MPI test.
+multimaterial.label_names.apply_label_names. Writes the image and the surfaces (with the
+label table) to WORK_DIR (atlas.vti, serial*.vtp) for the MPI test.
 """
 
 import os
