@@ -193,7 +193,9 @@
           names file (.txt, with the .lut palette of the same name beside it) or palette
           (.lut), an ITK-SNAP label description, or a FreeSurfer or 3D Slicer colour
           table. The output's field data then carries LabelValues, LabelNames and
-          LabelColours, one entry per label of the table. Empty (default): none.
+          LabelColours, one entry per label of the table. Empty (default): none. In the
+          Python shell, multimaterial.label_names.apply_label_names(display) colours a
+          display by material in these colours and names the materials in its legend.
         </Documentation>
       </StringVectorProperty>
 
