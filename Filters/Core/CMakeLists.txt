@@ -10,6 +10,7 @@ add_library(MultiMaterialCore STATIC
   LabelTable.cxx
   MaterialClosure.cxx
   MaterialRegions.cxx
+  MaterialSurface.cxx
   MeshMeasures.cxx
   NodeClassification.cxx
   SurfaceExtraction.cxx
