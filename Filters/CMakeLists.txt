@@ -1,6 +1,7 @@
 # The module: thin VTK filter classes over a VTK-free algorithm core (Core/).
 set(classes
   vtkMultiMaterialDecimate
+  vtkMultiMaterialExtractMaterial
   vtkMultiMaterialImageReader
   vtkMultiMaterialMarchingCubes
   vtkMultiMaterialSmooth
@@ -22,6 +23,7 @@ set(private_sources
   VtkMessageText.cxx)
 set(private_headers
   ImageHeaderChecks.h
+  LabelList.h
   LabelTableFiles.h
   PieceGhosts.h
   SurfaceInput.h

@@ -1,6 +1,7 @@
 #include "vtkMultiMaterialMarchingCubes.h"
 
 #include "LabelGrid.h"
+#include "LabelList.h"
 #include "LabelTableFiles.h"
 #include "NodeClassification.h"
 #include "PieceGhosts.h"
@@ -417,36 +418,6 @@ bool vtkMultiMaterialMarchingCubes::LabelArrayNamed()
 
 namespace
 {
-// The label lists behind the priority and selection properties; true when changed.
-bool ResizeList(std::vector<long long>& list, int count)
-{
-  if (count < 0 || static_cast<std::size_t>(count) == list.size())
-  {
-    return false;
-  }
-  list.resize(count, 0);
-  return true;
-}
-
-bool SetListEntry(std::vector<long long>& list, int index, long long label)
-{
-  if (static_cast<std::size_t>(index) >= list.size())
-  {
-    list.resize(index + 1, 0);
-  }
-  else if (list[index] == label)
-  {
-    return false;
-  }
-  list[index] = label;
-  return true;
-}
-
-long long ListEntry(const std::vector<long long>& list, int index)
-{
-  return index >= 0 && static_cast<std::size_t>(index) < list.size() ? list[index] : 0;
-}
-
 // The labels of the materials (background apart) that the table does not list.
 std::vector<long long> UnlistedLabels(
   const m3c::LabelTable& table, const std::vector<long long>& labels, long long background)
@@ -478,7 +449,7 @@ std::string LabelList(const std::vector<long long>& labels)
 
 void vtkMultiMaterialMarchingCubes::SetNumberOfPriorityLabels(int count)
 {
-  if (ResizeList(this->PriorityLabels, count))
+  if (m3c::ResizeLabelList(this->PriorityLabels, count))
   {
     this->Modified();
   }
@@ -490,7 +461,7 @@ void vtkMultiMaterialMarchingCubes::SetPriorityLabel(int index, long long label)
   {
     vtkErrorMacro("Negative priority index " << index);
   }
-  else if (SetListEntry(this->PriorityLabels, index, label))
+  else if (m3c::SetLabelListEntry(this->PriorityLabels, index, label))
   {
     this->Modified();
   }
@@ -498,12 +469,12 @@ void vtkMultiMaterialMarchingCubes::SetPriorityLabel(int index, long long label)
 
 long long vtkMultiMaterialMarchingCubes::GetPriorityLabel(int index) const
 {
-  return ListEntry(this->PriorityLabels, index);
+  return m3c::LabelListEntry(this->PriorityLabels, index);
 }
 
 void vtkMultiMaterialMarchingCubes::SetNumberOfSelectedLabels(int count)
 {
-  if (ResizeList(this->SelectedLabels, count))
+  if (m3c::ResizeLabelList(this->SelectedLabels, count))
   {
     this->Modified();
   }
@@ -515,7 +486,7 @@ void vtkMultiMaterialMarchingCubes::SetSelectedLabel(int index, long long label)
   {
     vtkErrorMacro("Negative label index " << index);
   }
-  else if (SetListEntry(this->SelectedLabels, index, label))
+  else if (m3c::SetLabelListEntry(this->SelectedLabels, index, label))
   {
     this->Modified();
   }
@@ -523,7 +494,7 @@ void vtkMultiMaterialMarchingCubes::SetSelectedLabel(int index, long long label)
 
 long long vtkMultiMaterialMarchingCubes::GetSelectedLabel(int index) const
 {
-  return ListEntry(this->SelectedLabels, index);
+  return m3c::LabelListEntry(this->SelectedLabels, index);
 }
 
 int vtkMultiMaterialMarchingCubes::FillInputPortInformation(int, vtkInformation* info)

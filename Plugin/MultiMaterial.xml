@@ -435,5 +435,52 @@
       </Hints>
     </SourceProxy>
 
+    <SourceProxy name="MultiMaterialExtractMaterial"
+                 class="vtkMultiMaterialExtractMaterial"
+                 label="Multi-Material Extract Material">
+      <Documentation
+        short_help="Each material's closed, outward-oriented surface, one block per material."
+        long_help="Splits a multi-material surface into one closed surface per material.">
+        One block per material, named from the label table when the input carries one
+        (else label_N): the material's triangles of the shared surface, each oriented
+        out of the material, over its own points. Point data SharedPointIds and cell
+        data SharedCellIds give the ids in the input, so interfaces match between
+        blocks; NeighbourLabel names the material on each cell's other side.
+      </Documentation>
+
+      <InputProperty name="Input" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData"/>
+        </DataTypeDomain>
+        <InputArrayDomain name="input_array" attribute_type="cell" number_of_components="2"/>
+        <Documentation>
+          A surface with the cell array BoundaryLabels, from Multi-Material Marching
+          Cubes, Smooth or Decimate.
+        </Documentation>
+      </InputProperty>
+
+      <IntVectorProperty name="SelectedLabels"
+                         label="Selected Labels"
+                         command="SetSelectedLabel"
+                         set_number_command="SetNumberOfSelectedLabels"
+                         repeat_command="1"
+                         use_index="1"
+                         number_of_elements_per_command="1"
+                         number_of_elements="0">
+        <Documentation>
+          Materials to extract, one block each in the order listed. Empty (default):
+          every material but the background, in increasing label order.
+        </Documentation>
+      </IntVectorProperty>
+
+      <Hints>
+        <ShowInMenu category="Multi-Material"/>
+      </Hints>
+    </SourceProxy>
+
   </ProxyGroup>
 </ServerManagerConfiguration>

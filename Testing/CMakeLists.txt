@@ -22,6 +22,7 @@ add_executable(MultiMaterialTests
   Cxx/Filters/TestBadInput.cxx
   Cxx/Filters/TestIntensityImages.cxx
   Cxx/Filters/TestMultiMaterialDecimate.cxx
+  Cxx/Filters/TestMultiMaterialExtractMaterial.cxx
   Cxx/Filters/TestMultiMaterialImageReader.cxx
   Cxx/Filters/TestMultiMaterialMarchingCubes.cxx
   Cxx/Filters/TestMultiMaterialSmooth.cxx

@@ -1,11 +1,11 @@
-"""pvbatch: the plugin's three filters in a pipeline on a NIfTI atlas read by ParaView.
+"""pvbatch: the plugin's filters in a pipeline on a NIfTI atlas read by ParaView.
 
 Usage: pvbatch test_plugin_serial.py PLUGIN PARAVIEW_PLUGINS_DIR ATLAS COUNTS WORK_DIR
 
 Checks the proxy's defaults, the stored counts of the C++ suite (the same triangles as
 Debian's VTK 9.1 build), closedness and the BoundaryLabels rules, per-material extraction
-with a Threshold on BoundaryLabels, the automatic colouring by BoundaryLabels and a
-screenshot with many colours. Writes the image and the surface to WORK_DIR/atlas.vti and serial.vtp for the MPI test.
+with a Threshold on BoundaryLabels and with Multi-Material Extract Material, the automatic
+colouring by BoundaryLabels and a screenshot with many colours. Writes the image and the surface to WORK_DIR/atlas.vti and serial.vtp for the MPI test.
 """
 
 import os
@@ -14,6 +14,7 @@ import sys
 import numpy as np
 from paraview import servermanager, simple
 from vtkmodules.util import numpy_support
+from vtkmodules.vtkCommonDataModel import vtkCompositeDataSet
 from vtkmodules.vtkIOImage import vtkPNGReader
 
 from mesh_checks import boundary_labels, label_convention_violations, open_edges_by_material
@@ -59,6 +60,30 @@ extracted = servermanager.Fetch(simple.ExtractSurface(Input=whole))
 expected = int(np.count_nonzero((pairs == material).any(axis=1)))
 assert extracted.GetNumberOfCells() == expected > 0, (extracted.GetNumberOfCells(), expected)
 assert open_edges_by_material(extracted)[material] == 0
+
+# Multi-Material Extract Material: one block per material, named label_N (the reader
+# gives no label table), material 37's holding the cells of the recipe above, every one
+# closed and outward: each directed edge of its triangles matched by the reverse one, and
+# the enclosed volume positive.
+split = simple.MultiMaterialExtractMaterial(Input=m3c)
+assert len(split.SelectedLabels) == 0
+blocks = servermanager.Fetch(split)
+assert blocks.GetNumberOfBlocks() == 116, blocks.GetNumberOfBlocks()
+for index in range(blocks.GetNumberOfBlocks()):
+    block = blocks.GetBlock(index)
+    label = index + 1  # AAL's labels are 1 to 116
+    assert blocks.GetMetaData(index).Get(vtkCompositeDataSet.NAME()) == f"label_{label}"
+    triangles_of = numpy_support.vtk_to_numpy(block.GetPolys().GetConnectivityArray()).reshape(-1, 3)
+    directed = {tuple(edge) for edge in np.concatenate(
+        [triangles_of[:, [0, 1]], triangles_of[:, [1, 2]], triangles_of[:, [2, 0]]]).tolist()}
+    assert all((b, a) in directed for a, b in directed) and len(directed) == 3 * len(triangles_of)
+    corners = numpy_support.vtk_to_numpy(block.GetPoints().GetData()).astype(float)[triangles_of]
+    volume = np.einsum("ij,ij->i", corners[:, 0], np.cross(corners[:, 1], corners[:, 2])).sum() / 6
+    assert volume > 0, (label, volume)
+    if label == material:
+        assert block.GetNumberOfCells() == expected, (block.GetNumberOfCells(), expected)
+split.SelectedLabels = [material]
+assert servermanager.Fetch(split).GetNumberOfBlocks() == 1
 
 # The repeatable label properties reach the filter (SetNumberOfSelectedLabels + indexed
 # SetSelectedLabel): two labels, the others treated as background.
