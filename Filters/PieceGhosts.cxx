@@ -41,6 +41,19 @@ PieceRequest RequestedPiece(vtkInformation* outputInformation)
   return request;
 }
 
+void RequestWholeSurfaceOnFirstPiece(
+  vtkInformation* outputInformation, vtkInformation* inputInformation)
+{
+  const PieceRequest piece = RequestedPiece(outputInformation);
+  if (piece.Pieces > 1 && piece.Piece == 0)
+  {
+    using Pipeline = vtkStreamingDemandDrivenPipeline;
+    inputInformation->Set(Pipeline::UPDATE_PIECE_NUMBER(), 0);
+    inputInformation->Set(Pipeline::UPDATE_NUMBER_OF_PIECES(), 1);
+    inputInformation->Set(Pipeline::UPDATE_NUMBER_OF_GHOST_LEVELS(), 0);
+  }
+}
+
 bool BlockOfPiece(const PieceRequest& request, int ghostLevels, const int whole[6], int extent[6])
 {
   std::copy(whole, whole + 6, extent);

@@ -21,6 +21,12 @@ struct PieceRequest
 
 PieceRequest RequestedPiece(vtkInformation* outputInformation);
 
+/// For the filters that need the whole surface (a piece's would crack): asked for one
+/// piece of several, the first piece asks its input for all of it (piece 0 of 1, no ghost
+/// levels); the other pieces' requests stay, and such a filter leaves their output empty.
+void RequestWholeSurfaceOnFirstPiece(
+  vtkInformation* outputInformation, vtkInformation* inputInformation);
+
 /// The point extent of the piece's block of `whole` grown by `ghostLevels` points on every
 /// side inside `whole` (VTK's extent translator in block mode): neighbouring blocks share
 /// the points of their seam, so every cube lies in exactly one block of ghost level 0.

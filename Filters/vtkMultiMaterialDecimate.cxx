@@ -17,7 +17,6 @@
 #include "vtkPolyData.h"
 #include "vtkSMPTools.h"
 #include "vtkSmartPointer.h"
-#include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkUnsignedCharArray.h"
 
 #include <algorithm>
@@ -32,15 +31,9 @@ int vtkMultiMaterialDecimate::RequestUpdateExtent(
   vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
   this->Superclass::RequestUpdateExtent(request, inputVector, outputVector);
-  const m3c::PieceRequest piece = m3c::RequestedPiece(outputVector->GetInformationObject(0));
-  if (piece.Pieces > 1 && piece.Piece == 0)
-  {
-    // The first piece decimates the whole surface (the class description says why).
-    vtkInformation* inInfo = inputVector[0]->GetInformationObject(0);
-    inInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER(), 0);
-    inInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES(), 1);
-    inInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_GHOST_LEVELS(), 0);
-  }
+  // The first piece takes the whole surface (the class description says why).
+  m3c::RequestWholeSurfaceOnFirstPiece(
+    outputVector->GetInformationObject(0), inputVector[0]->GetInformationObject(0));
   return 1;
 }
 

@@ -1,5 +1,6 @@
 #include "MaterialSurface.h"
 
+#include <vtkSMPThreadLocal.h>
 #include <vtkSMPTools.h>
 
 #include <algorithm>
@@ -54,42 +55,55 @@ std::vector<CellSelection> SelectCells(
   return selections;
 }
 
+// localIds: one entry per shared point, all -1, and left so; it maps the material's points
+// to their local ids meanwhile.
 MaterialSurface BuildSurface(long long label, const CellSelection& selection,
-  const long long* cellPoints, int cellSize, const long long* boundaryLabels)
+  const long long* cellPoints, int cellSize, const long long* boundaryLabels,
+  std::vector<long long>& localIds)
 {
   MaterialSurface surface;
   surface.Label = label;
   surface.SharedCellIds = selection.Cells;
-  surface.Neighbours.reserve(selection.Cells.size());
-  std::vector<long long>& ids = surface.SharedPointIds;
-  ids.reserve(selection.Cells.size() * cellSize);
+  std::vector<long long>& shared = surface.SharedPointIds;
   for (const std::size_t cell : selection.Cells)
   {
-    ids.insert(ids.end(), cellPoints + cell * cellSize, cellPoints + (cell + 1) * cellSize);
+    for (const long long* id = cellPoints + cell * cellSize;
+         id < cellPoints + (cell + 1) * cellSize; ++id)
+    {
+      if (localIds[*id] < 0)
+      {
+        localIds[*id] = 0;
+        shared.push_back(*id);
+      }
+    }
   }
-  std::sort(ids.begin(), ids.end());
-  ids.erase(std::unique(ids.begin(), ids.end()), ids.end());
-  ids.shrink_to_fit();
+  std::sort(shared.begin(), shared.end());
+  for (std::size_t local = 0; local < shared.size(); ++local)
+  {
+    localIds[shared[local]] = static_cast<long long>(local);
+  }
 
-  surface.CellPoints.reserve(selection.Cells.size() * cellSize);
+  surface.CellPoints.resize(selection.Cells.size() * cellSize);
+  surface.Neighbours.resize(selection.Cells.size());
   for (std::size_t k = 0; k < selection.Cells.size(); ++k)
   {
     const std::size_t cell = selection.Cells[k];
-    const long long* shared = cellPoints + cell * cellSize;
-    const std::size_t first = surface.CellPoints.size();
+    long long* corners = &surface.CellPoints[k * cellSize];
     for (int corner = 0; corner < cellSize; ++corner)
     {
-      surface.CellPoints.push_back(
-        std::lower_bound(ids.begin(), ids.end(), shared[corner]) - ids.begin());
+      corners[corner] = localIds[cellPoints[cell * cellSize + corner]];
     }
     if (selection.Reversed[k])
     {
       // (a, b, c) -> (a, c, b) and (a, b) -> (b, a): the same cell, facing the other way.
-      std::reverse(
-        surface.CellPoints.begin() + first + (cellSize == 3 ? 1 : 0), surface.CellPoints.end());
+      std::swap(corners[cellSize - 2], corners[cellSize - 1]);
     }
     const long long* pair = boundaryLabels + 2 * cell;
-    surface.Neighbours.push_back(selection.Reversed[k] ? pair[0] : pair[1]);
+    surface.Neighbours[k] = selection.Reversed[k] ? pair[0] : pair[1];
+  }
+  for (const long long id : shared)
+  {
+    localIds[id] = -1;
   }
   return surface;
 }
@@ -113,12 +127,16 @@ std::vector<MaterialSurface> ExtractMaterialSurfaces(const long long* cellPoints
   }
   const std::vector<CellSelection> selections = SelectCells(numCells, boundaryLabels, labels);
   std::vector<MaterialSurface> surfaces(labels.size());
+  vtkSMPThreadLocal<std::vector<long long>> localIds;
   vtkSMPTools::For(0, static_cast<long long>(labels.size()),
     [&](long long begin, long long end)
     {
+      std::vector<long long>& local = localIds.Local();
+      local.resize(numPoints, -1);
       for (long long i = begin; i < end; ++i)
       {
-        surfaces[i] = BuildSurface(labels[i], selections[i], cellPoints, cellSize, boundaryLabels);
+        surfaces[i] =
+          BuildSurface(labels[i], selections[i], cellPoints, cellSize, boundaryLabels, local);
       }
     });
   return surfaces;

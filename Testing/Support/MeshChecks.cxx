@@ -1692,4 +1692,18 @@ CoreArrays CoreArraysOf(vtkPolyData* mesh)
 }
 
 vtkStandardNewMacro(SilentOutputWindow);
+
+SilencedErrors::SilencedErrors()
+  : Previous(vtkOutputWindow::GetInstance())
+  , PreviousVerbosity(vtkLogger::GetCurrentVerbosityCutoff())
+{
+  vtkOutputWindow::SetInstance(this->Window);
+  vtkLogger::SetStderrVerbosity(vtkLogger::VERBOSITY_OFF);
+}
+
+SilencedErrors::~SilencedErrors()
+{
+  vtkLogger::SetStderrVerbosity(this->PreviousVerbosity);
+  vtkOutputWindow::SetInstance(this->Previous);
+}
 }

@@ -8,7 +8,10 @@
 
 #include "MeshMeasures.h"
 
+#include <vtkLogger.h>
+#include <vtkNew.h>
 #include <vtkOutputWindow.h>
+#include <vtkSmartPointer.h>
 #include <vtkType.h>
 
 #include <cstddef>
@@ -106,6 +109,25 @@ public:
 
 protected:
   SilentOutputWindow() = default;
+};
+
+/// While it lives, VTK's errors go to a SilentOutputWindow that counts them, and
+/// vtkLogger's stderr sink is off: VTK 9.1 sends unobserved errors (the executive's) to
+/// both. For tests that expect errors.
+class SilencedErrors
+{
+public:
+  SilencedErrors();
+  ~SilencedErrors();
+  SilencedErrors(const SilencedErrors&) = delete;
+  SilencedErrors& operator=(const SilencedErrors&) = delete;
+
+  int Errors() const { return this->Window->Errors; }
+
+private:
+  vtkSmartPointer<vtkOutputWindow> Previous;
+  vtkLogger::Verbosity PreviousVerbosity;
+  vtkNew<SilentOutputWindow> Window;
 };
 }
 

@@ -1,6 +1,7 @@
 // The closure count of MaterialClosure.h on hand-made cells: closed and consistently
 // oriented parts count 0, each defect its unmatched directed edges (2D: points), for small
 // point ids (packed keys) and large or negative ones alike.
+#include "HandMadeCells.h"
 #include "MaterialClosure.h"
 
 #include <gtest/gtest.h>
@@ -13,40 +14,13 @@ namespace
 {
 using Counts = std::vector<std::pair<long long, std::size_t>>;
 
-struct Cells
-{
-  int Size = 3;
-  std::vector<long long> Points;
-  std::vector<long long> Labels;
-
-  void Add(std::vector<long long> points, long long first, long long second)
-  {
-    this->Points.insert(this->Points.end(), points.begin(), points.end());
-    this->Labels.insert(this->Labels.end(), { first, second });
-  }
-  std::size_t Count() const { return this->Labels.size() / 2; }
-};
+using mmtest::Cells;
+using mmtest::TwoTetrahedra;
 
 Counts Unmatched(const Cells& cells, long long background = 0)
 {
   return m3c::CountUnmatchedEdges(
     cells.Points.data(), cells.Size, cells.Count(), cells.Labels.data(), background);
-}
-
-// Two tetrahedra on the triangle 0 1 2: material 1 with apex 3 above it, material 2 with
-// apex 4 below; every triangle oriented outward of its first label. Material 2's cells
-// come first, so the result's label order is the function's own.
-Cells TwoTetrahedra()
-{
-  Cells cells;
-  cells.Add({ 0, 4, 1 }, 2, 0);
-  cells.Add({ 0, 2, 4 }, 2, 0);
-  cells.Add({ 1, 4, 2 }, 2, 0);
-  cells.Add({ 0, 2, 1 }, 1, 2); // the shared face, seen reversed by material 2
-  cells.Add({ 0, 1, 3 }, 1, 0);
-  cells.Add({ 0, 3, 2 }, 1, 0);
-  cells.Add({ 1, 2, 3 }, 1, 0);
-  return cells;
 }
 
 Cells Shifted(Cells cells, long long shift)

@@ -2,6 +2,7 @@
 // material's cells, the ones where it is component 1 reversed, closed and outward (positive
 // volume), its points renumbered compactly in the shared order, the shared face the same
 // points in opposite orders; segments of a 2D surface alike; bad arguments refused.
+#include "HandMadeCells.h"
 #include "MaterialClosure.h"
 #include "MaterialSurface.h"
 
@@ -14,37 +15,9 @@
 
 namespace
 {
-struct Cells
-{
-  int Size = 3;
-  std::vector<long long> Points;
-  std::vector<long long> Labels;
-
-  void Add(std::vector<long long> points, long long first, long long second)
-  {
-    this->Points.insert(this->Points.end(), points.begin(), points.end());
-    this->Labels.insert(this->Labels.end(), { first, second });
-  }
-  std::size_t Count() const { return this->Labels.size() / 2; }
-};
-
-// Two tetrahedra on the triangle 0 1 2 (in z = 0): material 1 with apex 3 above it,
-// material 2 with apex 4 below; background 0. The shared face is oriented out of material
-// 1 (component 0), so material 2 sees it reversed.
-const std::vector<double> TetrahedraPoints = { 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, -1 };
-
-Cells TwoTetrahedra()
-{
-  Cells cells;
-  cells.Add({ 0, 4, 1 }, 2, 0);
-  cells.Add({ 0, 2, 4 }, 2, 0);
-  cells.Add({ 1, 4, 2 }, 2, 0);
-  cells.Add({ 0, 2, 1 }, 1, 2);
-  cells.Add({ 0, 1, 3 }, 1, 0);
-  cells.Add({ 0, 3, 2 }, 1, 0);
-  cells.Add({ 1, 2, 3 }, 1, 0);
-  return cells;
-}
+using mmtest::Cells;
+using mmtest::TetrahedraPoints;
+using mmtest::TwoTetrahedra;
 
 std::vector<m3c::MaterialSurface> Extract(
   const Cells& cells, std::vector<long long> labels, std::size_t numPoints = 5)

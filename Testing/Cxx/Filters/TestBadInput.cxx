@@ -22,12 +22,10 @@
 #include <vtkIdTypeArray.h>
 #include <vtkImageData.h>
 #include <vtkIntArray.h>
-#include <vtkLogger.h>
 #include <vtkLongArray.h>
 #include <vtkLongLongArray.h>
 #include <vtkNew.h>
 #include <vtkObjectFactory.h>
-#include <vtkOutputWindow.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
@@ -233,24 +231,7 @@ vtkSmartPointer<vtkImageData> ThreeBoxes(typename ArrayType::ValueType a,
 class BadInput : public ::testing::Test
 {
 protected:
-  // VTK 9.1 sends unobserved errors (the executive's) both to the output window and to
-  // vtkLogger's stderr sink: silence both.
-  void SetUp() override
-  {
-    this->Previous = vtkOutputWindow::GetInstance();
-    vtkOutputWindow::SetInstance(this->Window);
-    this->PreviousVerbosity = vtkLogger::GetCurrentVerbosityCutoff();
-    vtkLogger::SetStderrVerbosity(vtkLogger::VERBOSITY_OFF);
-  }
-  void TearDown() override
-  {
-    vtkLogger::SetStderrVerbosity(this->PreviousVerbosity);
-    vtkOutputWindow::SetInstance(this->Previous);
-  }
-
-  vtkSmartPointer<vtkOutputWindow> Previous;
-  vtkLogger::Verbosity PreviousVerbosity = vtkLogger::VERBOSITY_WARNING;
-  vtkNew<mmtest::SilentOutputWindow> Window;
+  mmtest::SilencedErrors Quiet;
 };
 
 // ---- Shape ---------------------------------------------------------------------------

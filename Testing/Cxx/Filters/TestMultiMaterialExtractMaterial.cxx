@@ -18,7 +18,6 @@
 #include <vtkIdTypeArray.h>
 #include <vtkInformation.h>
 #include <vtkIntArray.h>
-#include <vtkLogger.h>
 #include <vtkMultiBlockDataSet.h>
 #include <vtkNew.h>
 #include <vtkPointData.h>
@@ -176,22 +175,7 @@ std::vector<Triangle> Interface(vtkPolyData* block, long long neighbour, bool re
 class ExtractMaterial : public ::testing::Test
 {
 protected:
-  void SetUp() override
-  {
-    this->Previous = vtkOutputWindow::GetInstance();
-    vtkOutputWindow::SetInstance(this->Window);
-    this->PreviousVerbosity = vtkLogger::GetCurrentVerbosityCutoff();
-    vtkLogger::SetStderrVerbosity(vtkLogger::VERBOSITY_OFF);
-  }
-  void TearDown() override
-  {
-    vtkLogger::SetStderrVerbosity(this->PreviousVerbosity);
-    vtkOutputWindow::SetInstance(this->Previous);
-  }
-
-  vtkSmartPointer<vtkOutputWindow> Previous;
-  vtkLogger::Verbosity PreviousVerbosity = vtkLogger::VERBOSITY_WARNING;
-  vtkNew<mmtest::SilentOutputWindow> Window;
+  mmtest::SilencedErrors Quiet;
 };
 
 // Two boxes side by side in a 6 x 4 x 4 image: label 3 at x 1..2, label 5 at x 3..4.
@@ -220,7 +204,7 @@ TEST_F(ExtractMaterial, AtlasMaterialsAreClosedOutwardAndShareTheirInterfaces)
   vtkSmartPointer<vtkPolyData> surface = Mesh(image, mmtest::AtlasDirectory + "/aal.nii.txt");
   vtkSmartPointer<vtkMultiBlockDataSet> blocks = Split(surface);
   ASSERT_EQ(blocks->GetNumberOfBlocks(), 116u);
-  EXPECT_EQ(this->Window->Errors, 0);
+  EXPECT_EQ(this->Quiet.Errors(), 0);
 
   const mmtest::CoreArrays shared = mmtest::CoreArraysOf(surface);
   std::map<long long, double> sharedVolumes;
@@ -315,7 +299,7 @@ TEST_F(ExtractMaterial, SelectionOrderAndNamesWithoutATable)
     EXPECT_EQ(unmatched, 0u);
     EXPECT_NEAR(volume, 19.0 / 3.0, 1e-12);
   }
-  EXPECT_EQ(this->Window->Errors, 0);
+  EXPECT_EQ(this->Quiet.Errors(), 0);
 }
 
 TEST_F(ExtractMaterial, SegmentsOfA2DImage)
@@ -339,14 +323,14 @@ TEST_F(ExtractMaterial, RefusesBadInputAndSelections)
   for (const std::vector<long long>& selection :
     std::vector<std::vector<long long>>{ { 4 }, { 3, 0 } })
   {
-    const int before = this->Window->Errors;
+    const int before = this->Quiet.Errors();
     EXPECT_EQ(Split(surface, selection)->GetNumberOfBlocks(), 0u);
-    EXPECT_GT(this->Window->Errors, before);
+    EXPECT_GT(this->Quiet.Errors(), before);
   }
   auto unlabelled = vtkSmartPointer<vtkPolyData>::New();
   unlabelled->ShallowCopy(surface);
   unlabelled->GetCellData()->RemoveArray("BoundaryLabels");
-  const int before = this->Window->Errors;
+  const int before = this->Quiet.Errors();
   EXPECT_EQ(Split(unlabelled)->GetNumberOfBlocks(), 0u);
-  EXPECT_GT(this->Window->Errors, before);
+  EXPECT_GT(this->Quiet.Errors(), before);
 }
