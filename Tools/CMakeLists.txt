@@ -15,6 +15,7 @@ add_executable(m3c
   PlainFormats.cxx
   ProgressBar.cxx
   Screenshot.cxx
+  SplitOutput.cxx
   StatsJson.cxx
   Summary.cxx
   SurfaceArrays.cxx

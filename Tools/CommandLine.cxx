@@ -149,13 +149,6 @@ std::string NameOf(int value, const Name (&names)[N])
 
 // ---- Files -------------------------------------------------------------------------------
 
-std::string LowerCase(std::string text)
-{
-  std::transform(text.begin(), text.end(), text.begin(),
-    [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return text;
-}
-
 bool HasExtension(const std::string& path, const std::string& extension)
 {
   const std::string name = LowerCase(path.substr(path.find_last_of('/') + 1));
@@ -163,15 +156,17 @@ bool HasExtension(const std::string& path, const std::string& extension)
     name.compare(name.size() - extension.size(), extension.size(), extension) == 0;
 }
 
+// The surface formats by their extensions, for -o and --split-format.
+const struct
+{
+  const char* Extension;
+  OutputFormat Format;
+} SurfaceFormats[] = { { ".vtp", OutputFormat::XMLPolyData }, { ".vtk", OutputFormat::LegacyVTK },
+  { ".ply", OutputFormat::PLY }, { ".stl", OutputFormat::STL }, { ".obj", OutputFormat::OBJ } };
+
 OutputFormat OutputFormatOf(const std::string& path)
 {
-  static const struct
-  {
-    const char* Extension;
-    OutputFormat Format;
-  } formats[] = { { ".vtp", OutputFormat::XMLPolyData }, { ".vtk", OutputFormat::LegacyVTK },
-    { ".ply", OutputFormat::PLY }, { ".stl", OutputFormat::STL }, { ".obj", OutputFormat::OBJ } };
-  for (const auto& format : formats)
+  for (const auto& format : SurfaceFormats)
   {
     if (HasExtension(path, format.Extension))
     {
@@ -180,6 +175,18 @@ OutputFormat OutputFormatOf(const std::string& path)
   }
   UsageFail(
     "unknown output extension of " + Quoted(path) + "; expected .vtp, .vtk, .ply, .stl or .obj");
+}
+
+OutputFormat ParseSplitFormat(const std::string& text)
+{
+  for (const auto& format : SurfaceFormats)
+  {
+    if (text == format.Extension + 1)
+    {
+      return format.Format;
+    }
+  }
+  throw CLI::ValidationError("must be stl, obj, ply, vtp or vtk, not " + Quoted(text));
 }
 
 std::string NonEmpty(const std::string& path, const std::string& what)
@@ -407,6 +414,16 @@ void AddExportOptions(CLI::App& app, Options& options)
       })
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
   }
+  AddValue(app, "--split", "DIR",
+    "also write each material's closed, outward surface to\n"
+    "a file of its own in DIR (created if missing), named\n"
+    "from the label table (else label_N)",
+    [&](const std::string& path) { options.SplitDirectory = NonEmpty(path, "--split"); });
+  AddValue(app, "--split-format", "F",
+    "with --split: stl (binary), obj, ply (in the table's\n"
+    "colours), vtp or vtk " +
+      ByDefault(ExtensionOf(options.SplitFormat).substr(1)),
+    [&](const std::string& text) { options.SplitFormat = ParseSplitFormat(text); });
   AddValue(app, "--screenshot", "FILE.png",
     "render the surface offscreen (1200 x 900, one colour per\n"
     "material; needs an X display, e.g. xvfb-run)",
@@ -468,6 +485,10 @@ void CheckCombinations(const CLI::App& app, const Options& options)
   {
     UsageFail("--screenshot names the same file as -o or --stats");
   }
+  if (app.count("--split-format") > 0 && options.SplitDirectory.empty())
+  {
+    UsageFail("--split-format needs --split");
+  }
   if (app.count("--label-table") > 0 && app.count("--no-label-table") > 0)
   {
     UsageFail("--label-table and --no-label-table exclude each other");
@@ -478,6 +499,18 @@ void CheckCombinations(const CLI::App& app, const Options& options)
       vtkMultiMaterialImageReader::GetExtensionList());
   }
 }
+}
+
+std::string ExtensionOf(OutputFormat format)
+{
+  for (const auto& known : SurfaceFormats)
+  {
+    if (known.Format == format)
+    {
+      return known.Extension;
+    }
+  }
+  return "";
 }
 
 Options DefaultOptions()

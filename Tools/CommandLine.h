@@ -42,6 +42,11 @@ struct Options
   std::string ScreenshotPath;
   m3c::ScreenshotOptions Screenshot;
   std::vector<VolumeMeshExport> VolumeMeshExports;
+  /// --split: one file per material in this directory ("" for none), in SplitFormat. STL
+  /// by default: binary STL is what 3D printing and CAD take, and for an axis-aligned
+  /// image (single-precision points) it keeps every coordinate exactly.
+  std::string SplitDirectory;
+  OutputFormat SplitFormat = OutputFormat::STL;
   int Threads = 0; // 0: all cores
   bool Quiet = false;
   bool CheckClosure = false;
@@ -68,6 +73,9 @@ struct Options
   int DecimateMethod = 0;
   double MaxError = 0.0;
 };
+
+/// The extension of a surface format, with its dot (".stl").
+std::string ExtensionOf(OutputFormat format);
 
 /// The options of a run without any given: the filters' defaults (read from freshly made
 /// filters), except that smoothing and decimation are off.

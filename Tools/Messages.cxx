@@ -1,5 +1,7 @@
 #include "Messages.h"
 
+#include <algorithm>
+#include <cctype>
 #include <cerrno>
 #include <cstring>
 
@@ -23,6 +25,13 @@ std::string Quoted(const std::string& text)
 std::string SystemError()
 {
   return std::strerror(errno);
+}
+
+std::string LowerCase(std::string text)
+{
+  std::transform(text.begin(), text.end(), text.begin(),
+    [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return text;
 }
 
 std::string JoinLabels(const std::vector<long long>& labels)

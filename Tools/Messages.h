@@ -35,6 +35,9 @@ std::string Quoted(const std::string& text);
 /// strerror(errno).
 std::string SystemError();
 
+/// The text with ASCII letters in lower case.
+std::string LowerCase(std::string text);
+
 /// "1, 2, 3".
 std::string JoinLabels(const std::vector<long long>& labels);
 }

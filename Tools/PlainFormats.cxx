@@ -66,7 +66,7 @@ std::string ObjText(vtkPolyData* surface, int cellSize)
   return text;
 }
 
-std::string PlyBytes(vtkPolyData* surface)
+std::string PlyBytes(vtkPolyData* surface, const std::array<unsigned char, 4>* colour)
 {
   vtkPoints* points = surface->GetPoints();
   const bool doublePoints = points->GetDataType() == VTK_DOUBLE;
@@ -81,18 +81,27 @@ std::string PlyBytes(vtkPolyData* surface)
   std::string bytes = std::string("ply\nformat binary_little_endian 1.0\n") +
     "comment m3c " M3C_VERSION " multi-material surface\n" + "element vertex " +
     std::to_string(xyz.size() / 3) + "\n" + "property " + coordinateType + " x\nproperty " +
-    coordinateType + " y\nproperty " + coordinateType + " z\n" + "element face " +
-    std::to_string(numCells) + "\n" + "property list uchar int vertex_indices\nend_header\n";
-  bytes.reserve(bytes.size() + xyz.size() * (doublePoints ? 8 : 4) + numCells * 13);
-  for (const double coordinate : xyz)
+    coordinateType + " y\nproperty " + coordinateType + " z\n" +
+    (colour ? "property uchar red\nproperty uchar green\nproperty uchar blue\n"
+              "property uchar alpha\n"
+            : "") +
+    "element face " + std::to_string(numCells) + "\n" +
+    "property list uchar int vertex_indices\nend_header\n";
+  bytes.reserve(bytes.size() + xyz.size() * (doublePoints ? 8 : 4) + numCells * 13 +
+    (colour ? xyz.size() / 3 * 4 : 0));
+  for (std::size_t i = 0; i < xyz.size(); ++i)
   {
     if (doublePoints)
     {
-      AppendLittleEndian(bytes, coordinate);
+      AppendLittleEndian(bytes, xyz[i]);
     }
     else
     {
-      AppendLittleEndian(bytes, static_cast<float>(coordinate));
+      AppendLittleEndian(bytes, static_cast<float>(xyz[i]));
+    }
+    if (colour && i % 3 == 2)
+    {
+      bytes.append(reinterpret_cast<const char*>(colour->data()), colour->size());
     }
   }
   for (std::size_t i = 0; i < cellPoints.size(); i += 3)

@@ -5,6 +5,7 @@
 #ifndef m3c_tool_PlainFormats_h
 #define m3c_tool_PlainFormats_h
 
+#include <array>
 #include <string>
 
 class vtkPolyData;
@@ -15,8 +16,10 @@ namespace m3c::tool
 /// points each.
 std::string ObjText(vtkPolyData* surface, int cellSize);
 
-/// Binary little-endian PLY of the triangles, points in their own precision.
-std::string PlyBytes(vtkPolyData* surface);
+/// Binary little-endian PLY of the triangles, points in their own precision; with a
+/// colour, every vertex gets it (red, green, blue, alpha: uchar properties, the ones
+/// MeshLab, Blender and slicers for 3D printing read).
+std::string PlyBytes(vtkPolyData* surface, const std::array<unsigned char, 4>* colour = nullptr);
 }
 
 #endif

@@ -70,13 +70,14 @@ std::string WriterFailure(unsigned long errorCode, const StepMessages& messages,
 }
 }
 
-void WriteSurface(const MeshResult& mesh, const Options& options, const std::string& path)
+void WriteSurface(vtkPolyData* surface, int cellSize, const SurfaceFile& file)
 {
-  const std::string what = Quoted(options.Output);
+  const std::string& path = file.Path;
+  const std::string what = Quoted(file.Target);
   // vtkXMLWriter is no vtkWriter; both have Write(), so keep the algorithm and a call.
   vtkSmartPointer<vtkAlgorithm> writer;
   std::function<int()> write;
-  switch (options.Writer)
+  switch (file.Format)
   {
     case OutputFormat::XMLPolyData:
     {
@@ -107,19 +108,19 @@ void WriteSurface(const MeshResult& mesh, const Options& options, const std::str
       break;
     }
     case OutputFormat::PLY:
-      SaveBytes(path, PlyBytes(mesh.Surface), what);
+      SaveBytes(path, PlyBytes(surface, file.Colour), what);
       return;
     case OutputFormat::OBJ:
-      SaveBytes(path, ObjText(mesh.Surface, mesh.CellSize), what);
+      SaveBytes(path, ObjText(surface, cellSize), what);
       return;
   }
-  writer->SetInputDataObject(0, mesh.Surface);
+  writer->SetInputDataObject(0, surface);
   int written = 0;
   const StepMessages messages = RunWatched({ writer }, true, [&] { written = write(); });
   const unsigned long errorCode = writer->GetErrorCode();
   if (written != 1 || errorCode != 0 || !messages.Reason.empty())
   {
-    Fail("cannot write " + what + ": " + WriterFailure(errorCode, messages, path, options.Output));
+    Fail("cannot write " + what + ": " + WriterFailure(errorCode, messages, path, file.Target));
   }
 }
 }

@@ -5,7 +5,8 @@
 // never leave a partial output file: everything is written to a temporary file next to
 // the target and renamed over it only when complete. The parts, one job each:
 // CommandLine (options), Input (reading), Meshing (the filters), Analysis (figures),
-// SurfaceWriters, PlainFormats, VolumeMeshInputs, StatsJson, Screenshot (outputs),
+// SurfaceWriters, PlainFormats, SplitOutput, VolumeMeshInputs, StatsJson, Screenshot
+// (outputs),
 // Summary, FileOutput (atomic files), VtkMessages (VTK's errors), Messages (failing).
 
 #include "Analysis.h"
@@ -18,6 +19,7 @@
 #include "Messages.h"
 #include "ProgressBar.h"
 #include "Screenshot.h"
+#include "SplitOutput.h"
 #include "StatsJson.h"
 #include "Summary.h"
 #include "SurfaceWriters.h"
@@ -54,6 +56,12 @@ void RefuseFlatImageOutputs(vtkImageData* image, const Options& options)
   {
     Fail("cannot write " + Quoted(options.Output) +
       ": a 2D image gives line segments, which .ply and .stl cannot hold; use .vtp, .vtk or .obj");
+  }
+  if (!options.SplitDirectory.empty() &&
+    (options.SplitFormat == OutputFormat::PLY || options.SplitFormat == OutputFormat::STL))
+  {
+    Fail("cannot write --split files as ." + ExtensionOf(options.SplitFormat).substr(1) +
+      ": a 2D image gives line segments; use --split-format vtp, vtk or obj");
   }
   if (!options.VolumeMeshExports.empty())
   {
@@ -92,6 +100,10 @@ struct Outputs
     if (!options.ScreenshotPath.empty())
     {
       this->Screenshot = std::make_unique<AtomicOutput>(options.ScreenshotPath, "screenshot");
+    }
+    if (!options.SplitDirectory.empty())
+    {
+      PrepareSplitDirectory(options.SplitDirectory);
     }
   }
 
@@ -163,7 +175,10 @@ int Run(int argc, char* argv[])
   }
 
   start = Clock::now();
-  WriteSurface(mesh, options, outputs.Surface.TemporaryPath());
+  WriteSurface(mesh.Surface, mesh.CellSize,
+    { options.Output, outputs.Surface.TemporaryPath(), options.Writer, nullptr });
+  const std::size_t splitFiles =
+    options.SplitDirectory.empty() ? 0 : WriteSplitSurfaces(mesh, options);
   timings.Write = m3c::SecondsSince(start);
   if (outputs.Stats)
   {
@@ -192,6 +207,10 @@ int Run(int argc, char* argv[])
   if (!options.Quiet)
   {
     PrintSummary(image, mesh, analysis, options, timings);
+    if (!options.SplitDirectory.empty())
+    {
+      std::printf("  split      %zu files in %s\n", splitFiles, options.SplitDirectory.c_str());
+    }
     if (!outputs.VolumeMeshes.empty())
     {
       std::printf("  export     %zu material regions, %zu holes, %zu interfaces (%.2f s)\n",

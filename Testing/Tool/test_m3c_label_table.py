@@ -24,13 +24,10 @@ M3C = None  # set from the command line in __main__
 ATLASES = "/usr/share/mricron/templates"
 
 
-def write_boxes(path, second=2):
-    """Two touching boxes, labels 1 and `second`, in background 0."""
-    labels = np.zeros((7, 8, 9), dtype=np.int16)
-    labels[1:4, 1:4, 1:4] = 1
-    labels[1:4, 1:4, 4:7] = second
+def write_labels(path, labels):
+    """A .vti of the labels (a z, y, x array) as point scalars "labels"."""
     image = vtk.vtkImageData()
-    image.SetDimensions(9, 8, 7)
+    image.SetDimensions(*reversed(labels.shape))
     scalars = numpy_support.numpy_to_vtk(labels.ravel(), deep=True)
     scalars.SetName("labels")
     image.GetPointData().SetScalars(scalars)
@@ -38,6 +35,14 @@ def write_boxes(path, second=2):
     writer.SetFileName(path)
     writer.SetInputData(image)
     assert writer.Write() == 1, path
+
+
+def write_boxes(path, second=2):
+    """Two touching boxes, labels 1 and `second`, in background 0."""
+    labels = np.zeros((7, 8, 9), dtype=np.int16)
+    labels[1:4, 1:4, 1:4] = 1
+    labels[1:4, 1:4, 4:7] = second
+    write_labels(path, labels)
 
 
 def write_text(path, text):
