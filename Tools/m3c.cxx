@@ -6,8 +6,8 @@
 // the target and renamed over it only when complete. The parts, one job each:
 // CommandLine (options), Input (reading), Meshing (the filters), Analysis (figures),
 // SurfaceWriters, PlainFormats, SplitOutput, VolumeMeshInputs, StatsJson, Screenshot
-// (outputs),
-// Summary, FileOutput (atomic files), VtkMessages (VTK's errors), Messages (failing).
+// (outputs), Summary, FileOutput (atomic files), VtkMessages (VTK's errors), Messages
+// (failing).
 
 #include "Analysis.h"
 #include "CommandLine.h"
