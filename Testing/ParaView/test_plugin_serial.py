@@ -61,18 +61,24 @@ expected = int(np.count_nonzero((pairs == material).any(axis=1)))
 assert extracted.GetNumberOfCells() == expected > 0, (extracted.GetNumberOfCells(), expected)
 assert open_edges_by_material(extracted)[material] == 0
 
-# Multi-Material Extract Material: one block per material, named label_N (the reader
-# gives no label table), material 37's holding the cells of the recipe above, every one
-# closed and outward: each directed edge of its triangles matched by the reverse one, and
-# the enclosed volume positive.
+# Multi-Material Extract Material: one block per material, named after the surface's
+# label table (LabelNames and LabelValues, when the extractor was given one) or label_N,
+# material 37's holding the cells of the recipe above, every one closed and outward: each
+# directed edge of its triangles matched by the reverse one, and the enclosed volume
+# positive.
 split = simple.MultiMaterialExtractMaterial(Input=m3c)
 assert len(split.SelectedLabels) == 0
 blocks = servermanager.Fetch(split)
 assert blocks.GetNumberOfBlocks() == 116, blocks.GetNumberOfBlocks()
+table_names, table_values = (surface.GetFieldData().GetAbstractArray(name)
+                             for name in ("LabelNames", "LabelValues"))
+names_by_label = ({int(table_values.GetValue(i)): table_names.GetValue(i)
+                   for i in range(table_values.GetNumberOfTuples())} if table_names else {})
 for index in range(blocks.GetNumberOfBlocks()):
     block = blocks.GetBlock(index)
     label = index + 1  # AAL's labels are 1 to 116
-    assert blocks.GetMetaData(index).Get(vtkCompositeDataSet.NAME()) == f"label_{label}"
+    expected_name = names_by_label.get(label) or f"label_{label}"
+    assert blocks.GetMetaData(index).Get(vtkCompositeDataSet.NAME()) == expected_name
     triangles_of = numpy_support.vtk_to_numpy(block.GetPolys().GetConnectivityArray()).reshape(-1, 3)
     directed = {tuple(edge) for edge in np.concatenate(
         [triangles_of[:, [0, 1]], triangles_of[:, [1, 2]], triangles_of[:, [2, 0]]]).tolist()}
