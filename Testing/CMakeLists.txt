@@ -15,12 +15,14 @@ add_executable(MultiMaterialTests
   Cxx/Core/TestLargeArrays.cxx
   Cxx/Core/TestMaterialClosure.cxx
   Cxx/Core/TestMaterialRegions.cxx
+  Cxx/Core/TestMaterialSurface.cxx
   Cxx/Core/TestVolumeMeshExport.cxx
   # The VTK classes, one file each, and the topics that span them
   Cxx/Filters/TestAtlases.cxx
   Cxx/Filters/TestBadInput.cxx
   Cxx/Filters/TestIntensityImages.cxx
   Cxx/Filters/TestMultiMaterialDecimate.cxx
+  Cxx/Filters/TestMultiMaterialExtractMaterial.cxx
   Cxx/Filters/TestMultiMaterialImageReader.cxx
   Cxx/Filters/TestMultiMaterialMarchingCubes.cxx
   Cxx/Filters/TestMultiMaterialSmooth.cxx
