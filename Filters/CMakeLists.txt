@@ -9,13 +9,14 @@ set(classes
 # The algorithm core, its own target (Core/CMakeLists.txt); the module links it privately.
 add_subdirectory(Core)
 
-# VTK-side helpers: the surface filters' input, the image reader's header checks, the
-# label table files and arrays and the text of VTK messages (the last two also used by the
-# m3c tool).
+# VTK-side helpers: the surface filters' input, the image reader's header checks and NRRD
+# reader, the label table files and arrays and the text of VTK messages (the last two also
+# used by the m3c tool).
 set(private_sources
   LabelTableFiles.cxx
   MetaImageHeaderCheck.cxx
   NiftiHeaderCheck.cxx
+  NrrdDeclaredShapeReader.cxx
   NrrdHeaderCheck.cxx
   PieceGhosts.cxx
   SurfaceInput.cxx
@@ -23,6 +24,7 @@ set(private_sources
 set(private_headers
   ImageHeaderChecks.h
   LabelTableFiles.h
+  NrrdDeclaredShapeReader.h
   PieceGhosts.h
   SurfaceInput.h
   VtkMessageText.h)

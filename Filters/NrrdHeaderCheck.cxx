@@ -10,31 +10,16 @@
 
 namespace m3c
 {
-// VTK 9.1's NRRD reader can loop forever on a malformed header, and it crashes when the
-// header leaves it with other than 2 or 3 image axes (it never opens the data file; a
-// missing "sizes", a 1D image, or a 2D one whose first axis it takes for vector
-// components), with an empty size, with an empty "data file" name, or with a file name
-// pattern (which it passes to snprintf as the format). So the header is checked first:
-// a "NRRD000N" magic line, then comment ("#"), field ("key: value") or key/value
-// ("key:=value") lines up to a blank line, with no NUL bytes; a header that ends the file
-// must name a detached data file. The fields that decide the image's shape are read as
-// the reader reads them, in order (the "dimension" in force when "sizes" comes, "space"
-// setting 3): "sizes" must give every axis a size of at least 1 and leave 2 or 3 axes
-// besides the vector axis the reader guesses (a first size of at most 9, a first spacing
-// of 0, or more than 3 axes); "data file" must name one file. Returns the problem, or ""
-// for a header the reader can take.
-std::string NrrdHeaderProblem(const std::string& path)
+namespace
 {
-  std::ifstream in(path, std::ios::binary);
+// The header's lines after the magic line, up to the blank line that ends it (`ended`
+// false when the file ends first), without line ends. Returns the problem, or "".
+std::string ReadHeaderLines(std::istream& in, std::vector<std::string>& lines, bool& ended)
+{
   constexpr std::size_t maximumHeader = 1 << 20;
-  // The reader's vectors are sized by "dimension"; NRRD allows 16 axes.
-  constexpr int maximumAxes = 16;
   std::string line;
-  bool detachedData = false;
   std::size_t read = 0;
-  int dimension = 0;
-  std::vector<long> sizes;
-  std::vector<double> spacings;
+  ended = false;
   for (int number = 0; std::getline(in, line); ++number)
   {
     read += line.size() + 1;
@@ -58,8 +43,75 @@ std::string NrrdHeaderProblem(const std::string& path)
     }
     if (line.empty())
     {
-      break;
+      ended = true;
+      return "";
     }
+    lines.push_back(line);
+  }
+  return "";
+}
+
+// The length of a "space directions" vector "(x,y,z)"; 0 for "none" and anything else, as
+// for the reader.
+double DirectionLength(const std::string& word)
+{
+  double squares = 0;
+  if (word.size() > 1 && word.front() == '(' && word.back() == ')')
+  {
+    std::istringstream vector(word.substr(1, word.size() - 2));
+    for (std::string component; std::getline(vector, component, ',');)
+    {
+      const double x = std::atof(component.c_str());
+      squares += x * x;
+    }
+  }
+  return std::sqrt(squares);
+}
+
+std::vector<std::string> Words(const std::string& text)
+{
+  std::istringstream stream(text);
+  std::vector<std::string> words;
+  for (std::string word; stream >> word;)
+  {
+    words.push_back(word);
+  }
+  return words;
+}
+}
+
+// VTK 9.1's NRRD reader can loop forever on a malformed header, and it crashes when the
+// header leaves it with other than 2 or 3 image axes (it never opens the data file; a
+// missing "sizes", a 1D image, or a 2D one whose first axis it takes for vector
+// components), with an empty size, with an empty "data file" name, or with a file name
+// pattern (which it passes to snprintf as the format). So the header is checked first:
+// a "NRRD000N" magic line, then comment ("#"), field ("key: value") or key/value
+// ("key:=value") lines up to a blank line, with no NUL bytes; a header that ends the file
+// must name a detached data file. The fields that decide the image's shape are read as
+// the reader reads them, in order (the "dimension" in force when "sizes" comes, "space"
+// setting 3): "sizes" must give every axis a size of at least 1 and leave 2 or 3 axes
+// besides the vector axis the reader guesses (a first size of at most 9, a first spacing
+// of 0, or more than 3 axes); "data file" must name one file. Returns the problem, or ""
+// for a header the reader can take.
+std::string NrrdHeaderProblem(const std::string& path)
+{
+  std::ifstream in(path, std::ios::binary);
+  std::vector<std::string> lines;
+  bool ended = false;
+  const std::string problem = ReadHeaderLines(in, lines, ended);
+  if (!problem.empty())
+  {
+    return problem;
+  }
+  // The reader's vectors are sized by "dimension"; NRRD allows 16 axes.
+  constexpr int maximumAxes = 16;
+  bool detachedData = false;
+  int dimension = 0;
+  std::vector<long> sizes;
+  std::vector<double> spacings;
+  for (std::size_t number = 0; number < lines.size(); ++number)
+  {
+    const std::string& line = lines[number];
     if (line[0] == '#')
     {
       continue;
@@ -69,17 +121,12 @@ std::string NrrdHeaderProblem(const std::string& path)
     {
       if (line.find(":=") == std::string::npos)
       {
-        return "malformed NRRD header line " + std::to_string(number + 1);
+        return "malformed NRRD header line " + std::to_string(number + 2);
       }
       continue;
     }
     const std::string field = line.substr(0, separator);
-    std::istringstream value(line.substr(separator + 2));
-    std::vector<std::string> words;
-    for (std::string word; value >> word;)
-    {
-      words.push_back(word);
-    }
+    std::vector<std::string> words = Words(line.substr(separator + 2));
     if (field == "dimension" || field == "space dimension")
     {
       dimension = words.empty() ? 0 : std::atoi(words[0].c_str());
@@ -119,17 +166,7 @@ std::string NrrdHeaderProblem(const std::string& path)
       spacings.clear();
       for (const std::string& word : words)
       {
-        double squares = 0;
-        if (word.front() == '(' && word.back() == ')')
-        {
-          std::istringstream vector(word.substr(1, word.size() - 2));
-          for (std::string component; std::getline(vector, component, ',');)
-          {
-            const double x = std::atof(component.c_str());
-            squares += x * x;
-          }
-        }
-        spacings.push_back(std::sqrt(squares));
+        spacings.push_back(DirectionLength(word));
       }
     }
     else if (field == "data file" || field == "datafile")
@@ -145,7 +182,7 @@ std::string NrrdHeaderProblem(const std::string& path)
       detachedData = true;
     }
   }
-  if (in.eof() && !detachedData)
+  if (!ended && !detachedData)
   {
     return "truncated NRRD header";
   }
@@ -169,5 +206,56 @@ std::string NrrdHeaderProblem(const std::string& path)
       " (VTK's reader needs 2 or 3)";
   }
   return "";
+}
+
+NrrdHeader ReadNrrdHeader(const std::string& path)
+{
+  NrrdHeader header;
+  std::ifstream in(path, std::ios::binary);
+  std::vector<std::string> lines;
+  bool ended = false;
+  ReadHeaderLines(in, lines, ended);
+  for (const std::string& line : lines)
+  {
+    const std::size_t keyEnd = line.find(":=");
+    const std::size_t fieldEnd = line.find(": ");
+    if (keyEnd != std::string::npos && keyEnd < fieldEnd)
+    {
+      header.KeyValues.emplace_back(line.substr(0, keyEnd), line.substr(keyEnd + 2));
+      continue;
+    }
+    if (line[0] == '#' || fieldEnd == std::string::npos)
+    {
+      continue;
+    }
+    const std::string field = line.substr(0, fieldEnd);
+    const std::vector<std::string> words = Words(line.substr(fieldEnd + 2));
+    if (field == "dimension" && !words.empty())
+    {
+      header.Dimension = std::atoi(words[0].c_str());
+    }
+    else if (field == "sizes")
+    {
+      header.Sizes.clear();
+      for (const std::string& word : words)
+      {
+        header.Sizes.push_back(std::atol(word.c_str()));
+      }
+    }
+    else if (field == "kinds")
+    {
+      header.Kinds = words;
+    }
+    else if (field == "space directions" || field == "spacings")
+    {
+      header.Spacings.clear();
+      for (const std::string& word : words)
+      {
+        header.Spacings.push_back(
+          field == "spacings" ? std::atof(word.c_str()) : DirectionLength(word));
+      }
+    }
+  }
+  return header;
 }
 }

@@ -1,11 +1,17 @@
 #include "vtkMultiMaterialImageReader.h"
 
 #include "ImageHeaderChecks.h"
+#include "LabelGrid.h"
+#include "LabelTableFiles.h"
+#include "NrrdDeclaredShapeReader.h"
+#include "SlicerSegmentation.h"
 #include "VtkMessageText.h"
 
 #include "vtkCallbackCommand.h"
 #include "vtkCommand.h"
+#include "vtkDataArray.h"
 #include "vtkDataObject.h"
+#include "vtkDataSetAttributes.h"
 #include "vtkErrorCode.h"
 #include "vtkImageData.h"
 #include "vtkInformation.h"
@@ -13,8 +19,8 @@
 #include "vtkMetaImageReader.h"
 #include "vtkNIFTIImageReader.h"
 #include "vtkNew.h"
-#include "vtkNrrdReader.h"
 #include "vtkObjectFactory.h"
+#include "vtkPointData.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkXMLImageDataReader.h"
 
@@ -24,6 +30,7 @@
 #include <cstdio>
 #include <cstring>
 #include <sys/stat.h>
+#include <vector>
 
 vtkStandardNewMacro(vtkMultiMaterialImageReader);
 
@@ -48,6 +55,19 @@ bool EndsWith(const std::string& text, const char* suffix)
 std::string Quoted(const char* text)
 {
   return std::string("'") + text + "'";
+}
+
+// The labels of the image's first component (its layer), in increasing order; false for
+// values that are not integers.
+template <typename Value>
+bool PresentLabels(const Value* values, vtkImageData* image, std::vector<long long>& labels)
+{
+  const int* dims = image->GetDimensions();
+  const long long step = image->GetPointData()->GetScalars()->GetNumberOfComponents();
+  const m3c::LabelBlock<Value> block{ values, { dims[0], dims[1], dims[2] },
+    { step, step * dims[0], step * dims[0] * dims[1] } };
+  std::string error;
+  return m3c::CollectLabels(block, labels, error);
 }
 }
 
@@ -127,7 +147,7 @@ void vtkMultiMaterialImageReader::PrepareReader(const char* format)
     }
     else if (name == "NRRD")
     {
-      this->Reader = vtkSmartPointer<vtkNrrdReader>::New();
+      this->Reader = m3c::NewNrrdDeclaredShapeReader();
     }
     else
     {
@@ -236,12 +256,121 @@ int vtkMultiMaterialImageReader::RequestInformation(
     }
   }
   // The scalar type and components the header announces.
+  vtkInformation* scalars = vtkDataObject::GetActiveFieldInformation(
+    inner, vtkDataObject::FIELD_ASSOCIATION_POINTS, vtkDataSetAttributes::SCALARS);
+  const int components = scalars && scalars->Has(vtkDataObject::FIELD_NUMBER_OF_COMPONENTS())
+    ? scalars->Get(vtkDataObject::FIELD_NUMBER_OF_COMPONENTS())
+    : 1;
+  if (!this->PrepareLayer(components))
+  {
+    return 0;
+  }
   if (inner->Has(vtkDataObject::POINT_DATA_VECTOR()))
   {
     outInfo->CopyEntry(inner, vtkDataObject::POINT_DATA_VECTOR(), 1);
   }
+  if (this->ReadLayer >= 0 && scalars)
+  {
+    vtkDataObject::SetPointDataActiveScalarInfo(
+      outInfo, scalars->Get(vtkDataObject::FIELD_ARRAY_TYPE()), 1);
+  }
   this->Refused = false;
   return 1;
+}
+
+bool vtkMultiMaterialImageReader::PrepareLayer(int components)
+{
+  this->Segments.reset();
+  this->ReadLayer = -1;
+  const std::string file = Quoted(this->FileName);
+  if (this->ReaderFormat == "NRRD")
+  {
+    const m3c::NrrdHeader header = m3c::ReadNrrdHeader(this->FileName);
+    if (m3c::HasSlicerSegments(header.KeyValues))
+    {
+      this->Segments = std::make_unique<m3c::SlicerSegmentation>(
+        m3c::ParseSlicerSegmentation(header.KeyValues, components));
+      for (const std::string& warning : this->Segments->Warnings)
+      {
+        vtkWarningMacro(<< "The segmentation " << file << ": " << warning << ".");
+      }
+    }
+  }
+  if (this->Layer >= components)
+  {
+    this->Refuse(vtkErrorCode::FileFormatError,
+      "cannot read layer " + std::to_string(this->Layer) + " of " + file + ": it has " +
+        std::to_string(components) + (components == 1 ? " layer" : " layers") +
+        " (components per voxel)");
+    return false;
+  }
+  if (this->Layer < 0 && components > 1 && this->Segments)
+  {
+    this->Refuse(vtkErrorCode::FileFormatError,
+      "cannot mesh " + file + " as one surface: it is a segmentation of " +
+        std::to_string(components) + " layers, whose segments may overlap (" +
+        m3c::DescribeLayers(*this->Segments) +
+        "); mesh one layer at a time (the reader's Layer property, m3c --layer K)");
+    return false;
+  }
+  this->ReadLayer = components > 1 ? this->Layer : -1;
+  return true;
+}
+
+void vtkMultiMaterialImageReader::KeepLayer(vtkImageData* output) const
+{
+  vtkDataArray* all = output->GetPointData()->GetScalars();
+  if (!all || this->ReadLayer < 0 || this->ReadLayer >= all->GetNumberOfComponents())
+  {
+    return;
+  }
+  vtkSmartPointer<vtkDataArray> layer = vtkSmartPointer<vtkDataArray>::Take(all->NewInstance());
+  layer->SetName(all->GetName());
+  layer->SetNumberOfComponents(1);
+  layer->SetNumberOfTuples(all->GetNumberOfTuples());
+  layer->CopyComponent(0, all, this->ReadLayer);
+  output->GetPointData()->SetScalars(layer);
+}
+
+void vtkMultiMaterialImageReader::AddSegments(vtkImageData* output, bool wholeImage)
+{
+  if (!this->Segments)
+  {
+    return;
+  }
+  const int layer = std::max(this->ReadLayer, 0);
+  const auto found = this->Segments->Layers.find(layer);
+  const m3c::LabelTable table =
+    found == this->Segments->Layers.end() ? m3c::LabelTable() : found->second;
+  m3c::AddLabelTableArrays(table, output->GetFieldData());
+  vtkDataArray* scalars = output->GetPointData()->GetScalars();
+  if (!wholeImage || !scalars || table.empty())
+  {
+    return;
+  }
+  std::vector<long long> present;
+  bool collected = false;
+  switch (scalars->GetDataType())
+  {
+    vtkTemplateMacro(collected = PresentLabels(
+                       static_cast<const VTK_TT*>(scalars->GetVoidPointer(0)), output, present));
+  }
+  std::string missing;
+  for (const auto& labelEntry : table)
+  {
+    if (collected && !std::binary_search(present.begin(), present.end(), labelEntry.first))
+    {
+      missing += (missing.empty() ? "" : ", ") + Quoted(labelEntry.second.Name.c_str()) + " (" +
+        std::to_string(labelEntry.first) + ")";
+    }
+  }
+  if (!missing.empty())
+  {
+    vtkWarningMacro(<< "The segmentation " << Quoted(this->FileName)
+                    << " has segments that no voxel"
+                    << (this->ReadLayer >= 0 ? " of layer " + std::to_string(layer) : std::string())
+                    << " holds: " << missing << ".");
+  }
 }
 
 int vtkMultiMaterialImageReader::RequestData(
@@ -265,6 +394,10 @@ int vtkMultiMaterialImageReader::RequestData(
     return 0;
   }
   output->ShallowCopy(this->Reader->GetOutputDataObject(0));
+  this->KeepLayer(output);
+  int wholeExtent[6];
+  outInfo->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), wholeExtent);
+  this->AddSegments(output, std::equal(extent, extent + 6, wholeExtent));
   return 1;
 }
 
@@ -272,5 +405,6 @@ void vtkMultiMaterialImageReader::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "FileName: " << (this->FileName ? this->FileName : "(none)") << "\n";
+  os << indent << "Layer: " << this->Layer << "\n";
   os << indent << "Format: " << (this->Reader ? this->ReaderFormat : std::string("(none)")) << "\n";
 }

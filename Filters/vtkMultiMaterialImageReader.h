@@ -16,7 +16,20 @@
  *   NDims outside 1 to 10, compressed data without CompressedDataSize, data file name
  *   patterns, and uncompressed data shorter than announced (MetaIO only prints that);
  * - NRRD: headers the reader loops on or crashes on (other than 2 or 3 image axes, sizes
- *   below 1, empty or patterned data file names, no NRRD000N magic line).
+ *   below 1, empty or patterned data file names, no NRRD000N magic line). The image then
+ *   takes the shape the header declares, where VTK's reader misreads it: all four axes of
+ *   a 4D file (it reads three), no vector axis where "kinds" says the first is a domain.
+ *
+ * A 3D Slicer segmentation (.seg.nrrd, or any .nrrd whose header has "Segment<N>_" keys)
+ * brings its segments' names, colours and label values: the output's field data carries
+ * them as LabelValues, LabelNames and LabelColours, as vtkMultiMaterialMarchingCubes does
+ * for a label table file, and that filter passes them on (Documentation/LabelTables.md).
+ * Segments the header describes badly (no label value, a label value twice in a layer, a
+ * bad colour, a layer the image lacks) and, when the whole image is read, segments whose
+ * label value no voxel holds are named in warnings, each beginning "The segmentation
+ * '<FileName>'" (m3c prints these, not the inner readers' warnings). A segmentation of
+ * several layers (segments that overlap: a 4D file whose first axis lists the layers) is
+ * refused with an error that lists its layers and their segments, unless Layer picks one.
  *
  * Every failure (no FileName, an unknown extension, a missing file, a directory, a
  * refused header, or an error of the inner reader) is one vtkErrorMacro naming the file
@@ -35,7 +48,14 @@
 #include "vtkImageAlgorithm.h"
 #include "vtkSmartPointer.h" // For the inner reader
 
+#include <memory> // For the segments
 #include <string> // For the inner reader's first error
+
+class vtkImageData;
+namespace m3c
+{
+struct SlicerSegmentation;
+}
 
 class VTKFILTERSMULTIMATERIAL_EXPORT vtkMultiMaterialImageReader : public vtkImageAlgorithm
 {
@@ -50,6 +70,19 @@ public:
    */
   vtkSetStringMacro(FileName);
   vtkGetStringMacro(FileName);
+  ///@}
+
+  ///@{
+  /**
+   * The layer read from an image with several components per voxel (default -1: all of
+   * them): a multi-layer 3D Slicer segmentation, whose layers are read one at a time
+   * (one surface cannot hold overlapping materials), or any multi-component image. The
+   * output then has one component, and a segmentation's label table is that layer's.
+   * Layer 0 of a one-component image is the image. A layer the image does not have is an
+   * error.
+   */
+  vtkSetMacro(Layer, int);
+  vtkGetMacro(Layer, int);
   ///@}
 
   /**
@@ -71,6 +104,7 @@ protected:
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
   char* FileName = nullptr;
+  int Layer = -1;
 
 private:
   vtkMultiMaterialImageReader(const vtkMultiMaterialImageReader&) = delete;
@@ -83,12 +117,21 @@ private:
   // After a call into Reader: false, with one error reported, when it failed.
   bool ReaderSucceeded();
   void Refuse(unsigned long errorCode, const std::string& problem);
+  // Reads the segments of a NRRD header and decides the layer read; false, with one error
+  // reported, when the layer cannot be read.
+  bool PrepareLayer(int components);
+  // The picked layer's component of the output's scalars, alone.
+  void KeepLayer(vtkImageData* output) const;
+  // The segments' label table on the output, and warnings for the segments no voxel holds.
+  void AddSegments(vtkImageData* output, bool wholeImage);
   static void OnReaderMessage(vtkObject*, unsigned long event, void* self, void* message);
 
   vtkSmartPointer<vtkAlgorithm> Reader;
   std::string ReaderFormat;
   std::string ReaderError; // the inner reader's first error message, plain
   bool Refused = true;     // the last RequestInformation failed
+  std::unique_ptr<m3c::SlicerSegmentation> Segments; // of a Slicer segmentation, else null
+  int ReadLayer = -1;                                // the component kept, -1 for all
 };
 
 #endif

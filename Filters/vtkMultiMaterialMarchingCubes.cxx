@@ -690,14 +690,20 @@ int vtkMultiMaterialMarchingCubes::RequestData(
     (this->OutputPointsPrecision == DEFAULT_PRECISION && !axisAligned);
   job.PointsType = doublePoints ? VTK_DOUBLE : VTK_FLOAT;
 
-  // Read first, so that a bad table fails before the work.
-  const bool named = this->LabelTableFileName && *this->LabelTableFileName;
+  // Read first, so that a bad table fails before the work. Without a file, the table the
+  // input carries (a Slicer segmentation's, from vtkMultiMaterialImageReader).
+  const bool fromFile = this->LabelTableFileName && *this->LabelTableFileName;
   m3c::LabelTable labelTable;
   std::string tableError;
-  if (named && !m3c::ReadLabelTable(this->LabelTableFileName, labelTable, tableError))
+  if (fromFile && !m3c::ReadLabelTable(this->LabelTableFileName, labelTable, tableError))
   {
     vtkErrorMacro(<< tableError << ".");
     return 0;
+  }
+  const bool fromInput = !fromFile && input->GetFieldData()->GetAbstractArray("LabelValues");
+  if (fromInput)
+  {
+    labelTable = m3c::LabelTableArrays(input->GetFieldData());
   }
 
   this->UpdateProgress(0.0);
@@ -734,14 +740,16 @@ int vtkMultiMaterialMarchingCubes::RequestData(
   spacing->InsertNextTuple(job.Spacing);
   output->GetFieldData()->AddArray(spacing);
   output->GetFieldData()->AddArray(BorderPlanes(job, wholeExtent, this->CloseBoundary));
-  if (named)
+  if (fromFile || fromInput)
   {
     const std::vector<long long> unlisted =
       UnlistedLabels(labelTable, extraction.GetTable().Labels, this->BackgroundLabel);
     if (!unlisted.empty())
     {
-      vtkWarningMacro(<< "The label table '" << this->LabelTableFileName
-                      << "' has no entry for the labels " << LabelList(unlisted)
+      const std::string table = fromFile
+        ? std::string("The label table '") + this->LabelTableFileName + "'"
+        : std::string("The input's label table");
+      vtkWarningMacro(<< table << " has no entry for the labels " << LabelList(unlisted)
                       << " of the image; they have no name.");
     }
     m3c::AddLabelTableArrays(labelTable, output->GetFieldData());

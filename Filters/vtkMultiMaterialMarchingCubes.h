@@ -19,8 +19,9 @@
  *   positive direction of the image's flat axis), (b - a) x n does;
  * - point data "NodeType" (unsigned char): 0 simple, 1 edge, 2 corner node;
  * - field data "BackgroundLabel" (1 value) and "VoxelSpacing" (3 values), which the
- *   smoothing and decimation filters read; with a LabelTableFileName, the names and
- *   colours of the labels in "LabelValues", "LabelNames" and "LabelColours".
+ *   smoothing and decimation filters read; with a LabelTableFileName, or an input that
+ *   carries them (a 3D Slicer segmentation read by vtkMultiMaterialImageReader), the
+ *   names and colours of the labels in "LabelValues", "LabelNames" and "LabelColours".
  *
  * Ambiguous faces are resolved by connectivity priority: by default the smaller label
  * has the higher priority; SetPriorityLabel() lists labels that go first, in order.
@@ -143,7 +144,8 @@ public:
    * carries LabelValues (64-bit integers), LabelNames (strings) and LabelColours (RGBA,
    * unsigned char), one tuple per entry of the table in increasing label order. A table
    * that cannot be read or is malformed is an error; labels of the image the table does
-   * not list are named in a warning.
+   * not list are named in a warning. Without a file, the input's own field data arrays of
+   * those names (a Slicer segmentation's segments) are the table; a file given wins.
    */
   vtkSetStringMacro(LabelTableFileName);
   vtkGetStringMacro(LabelTableFileName);

@@ -15,6 +15,7 @@ add_executable(MultiMaterialTests
   Cxx/Core/TestLargeArrays.cxx
   Cxx/Core/TestMaterialClosure.cxx
   Cxx/Core/TestMaterialRegions.cxx
+  Cxx/Core/TestSlicerSegmentation.cxx
   Cxx/Core/TestVolumeMeshExport.cxx
   # The VTK classes, one file each, and the topics that span them
   Cxx/Filters/TestAtlases.cxx

@@ -278,6 +278,11 @@ void AddInputAndOutput(CLI::App& app, Options& options)
     "(.ply and .stl need a 3D image)",
     [&](const std::string& path) { options.Output = NonEmpty(path, "output"); })
     ->required();
+  AddValue(app, "--layer", "K",
+    "the layer of INPUT to mesh, from 0: one of a 3D Slicer\n"
+    "segmentation's layers (segments that overlap), or a\n"
+    "component of a multi-component image (default: all)",
+    [&](const std::string& text) { options.Layer = ParseCount(text, 65535); });
 }
 
 void AddExtractionOptions(CLI::App& app, Options& options)
@@ -293,7 +298,8 @@ void AddExtractionOptions(CLI::App& app, Options& options)
   AddValue(app, "--label-table", "FILE",
     "names and colours of the labels: mricron .txt/.lut,\n"
     "ITK-SNAP label description, FreeSurfer or Slicer colour\n"
-    "table (default: found beside INPUT, e.g. aal.nii.txt)",
+    "table (default: a .seg.nrrd's segments, else found\n"
+    "beside INPUT, e.g. aal.nii.txt)",
     [&](const std::string& path) { options.LabelTable = NonEmpty(path, "--label-table"); });
   app.add_flag("--no-label-table", "do not look for a label table beside INPUT")
     ->disable_flag_override();

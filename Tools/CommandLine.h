@@ -36,6 +36,7 @@ struct VolumeMeshExport
 struct Options
 {
   std::string Input;
+  int Layer = -1; // the component of INPUT read; -1 for all
   std::string Output;
   OutputFormat Writer = OutputFormat::XMLPolyData;
   std::string StatsPath;
@@ -54,6 +55,8 @@ struct Options
   /// The label table: given with --label-table or found beside the input ("" for none).
   std::string LabelTable;
   bool LabelTableFound = false; // found beside the input, not given
+  /// The input carries the table (a Slicer segmentation's segments); LabelTable is then "".
+  bool LabelTableInInput = false;
 
   // vtkMultiMaterialSmooth; SmoothIterations 0 (the tool's default) leaves it out
   int SmoothIterations = 0;

@@ -10,12 +10,15 @@
 #include <vtkNew.h>
 #include <vtkPointData.h>
 
+#include <vector>
+
 namespace m3c::tool
 {
-vtkSmartPointer<vtkImageData> ReadImage(const std::string& path)
+vtkSmartPointer<vtkImageData> ReadImage(const std::string& path, int layer, bool quiet)
 {
   vtkNew<vtkMultiMaterialImageReader> reader;
   reader->SetFileName(path.c_str());
+  reader->SetLayer(layer);
   // MetaIO prints some of its errors to std::cerr and still returns an image: anything
   // printed counts as a failure rather than meshing garbage.
   const StepMessages messages = RunWatched({ reader }, true, [&] { reader->Update(); });
@@ -32,6 +35,15 @@ vtkSmartPointer<vtkImageData> ReadImage(const std::string& path)
         vtkMultiMaterialImageReader::GetFormatName(path.c_str()) + " file";
     Fail("cannot read input " + Quoted(path) + ": " + reason);
   }
+  std::vector<std::string> segmentWarnings;
+  for (const std::string& warning : messages.Warnings)
+  {
+    if (warning.rfind("The segmentation ", 0) == 0)
+    {
+      segmentWarnings.push_back(warning);
+    }
+  }
+  PrintWarnings(segmentWarnings, quiet);
   vtkDataArray* scalars = image->GetPointData()->GetScalars();
   if (!scalars)
   {
@@ -40,7 +52,7 @@ vtkSmartPointer<vtkImageData> ReadImage(const std::string& path)
   if (scalars->GetNumberOfComponents() != 1)
   {
     Fail("input " + Quoted(path) + " has " + std::to_string(scalars->GetNumberOfComponents()) +
-      " components per voxel; a label image has 1");
+      " components per voxel; a label image has 1 (--layer K meshes component K)");
   }
   return image;
 }

@@ -155,13 +155,7 @@ MeshResult Mesh(vtkImageData* image, const Options& options)
       (messages.Reason.empty() ? std::string("the filter failed") : messages.Reason));
   }
   TheProgressBar().Finish();
-  for (const std::string& warning : messages.Warnings)
-  {
-    if (!options.Quiet)
-    {
-      std::fprintf(stderr, "m3c: warning: %s\n", warning.c_str());
-    }
-  }
+  PrintWarnings(messages.Warnings, options.Quiet);
 
   MeshResult result;
   result.Surface = last->GetOutput();

@@ -1,6 +1,7 @@
 #include "Messages.h"
 
 #include <cerrno>
+#include <cstdio>
 #include <cstring>
 
 namespace m3c::tool
@@ -13,6 +14,17 @@ void Fail(const std::string& message)
 void UsageFail(const std::string& message)
 {
   throw ToolError(ExitUsage, message + " (see m3c --help)");
+}
+
+void PrintWarnings(const std::vector<std::string>& warnings, bool quiet)
+{
+  for (const std::string& warning : warnings)
+  {
+    if (!quiet)
+    {
+      std::fprintf(stderr, "m3c: warning: %s\n", warning.c_str());
+    }
+  }
 }
 
 std::string Quoted(const std::string& text)

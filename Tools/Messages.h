@@ -29,6 +29,9 @@ struct ToolError : std::runtime_error
 /// Throws ToolError(ExitUsage, message), pointing to --help.
 [[noreturn]] void UsageFail(const std::string& message);
 
+/// Prints each as one "m3c: warning: ..." line, unless quiet.
+void PrintWarnings(const std::vector<std::string>& warnings, bool quiet);
+
 /// 'text', for names in messages.
 std::string Quoted(const std::string& text);
 

@@ -60,6 +60,7 @@ void WriteStats(const std::string& path, vtkImageData* image, const MeshResult& 
   json["tool"] = "m3c";
   json["version"] = M3C_VERSION;
   json["input"] = options.Input;
+  json["layer"] = options.Layer < 0 ? Json() : Json(options.Layer);
   json["output"] = options.Output;
   json["dimensions"] = Triple(dims);
   json["spacing"] = Triple(image->GetSpacing());
@@ -68,7 +69,9 @@ void WriteStats(const std::string& path, vtkImageData* image, const MeshResult& 
   json["background"] = options.Background;
   json["priority"] = options.Priority;
   json["selected_labels"] = options.Labels;
-  json["label_table"] = options.LabelTable.empty() ? Json() : Json(options.LabelTable);
+  json["label_table"] = options.LabelTableInInput ? Json(options.Input)
+    : options.LabelTable.empty()                  ? Json()
+                                                  : Json(options.LabelTable);
   json["points"] = mesh.Surface->GetNumberOfPoints();
   json[cellName] = mesh.Surface->GetNumberOfCells();
   json["material_count"] = analysis.Materials.size();

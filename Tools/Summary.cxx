@@ -37,9 +37,10 @@ void PrintSummary(vtkImageData* image, const MeshResult& mesh, const Analysis& a
     dims[2], spacing[0], spacing[1], spacing[2]);
   std::printf(
     "  materials  %zu (background %lld)\n", analysis.Materials.size(), options.Background);
-  if (!options.LabelTable.empty())
+  if (!options.LabelTable.empty() || options.LabelTableInInput)
   {
-    std::printf("  names      %s\n", Quoted(options.LabelTable).c_str());
+    std::printf("  names      %s\n",
+      Quoted(options.LabelTableInInput ? options.Input : options.LabelTable).c_str());
   }
   if (!analysis.MissingSelectedLabels.empty())
   {

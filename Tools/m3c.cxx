@@ -26,6 +26,7 @@
 
 #include "WallClock.h"
 
+#include <vtkFieldData.h>
 #include <vtkImageData.h>
 #include <vtkSMPTools.h>
 
@@ -72,6 +73,19 @@ void CheckLabelTable(const Options& options)
     Fail(error +
       (options.LabelTableFound ? " (found beside the input; --no-label-table ignores it)" : ""));
   }
+}
+
+// The table a segmentation carries wins over one found beside it; one given wins over both.
+void UseLabelTableOfInput(vtkImageData* image, Options& options)
+{
+  if (!image->GetFieldData()->GetAbstractArray("LabelValues") ||
+    (!options.LabelTable.empty() && !options.LabelTableFound))
+  {
+    return;
+  }
+  options.LabelTable.clear();
+  options.LabelTableFound = false;
+  options.LabelTableInInput = true;
 }
 
 // Every file a run writes, reserved before meshing so that an unwritable destination
@@ -146,7 +160,9 @@ int Run(int argc, char* argv[])
   CheckLabelTable(options);
   Timings timings;
   auto start = Clock::now();
-  const vtkSmartPointer<vtkImageData> image = ReadImage(options.Input);
+  const vtkSmartPointer<vtkImageData> image =
+    ReadImage(options.Input, options.Layer, options.Quiet);
+  UseLabelTableOfInput(image, options);
   timings.Read = m3c::SecondsSince(start);
   RefuseFlatImageOutputs(image, options);
   Outputs outputs(options);

@@ -12,6 +12,7 @@ add_library(MultiMaterialCore STATIC
   MaterialRegions.cxx
   MeshMeasures.cxx
   NodeClassification.cxx
+  SlicerSegmentation.cxx
   SurfaceExtraction.cxx
   SurfaceSmoothing.cxx
   VolumeMeshExport.cxx)
