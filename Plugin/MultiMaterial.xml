@@ -8,13 +8,15 @@
                  label="Multi-Material Image Reader">
       <Documentation
         short_help="Read a label image, refusing the malformed files VTK's readers crash on."
-        long_help="Reads .nii, .nii.gz, .mha, .mhd, .nrrd and .vti label images with VTK's reader for the format, after checking the header.">
+        long_help="Reads .nii, .nii.gz, .mha, .mhd, .nrrd (3D Slicer .seg.nrrd included) and .vti label images with VTK's reader for the format, after checking the header.">
         Picks VTK's reader by the file's extension and checks the header before that
         reader sees it: NIfTI, MetaImage and NRRD headers that make VTK's readers crash
         or hang (an unknown NIfTI datatype, a file shorter than its header announces,
         an overlong MetaImage field name, a NRRD header with other than 2 or 3 image
         axes, ...) are refused with one error naming the file and the problem. Choose
-        it in the reader dialog when opening such a file.
+        it in the reader dialog when opening such a file. A 3D Slicer segmentation
+        (.seg.nrrd) brings its segments' names and colours, which the Multi-Material
+        Marching Cubes filter carries to its output.
       </Documentation>
       <StringVectorProperty name="FileName"
                             animateable="0"
@@ -26,6 +28,18 @@
           The label image file.
         </Documentation>
       </StringVectorProperty>
+      <IntVectorProperty name="Layer"
+                         label="Layer"
+                         command="SetLayer"
+                         number_of_elements="1"
+                         default_values="-1">
+        <Documentation>
+          The layer read from an image with several components per voxel, from 0: one
+          of a multi-layer 3D Slicer segmentation's layers (its segments overlap, so one
+          surface cannot hold them all and such a file is refused until a layer is
+          picked), or a component of any multi-component image. -1 reads them all.
+        </Documentation>
+      </IntVectorProperty>
       <Hints>
         <ReaderFactory extensions="nii nii.gz mha mhd nrrd vti"
                        file_description="Label image, header checked (Multi-Material)"/>
