@@ -540,8 +540,10 @@ std::string SegmentFields(int index, const std::string& name, int label, int lay
 // A .seg.nrrd as 3D Slicer writes it: "space" before "sizes" (which makes VTK 9.1's reader
 // drop the last axis of a 4D file), the segments' fields, then the int16 labels of
 // ThreeBoxes (one layer: a 3D file) or of ThreeBoxes and the overlap, interleaved (two
-// layers: a 4D file whose first axis, of kind "list", holds the layers).
-void WriteSegmentation(const std::string& path, int layers, const std::string& segments, bool gzip)
+// layers: a 4D file whose first axis, of kind "list", holds the layers); with `truncated`,
+// only the first half of the values.
+void WriteSegmentation(const std::string& path, int layers, const std::string& segments, bool gzip,
+  bool truncated = false)
 {
   const vtkSmartPointer<vtkImageData> image = ThreeBoxes();
   vtkDataArray* labels = image->GetPointData()->GetScalars();
@@ -570,8 +572,8 @@ void WriteSegmentation(const std::string& path, int layers, const std::string& s
     "endian: little\nencoding: " + (gzip ? "gzip" : "raw") + "\nspace origin: (10,-3,2)\n" +
     segments + "Segmentation_MasterRepresentation:=Binary labelmap\n" +
     "Segmentation_ReferenceImageExtentOffset:=0 0 0\n\n";
-  const std::string data(
-    reinterpret_cast<const char*>(values.data()), values.size() * sizeof(short));
+  const std::string data(reinterpret_cast<const char*>(values.data()),
+    values.size() * sizeof(short) / (truncated ? 2 : 1));
   if (!gzip)
   {
     WriteBytes(path, header + data);
@@ -630,6 +632,30 @@ TEST_F(ImageReader, ReadsASlicerSegmentationWithItsSegments)
     EXPECT_GT(extract->GetOutput()->GetNumberOfCells(), 0);
     EXPECT_EQ(TableOf(extract->GetOutput()), table) << path;
   }
+  // A label no segment names is named in the extractor's warning.
+  const std::string path = this->Path("two-named.seg.nrrd");
+  WriteSegmentation(path, 1,
+    SegmentFields(0, "Left box", 1, 0, "1 0 0") + SegmentFields(1, "Right box", 2, 0), true);
+  vtkNew<vtkMultiMaterialImageReader> reader;
+  reader->SetFileName(path.c_str());
+  vtkNew<vtkMultiMaterialMarchingCubes> extract;
+  extract->SetInputConnection(reader->GetOutputPort());
+  std::vector<std::string> warnings;
+  vtkNew<vtkCallbackCommand> onWarning;
+  onWarning->SetClientData(&warnings);
+  onWarning->SetCallback(
+    [](vtkObject*, unsigned long, void* clientData, void* callData)
+    {
+      static_cast<std::vector<std::string>*>(clientData)
+        ->emplace_back(static_cast<const char*>(callData));
+    });
+  extract->AddObserver(vtkCommand::WarningEvent, onWarning);
+  extract->Update();
+  ASSERT_EQ(warnings.size(), 1u);
+  EXPECT_NE(warnings[0].find("The input's label table has no entry for the labels 3 of the image"),
+    std::string::npos)
+    << warnings[0];
+  EXPECT_EQ(TableOf(extract->GetOutput()).size(), 2u);
 }
 
 TEST_F(ImageReader, ReadsOneLayerOfAMultiLayerSegmentation)
@@ -673,6 +699,13 @@ TEST_F(ImageReader, ReadsOneLayerOfAMultiLayerSegmentation)
     reader->SetLayer(2);
     ExpectRefused(ReadWith(reader, path), path, "cannot read layer 2 of");
   }
+  // Every value is inflated: VTK 9.1's reader inflated one per voxel, so it took a file
+  // with half the data for whole and left the other half of the image uninitialised.
+  const std::string half = this->Path("half.seg.nrrd");
+  WriteSegmentation(half, 2, segments, true, true);
+  vtkNew<vtkMultiMaterialImageReader> reader;
+  reader->SetLayer(0);
+  ExpectRefused(ReadWith(reader, half), half, "ends after 1584 of 3168 bytes");
 }
 
 TEST_F(ImageReader, WarnsAboutSegmentsItCannotUse)
