@@ -42,18 +42,6 @@ bool IsText(const std::string& bytes)
   return true;
 }
 
-bool ParseInteger(const std::string& text, long long& value)
-{
-  if (text.empty())
-  {
-    return false;
-  }
-  errno = 0;
-  char* end = nullptr;
-  value = std::strtoll(text.c_str(), &end, 10);
-  return *end == '\0' && errno == 0;
-}
-
 bool ParseReal(const std::string& text, double& value)
 {
   char* end = nullptr;
@@ -254,6 +242,18 @@ bool ParseText(const std::string& bytes, const std::string& quotedName, LabelTab
   }
   return true;
 }
+}
+
+bool ParseInteger(const std::string& text, long long& value)
+{
+  if (text.empty())
+  {
+    return false;
+  }
+  errno = 0;
+  char* end = nullptr;
+  value = std::strtoll(text.c_str(), &end, 10);
+  return *end == '\0' && errno == 0;
 }
 
 bool ParseLabelTable(const std::string& bytes, const std::string& fileName, LabelTable& table,

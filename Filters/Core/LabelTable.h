@@ -36,6 +36,10 @@ enum class LabelTableFormat
 bool ParseLabelTable(const std::string& bytes, const std::string& fileName, LabelTable& table,
   LabelTableFormat& format, std::string& error);
 
+/// The whole of `text` as a decimal integer (a label value); false for anything else ("",
+/// "1.5", "12a", out of range).
+bool ParseInteger(const std::string& text, long long& value);
+
 /// Gives the entries of `table` that have no colour the palette's colour of their label.
 void AddPaletteColours(const LabelTable& palette, LabelTable& table);
 }

@@ -1,6 +1,5 @@
 #include "SlicerSegmentation.h"
 
-#include <cerrno>
 #include <cmath>
 #include <cstdlib>
 #include <sstream>
@@ -41,19 +40,6 @@ std::string Trimmed(const std::string& text)
     return "";
   }
   return text.substr(first, text.find_last_not_of(" \t") + 1 - first);
-}
-
-bool ParseInteger(const std::string& text, long long& value)
-{
-  const std::string trimmed = Trimmed(text);
-  if (trimmed.empty())
-  {
-    return false;
-  }
-  errno = 0;
-  char* end = nullptr;
-  value = std::strtoll(trimmed.c_str(), &end, 10);
-  return *end == '\0' && errno == 0;
 }
 
 // Slicer's colours: three numbers from 0 to 1, separated by spaces.
@@ -113,14 +99,14 @@ void AddSegment(int index, const SegmentFields& fields, int layerCount,
     leaveOut("it has no LabelValue");
     return;
   }
-  if (!ParseInteger(labelValue->second, label))
+  if (!ParseInteger(Trimmed(labelValue->second), label))
   {
     leaveOut("its LabelValue \"" + labelValue->second + "\" is not an integer");
     return;
   }
   long long layer = layerCount == 1 ? 0 : index;
   const auto layerValue = fields.find("Layer");
-  if (layerValue != fields.end() && !ParseInteger(layerValue->second, layer))
+  if (layerValue != fields.end() && !ParseInteger(Trimmed(layerValue->second), layer))
   {
     leaveOut("its Layer \"" + layerValue->second + "\" is not an integer");
     return;

@@ -74,7 +74,10 @@ def aal_table():
     return table
 
 
-class LabelTableTest(unittest.TestCase):
+class ToolRunTest(unittest.TestCase):
+    """A temporary folder, and m3c runs writing out.vtp and a stats JSON into it (also
+    for test_m3c_seg_nrrd.py)."""
+
     def setUp(self):
         self.folder = tempfile.TemporaryDirectory()
         self.addCleanup(self.folder.cleanup)
@@ -83,15 +86,15 @@ class LabelTableTest(unittest.TestCase):
     def path(self, name):
         return os.path.join(self.dir, name)
 
-    def run_tool(self, source, *arguments):
+    def run_tool(self, source, *arguments, stats="out.json"):
         return subprocess.run([M3C, source, "-o", self.path("out.vtp"), "--stats",
-                               self.path("out.json"), *arguments], stdout=subprocess.PIPE,
+                               self.path(stats), *arguments], stdout=subprocess.PIPE,
                               stderr=subprocess.PIPE, encoding="utf-8", timeout=600)
 
-    def stats(self, source, *arguments):
-        result = self.run_tool(source, *arguments)
+    def stats(self, source, *arguments, stats="out.json"):
+        result = self.run_tool(source, *arguments, stats=stats)
         self.assertEqual(result.returncode, 0, result.stderr)
-        with open(self.path("out.json"), encoding="utf-8") as stream:
+        with open(self.path(stats), encoding="utf-8") as stream:
             return json.load(stream), result.stderr
 
     def assert_refused(self, result, status, *fragments):
@@ -102,6 +105,8 @@ class LabelTableTest(unittest.TestCase):
         self.assertFalse(os.path.exists(self.path("out.vtp")))
         self.assertFalse(os.path.exists(self.path("out.json")))
 
+
+class LabelTableTest(ToolRunTest):
     def test_aal_names_and_colours_are_found_beside_the_atlas(self):
         expected = aal_table()
         self.assertEqual(len(expected), 116)

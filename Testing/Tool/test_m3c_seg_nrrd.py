@@ -13,11 +13,8 @@ table options and bad headers.
 """
 
 import gzip
-import json
 import os
-import subprocess
 import sys
-import tempfile
 import unittest
 
 import numpy as np
@@ -25,9 +22,8 @@ import vtk
 from vtk.util import numpy_support
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import test_m3c_label_table as label_tables  # noqa: E402
 from test_m3c_label_table import ATLASES, aal_table, read_field_table  # noqa: E402
-
-M3C = None  # set from the command line in __main__
 
 
 def segment_fields(index, name, label, layer, colour):
@@ -87,26 +83,7 @@ BOX_SEGMENTS = (segment_fields(0, "Left box", 1, 0, "1 0 0") +
                 segment_fields(1, "Right box", 2, 0, "0 0 1"))
 
 
-class SegNrrdTest(unittest.TestCase):
-    def setUp(self):
-        self.folder = tempfile.TemporaryDirectory()
-        self.addCleanup(self.folder.cleanup)
-        self.dir = self.folder.name
-
-    def path(self, name):
-        return os.path.join(self.dir, name)
-
-    def run_tool(self, source, *arguments, stats="out.json"):
-        return subprocess.run([M3C, source, "-o", self.path("out.vtp"), "--stats",
-                               self.path(stats), *arguments], stdout=subprocess.PIPE,
-                              stderr=subprocess.PIPE, encoding="utf-8", timeout=600)
-
-    def stats(self, source, *arguments, stats="out.json"):
-        result = self.run_tool(source, *arguments, stats=stats)
-        self.assertEqual(result.returncode, 0, result.stderr)
-        with open(self.path(stats), encoding="utf-8") as stream:
-            return json.load(stream), result.stderr
-
+class SegNrrdTest(label_tables.ToolRunTest):
     def names(self, figures):
         return {material["label"]: (material["name"], material["colour"])
                 for material in figures["materials"]}
@@ -221,5 +198,5 @@ class SegNrrdTest(unittest.TestCase):
 if __name__ == "__main__":
     if len(sys.argv) < 2:
         sys.exit("usage: test_m3c_seg_nrrd.py /path/to/m3c [unittest options]")
-    M3C = sys.argv[1]
+    label_tables.M3C = sys.argv[1]
     unittest.main(argv=[sys.argv[0]] + sys.argv[2:], verbosity=2)

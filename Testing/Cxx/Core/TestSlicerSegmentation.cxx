@@ -95,20 +95,28 @@ TEST(SlicerSegmentation, BadSegmentsAreLeftOutWithTheirName)
   EXPECT_EQ(OnlyWarning(noLabel, 1), "Segment0 ('Liver') is left out: it has no LabelValue");
   EXPECT_TRUE(m3c::ParseSlicerSegmentation(noLabel, 1).Layers.empty());
 
-  NrrdKeyValues badLabel;
-  AddSegment(badLabel, 4, "Liver", "1.5", "0", "1 0 0");
-  EXPECT_EQ(OnlyWarning(badLabel, 1),
-    "Segment4 ('Liver') is left out: its LabelValue \"1.5\" is not an integer");
-
-  NrrdKeyValues badLayer;
-  AddSegment(badLayer, 0, "Liver", "1", "first", "1 0 0");
-  EXPECT_EQ(OnlyWarning(badLayer, 1),
-    "Segment0 ('Liver') is left out: its Layer \"first\" is not an integer");
-
-  NrrdKeyValues missingLayer;
-  AddSegment(missingLayer, 0, "Liver", "1", "2", "1 0 0");
-  EXPECT_EQ(OnlyWarning(missingLayer, 2),
-    "Segment0 ('Liver') is left out: its layer 2 is not in the image, which has 2 layers");
+  struct Case
+  {
+    int Index;
+    const char* Label;
+    const char* Layer;
+    int Layers;
+    const char* Warning;
+  };
+  const Case cases[] = {
+    { 4, "1.5", "0", 1,
+      "Segment4 ('Liver') is left out: its LabelValue \"1.5\" is not an integer" },
+    { 0, "1", "first", 1, "Segment0 ('Liver') is left out: its Layer \"first\" is not an integer" },
+    { 0, "1", "2", 2,
+      "Segment0 ('Liver') is left out: its layer 2 is not in the image, which has 2 layers" },
+  };
+  for (const Case& bad : cases)
+  {
+    NrrdKeyValues pairs;
+    AddSegment(pairs, bad.Index, "Liver", bad.Label, bad.Layer, "1 0 0");
+    EXPECT_EQ(OnlyWarning(pairs, bad.Layers), bad.Warning);
+    EXPECT_TRUE(m3c::ParseSlicerSegmentation(pairs, bad.Layers).Layers.empty()) << bad.Warning;
+  }
 
   NrrdKeyValues twice;
   AddSegment(twice, 0, "Liver", "5", "0", "1 0 0");
