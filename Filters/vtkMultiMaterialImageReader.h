@@ -79,9 +79,9 @@ public:
    * (one surface cannot hold overlapping materials), or any multi-component image. The
    * output then has one component, and a segmentation's label table is that layer's.
    * Layer 0 of a one-component image is the image. A layer the image does not have is an
-   * error.
+   * error; values below -1 are clamped to -1.
    */
-  vtkSetMacro(Layer, int);
+  vtkSetClampMacro(Layer, int, -1, VTK_INT_MAX);
   vtkGetMacro(Layer, int);
   ///@}
 
