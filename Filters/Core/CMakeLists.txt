@@ -13,6 +13,7 @@ add_library(MultiMaterialCore STATIC
   MaterialSurface.cxx
   MeshMeasures.cxx
   NodeClassification.cxx
+  SlicerSegmentation.cxx
   SurfaceExtraction.cxx
   SurfaceSmoothing.cxx
   VolumeMeshExport.cxx)
