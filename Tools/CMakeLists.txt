@@ -1,6 +1,6 @@
 # The m3c command-line tool: label image in, multi-material surface out. One file per
-# job (m3c.cxx lists them); the option parser is CLI11 and the --stats writer
-# nlohmann/json (Debian: libcli11-dev, nlohmann-json3-dev, both header-only).
+# job (m3c.cxx lists them); the option parser is CLI11 and the --stats and --gltf
+# JSON nlohmann/json (Debian: libcli11-dev, nlohmann-json3-dev, both header-only).
 find_package(CLI11 2 CONFIG REQUIRED)
 find_package(nlohmann_json 3 CONFIG REQUIRED)
 
@@ -9,6 +9,7 @@ add_executable(m3c
   Analysis.cxx
   CommandLine.cxx
   FileOutput.cxx
+  GltfOutput.cxx
   Input.cxx
   Meshing.cxx
   Messages.cxx

@@ -189,6 +189,21 @@ OutputFormat ParseSplitFormat(const std::string& text)
   throw CLI::ValidationError("must be stl, obj, ply, vtp or vtk, not " + Quoted(text));
 }
 
+// The parser of an option naming a file of one format: the path, kept in `target`, must
+// end in `extension`.
+std::function<void(const std::string&)> FileEndingIn(const char* extension, std::string& target)
+{
+  return [extension, &target](const std::string& path)
+  {
+    if (!HasExtension(path, extension))
+    {
+      throw CLI::ValidationError(
+        std::string("writes ") + extension + " files, not " + Quoted(path));
+    }
+    target = path;
+  };
+}
+
 std::string NonEmpty(const std::string& path, const std::string& what)
 {
   if (path.empty())
@@ -424,17 +439,16 @@ void AddExportOptions(CLI::App& app, Options& options)
     "colours), vtp or vtk " +
       ByDefault(ExtensionOf(options.SplitFormat).substr(1)),
     [&](const std::string& text) { options.SplitFormat = ParseSplitFormat(text); });
+  AddValue(app, "--gltf", "FILE.gltf",
+    "also write every material's closed, outward surface to\n"
+    "one glTF 2.0 file (buffers inline) for web and 3D\n"
+    "viewers: a mesh per material, named and coloured from\n"
+    "the label table (else label_N, white)",
+    FileEndingIn(".gltf", options.GltfPath));
   AddValue(app, "--screenshot", "FILE.png",
     "render the surface offscreen (1200 x 900, one colour per\n"
     "material; needs an X display, e.g. xvfb-run)",
-    [&](const std::string& path)
-    {
-      if (!HasExtension(path, ".png"))
-      {
-        throw CLI::ValidationError("writes .png files, not " + Quoted(path));
-      }
-      options.ScreenshotPath = path;
-    });
+    FileEndingIn(".png", options.ScreenshotPath));
   AddFlag(app, "--cut-away",
     "with --screenshot: leave out the half beyond the middle\n"
     "along x, showing the interfaces inside",
@@ -484,6 +498,10 @@ void CheckCombinations(const CLI::App& app, const Options& options)
     (options.ScreenshotPath == options.Output || options.ScreenshotPath == options.StatsPath))
   {
     UsageFail("--screenshot names the same file as -o or --stats");
+  }
+  if (!options.GltfPath.empty() && options.GltfPath == options.StatsPath)
+  {
+    UsageFail("--gltf and --stats name the same file " + Quoted(options.GltfPath));
   }
   if (app.count("--split-format") > 0 && options.SplitDirectory.empty())
   {

@@ -47,6 +47,8 @@ struct Options
   /// image (single-precision points) it keeps every coordinate exactly.
   std::string SplitDirectory;
   OutputFormat SplitFormat = OutputFormat::STL;
+  /// --gltf: every material's surface in one glTF 2.0 file, a named, coloured mesh each.
+  std::string GltfPath;
   int Threads = 0; // 0: all cores
   bool Quiet = false;
   bool CheckClosure = false;

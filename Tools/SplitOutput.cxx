@@ -111,7 +111,7 @@ std::vector<std::string> SplitFileNames(
   return files;
 }
 
-std::size_t WriteSplitSurfaces(const MeshResult& mesh, const Options& options)
+MaterialBlocks ExtractMaterials(const MeshResult& mesh)
 {
   vtkNew<vtkMultiMaterialExtractMaterial> split;
   split->SetInputData(mesh.Surface);
@@ -121,27 +121,36 @@ std::size_t WriteSplitSurfaces(const MeshResult& mesh, const Options& options)
     Fail("cannot split the surface into materials: " +
       (messages.Reason.empty() ? std::string("the filter failed") : messages.Reason));
   }
-  vtkMultiBlockDataSet* blocks = split->GetOutput();
-  std::vector<std::string> names;
-  std::vector<long long> labels;
-  for (unsigned int b = 0; b < blocks->GetNumberOfBlocks(); ++b)
+  MaterialBlocks materials;
+  materials.Blocks = split->GetOutput();
+  for (unsigned int b = 0; b < materials.Blocks->GetNumberOfBlocks(); ++b)
   {
-    names.emplace_back(blocks->GetMetaData(b)->Get(vtkCompositeDataSet::NAME()));
-    vtkDataArray* label = blocks->GetBlock(b)->GetFieldData()->GetArray("MaterialLabel");
-    labels.push_back(static_cast<long long>(label->GetComponent(0, 0)));
+    materials.Names.emplace_back(
+      materials.Blocks->GetMetaData(b)->Get(vtkCompositeDataSet::NAME()));
+    vtkDataArray* label = materials.Blocks->GetBlock(b)->GetFieldData()->GetArray("MaterialLabel");
+    materials.Labels.push_back(static_cast<long long>(label->GetComponent(0, 0)));
   }
-  const std::vector<std::string> files = SplitFileNames(names, labels);
-  const m3c::LabelTable table = m3c::LabelTableArrays(mesh.Surface->GetFieldData());
-  for (unsigned int b = 0; b < blocks->GetNumberOfBlocks(); ++b)
+  materials.Table = m3c::LabelTableArrays(mesh.Surface->GetFieldData());
+  return materials;
+}
+
+const std::array<unsigned char, 4>* MaterialBlocks::Colour(std::size_t b) const
+{
+  const auto entry = this->Table.find(this->Labels[b]);
+  return entry != this->Table.end() && entry->second.HasColour ? &entry->second.Colour : nullptr;
+}
+
+std::size_t WriteSplitSurfaces(
+  const MaterialBlocks& materials, int cellSize, const Options& options)
+{
+  const std::vector<std::string> files = SplitFileNames(materials.Names, materials.Labels);
+  for (unsigned int b = 0; b < materials.Blocks->GetNumberOfBlocks(); ++b)
   {
     const std::string target =
       options.SplitDirectory + "/" + files[b] + ExtensionOf(options.SplitFormat);
     AtomicOutput output(target, "--split file");
-    const auto entry = table.find(labels[b]);
-    const bool coloured = entry != table.end() && entry->second.HasColour;
-    WriteSurface(vtkPolyData::SafeDownCast(blocks->GetBlock(b)), mesh.CellSize,
-      { target, output.TemporaryPath(), options.SplitFormat,
-        coloured ? &entry->second.Colour : nullptr });
+    WriteSurface(vtkPolyData::SafeDownCast(materials.Blocks->GetBlock(b)), cellSize,
+      { target, output.TemporaryPath(), options.SplitFormat, materials.Colour(b) });
     output.Commit();
   }
   return files.size();

@@ -5,13 +5,14 @@
 // never leave a partial output file: everything is written to a temporary file next to
 // the target and renamed over it only when complete. The parts, one job each:
 // CommandLine (options), Input (reading), Meshing (the filters), Analysis (figures),
-// SurfaceWriters, PlainFormats, SplitOutput, VolumeMeshInputs, StatsJson, Screenshot
-// (outputs), Summary, FileOutput (atomic files), VtkMessages (VTK's errors), Messages
-// (failing).
+// SurfaceWriters, PlainFormats, SplitOutput, GltfOutput, VolumeMeshInputs, StatsJson,
+// Screenshot (outputs), Summary, FileOutput (atomic files), VtkMessages (VTK's errors),
+// Messages (failing).
 
 #include "Analysis.h"
 #include "CommandLine.h"
 #include "FileOutput.h"
+#include "GltfOutput.h"
 #include "Input.h"
 #include "KeepFreedMemory.h"
 #include "LabelTableFiles.h"
@@ -101,6 +102,10 @@ struct Outputs
     {
       this->Screenshot = std::make_unique<AtomicOutput>(options.ScreenshotPath, "screenshot");
     }
+    if (!options.GltfPath.empty())
+    {
+      this->Gltf = std::make_unique<AtomicOutput>(options.GltfPath, "gltf");
+    }
     if (!options.SplitDirectory.empty())
     {
       PrepareSplitDirectory(options.SplitDirectory);
@@ -132,12 +137,17 @@ struct Outputs
     {
       this->Screenshot->Commit();
     }
+    if (this->Gltf)
+    {
+      this->Gltf->Commit();
+    }
   }
 
   AtomicOutput Surface;
   std::unique_ptr<AtomicOutput> Stats;
   std::vector<std::unique_ptr<AtomicOutput>> VolumeMeshes;
   std::unique_ptr<AtomicOutput> Screenshot;
+  std::unique_ptr<AtomicOutput> Gltf;
 };
 
 int Run(int argc, char* argv[])
@@ -177,8 +187,12 @@ int Run(int argc, char* argv[])
   start = Clock::now();
   WriteSurface(mesh.Surface, mesh.CellSize,
     { options.Output, outputs.Surface.TemporaryPath(), options.Writer, nullptr });
-  const std::size_t splitFiles =
-    options.SplitDirectory.empty() ? 0 : WriteSplitSurfaces(mesh, options);
+  const bool split = !options.SplitDirectory.empty();
+  const MaterialBlocks materials =
+    split || outputs.Gltf ? ExtractMaterials(mesh) : MaterialBlocks();
+  const std::size_t splitFiles = split ? WriteSplitSurfaces(materials, mesh.CellSize, options) : 0;
+  const std::size_t gltfMeshes =
+    outputs.Gltf ? WriteGltf(materials, options, outputs.Gltf->TemporaryPath()) : 0;
   timings.Write = m3c::SecondsSince(start);
   if (outputs.Stats)
   {
@@ -210,6 +224,10 @@ int Run(int argc, char* argv[])
     if (!options.SplitDirectory.empty())
     {
       std::printf("  split      %zu files in %s\n", splitFiles, options.SplitDirectory.c_str());
+    }
+    if (outputs.Gltf)
+    {
+      std::printf("  gltf       %zu meshes in %s\n", gltfMeshes, options.GltfPath.c_str());
     }
     if (!outputs.VolumeMeshes.empty())
     {

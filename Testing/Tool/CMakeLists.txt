@@ -19,6 +19,9 @@ if (TARGET m3c)
   add_test(NAME m3c_split
     COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_m3c_split.py $<TARGET_FILE:m3c>)
   set_tests_properties(m3c_split PROPERTIES TIMEOUT 600)
+  add_test(NAME m3c_gltf
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_m3c_gltf.py $<TARGET_FILE:m3c>)
+  set_tests_properties(m3c_gltf PROPERTIES TIMEOUT 600)
   # Rendering needs an X display: a virtual one, with 24-bit colour.
   find_program(MULTIMATERIAL_XVFB_RUN xvfb-run REQUIRED)
   add_test(NAME m3c_screenshot
