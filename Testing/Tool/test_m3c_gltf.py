@@ -23,8 +23,9 @@ import numpy as np
 import vtk
 
 import test_m3c_split
-from test_m3c_label_table import aal_table, write_text
-from test_m3c_split import AAL, read_surface, run_tool, write_row_of_boxes
+from test_m3c_label_table import FolderTest, aal_table, write_text
+from test_m3c_split import (AAL, expect_one_line_failures, read_surface, run_tool,
+                            write_row_of_boxes)
 
 
 def load(path):
@@ -120,15 +121,7 @@ class AtlasTest(unittest.TestCase):
                 np.testing.assert_allclose(part.GetBounds(), stl.GetBounds(), rtol=0, atol=0)
 
 
-class HandMadeTest(unittest.TestCase):
-    def setUp(self):
-        self.folder = tempfile.TemporaryDirectory()
-        self.addCleanup(self.folder.cleanup)
-        self.dir = self.folder.name
-
-    def path(self, name):
-        return os.path.join(self.dir, name)
-
+class HandMadeTest(FolderTest):
     def test_names_as_given_transparency_and_untabled_labels(self):
         write_row_of_boxes(self.path("boxes.vti"), 3)
         write_text(self.path("boxes.label"),
@@ -155,13 +148,7 @@ class HandMadeTest(unittest.TestCase):
              ["--gltf", self.path("x.gltf"), "--stats", self.path("x.gltf")]),
             (1, "cannot", ["--gltf", self.path("missing/boxes.gltf")]),
         ]
-        for status, fragment, options in cases:
-            with self.subTest(options=options):
-                result = run_tool(self.path("boxes.vti"), "-o", self.path("out.vtp"), *options)
-                self.assertEqual(result.returncode, status, result.stderr)
-                self.assertRegex(result.stderr, r"^m3c: error: [^\n]+\n$")
-                self.assertIn(fragment, result.stderr)
-                self.assertFalse(os.path.exists(self.path("out.vtp")))
+        expect_one_line_failures(self, cases)
 
 
 if __name__ == "__main__":

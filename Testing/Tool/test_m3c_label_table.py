@@ -79,9 +79,8 @@ def aal_table():
     return table
 
 
-class ToolRunTest(unittest.TestCase):
-    """A temporary folder, and m3c runs writing out.vtp and a stats JSON into it (also
-    for test_m3c_seg_nrrd.py)."""
+class FolderTest(unittest.TestCase):
+    """A temporary folder for each test (also for test_m3c_split.py and test_m3c_gltf.py)."""
 
     def setUp(self):
         self.folder = tempfile.TemporaryDirectory()
@@ -90,6 +89,11 @@ class ToolRunTest(unittest.TestCase):
 
     def path(self, name):
         return os.path.join(self.dir, name)
+
+
+class ToolRunTest(FolderTest):
+    """m3c runs writing out.vtp and a stats JSON into the folder (also for
+    test_m3c_seg_nrrd.py)."""
 
     def run_tool(self, source, *arguments, stats="out.json"):
         return subprocess.run([M3C, source, "-o", self.path("out.vtp"), "--stats",

@@ -24,7 +24,7 @@ import numpy as np
 import vtk
 from vtk.util import numpy_support
 
-from test_m3c_label_table import aal_table, write_labels, write_text
+from test_m3c_label_table import FolderTest, aal_table, write_labels, write_text
 
 M3C = None  # set from the command line in __main__
 AAL = "/usr/share/mricron/templates/aal.nii.gz"
@@ -67,6 +67,19 @@ def sorted_rows(triangles):
     """The canonical triangles in a fixed order, for comparing as sets."""
     rows = canonical(triangles)
     return rows[np.lexsort(rows.T[::-1])]
+
+
+def expect_one_line_failures(test, cases):
+    """Runs m3c on the test folder's boxes.vti once per (exit status, message fragment,
+    options) case: each must fail with that status in one error line and write no -o file
+    (also for test_m3c_gltf.py)."""
+    for status, fragment, options in cases:
+        with test.subTest(options=options):
+            result = run_tool(test.path("boxes.vti"), "-o", test.path("out.vtp"), *options)
+            test.assertEqual(result.returncode, status, result.stderr)
+            test.assertRegex(result.stderr, r"^m3c: error: [^\n]+\n$")
+            test.assertIn(fragment, result.stderr)
+            test.assertFalse(os.path.exists(test.path("out.vtp")))
 
 
 class SharedSurface:
@@ -195,15 +208,7 @@ def write_row_of_boxes(path, count):
     write_labels(path, labels)
 
 
-class FileNamesTest(unittest.TestCase):
-    def setUp(self):
-        self.folder = tempfile.TemporaryDirectory()
-        self.addCleanup(self.folder.cleanup)
-        self.dir = self.folder.name
-
-    def path(self, name):
-        return os.path.join(self.dir, name)
-
+class FileNamesTest(FolderTest):
     def test_names_are_made_safe_and_unique(self):
         names = {1: "../escape", 2: "  .hidden name ", 3: "Left/Right", 4: "Same", 5: "same",
                  6: "CON", 7: "...", 8: "a<b>:c|d?e*f\\g", 9: "Ünïcode_ß"}
@@ -232,13 +237,7 @@ class FileNamesTest(unittest.TestCase):
             (1, "it is not a directory", ["--split", self.path("file")]),
             (1, "cannot create", ["--split", self.path("missing/parts")]),
         ]
-        for status, fragment, options in cases:
-            with self.subTest(options=options):
-                result = run_tool(self.path("boxes.vti"), "-o", self.path("out.vtp"), *options)
-                self.assertEqual(result.returncode, status, result.stderr)
-                self.assertRegex(result.stderr, r"^m3c: error: [^\n]+\n$")
-                self.assertIn(fragment, result.stderr)
-                self.assertFalse(os.path.exists(self.path("out.vtp")))
+        expect_one_line_failures(self, cases)
 
     def test_a_2d_image_refuses_stl(self):
         labels = np.zeros((1, 6, 6), dtype=np.int16)
