@@ -2,7 +2,8 @@
 // material named from the table, each closed and outward with the volume the shared
 // surface gives it, every interface the same triangles (same shared point ids) in the two
 // blocks with opposite orientations, the points those of the input; on a small image the
-// selection, the names without a table, a 2D image, and the errors.
+// selection, the names without a table, a 2D image, the same output on one thread or two,
+// with double-precision points and on the first of two pieces, and the errors.
 #include "MaterialClosure.h"
 #include "MeshChecks.h"
 #include "MeshMeasures.h"
@@ -23,6 +24,7 @@
 #include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
+#include <vtkSMPTools.h>
 #include <vtkSmartPointer.h>
 #include <vtkStringArray.h>
 
@@ -315,6 +317,47 @@ TEST_F(ExtractMaterial, SegmentsOfA2DImage)
     EXPECT_EQ(unmatched, 0u);
     EXPECT_GT(area, 0.0);
   }
+}
+
+// Every block's points, cells and neighbours, for comparing whole outputs.
+std::vector<std::vector<std::vector<double>>> ContentsOf(vtkMultiBlockDataSet* blocks)
+{
+  std::vector<std::vector<std::vector<double>>> contents;
+  for (unsigned int b = 0; b < blocks->GetNumberOfBlocks(); ++b)
+  {
+    const BlockArrays arrays = ArraysOf(Block(blocks, b));
+    contents.push_back({ arrays.Points, { arrays.Cells.begin(), arrays.Cells.end() },
+      { arrays.Pairs.begin(), arrays.Pairs.end() } });
+  }
+  return contents;
+}
+
+// The output does not depend on the thread count, double-precision points stay double,
+// and asked for pieces the first holds every material while the others are empty.
+TEST_F(ExtractMaterial, SameBlocksOnAnyThreadsInDoublePrecisionAndOnTheFirstPiece)
+{
+  const int dims[3] = { 14, 11, 9 };
+  vtkNew<vtkMultiMaterialMarchingCubes> extract;
+  extract->SetInputData(mmtest::MakeImage<vtkIntArray>(
+    dims, mmtest::RandomLabels(dims, 5, 0.05, 4), mmtest::Rotated(false)));
+  extract->SetOutputPointsPrecision(vtkMultiMaterialMarchingCubes::DOUBLE_PRECISION);
+  vtkNew<vtkMultiMaterialExtractMaterial> split;
+  split->SetInputConnection(extract->GetOutputPort());
+  vtkSMPTools::Initialize(1);
+  split->Update();
+  const auto oneThread = ContentsOf(split->GetOutput());
+  ASSERT_EQ(oneThread.size(), 4u); // labels 1 to 4 around the background 0
+  EXPECT_EQ(Block(split->GetOutput(), 0)->GetPoints()->GetDataType(), VTK_DOUBLE);
+  vtkSMPTools::Initialize(2);
+  split->Modified();
+  split->Update();
+  EXPECT_EQ(ContentsOf(split->GetOutput()), oneThread);
+  vtkSMPTools::Initialize(0);
+  split->UpdatePiece(0, 2, 0);
+  EXPECT_EQ(ContentsOf(split->GetOutput()), oneThread);
+  split->UpdatePiece(1, 2, 0);
+  EXPECT_EQ(split->GetOutput()->GetNumberOfBlocks(), 0u);
+  EXPECT_EQ(this->Quiet.Errors(), 0);
 }
 
 TEST_F(ExtractMaterial, RefusesBadInputAndSelections)
