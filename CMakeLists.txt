@@ -70,7 +70,7 @@ endif ()
 
 set(multimaterial_vtk_components
   CommonCore CommonDataModel CommonExecutionModel CommonMath
-  FiltersCore FiltersGeneral IOCore IOImage IOXML IOLegacy IOGeometry zlib)
+  FiltersCore FiltersGeneral IOCore IOImage IOXML IOLegacy IOGeometry ParallelCore zlib)
 if (MULTIMATERIAL_WRAP_PYTHON)
   list(APPEND multimaterial_vtk_components Python WrappingPythonCore)
 endif ()
@@ -78,7 +78,8 @@ if (MULTIMATERIAL_BUILD_TOOL)
   list(APPEND multimaterial_vtk_components # m3c --screenshot
     InteractionStyle RenderingCore RenderingFreeType RenderingOpenGL2)
 endif ()
-find_package(VTK REQUIRED COMPONENTS ${multimaterial_vtk_components})
+find_package(VTK REQUIRED COMPONENTS ${multimaterial_vtk_components}
+  OPTIONAL_COMPONENTS ParallelMPI) # the MPI test program
 
 vtk_module_scan(
   MODULE_FILES "${CMAKE_CURRENT_SOURCE_DIR}/Filters/vtk.module"

@@ -20,6 +20,7 @@ set(private_sources
   NrrdDeclaredShapeReader.cxx
   NrrdHeaderCheck.cxx
   PieceGhosts.cxx
+  PieceSeams.cxx
   SurfaceInput.cxx
   VtkMessageText.cxx)
 set(private_headers
@@ -28,6 +29,7 @@ set(private_headers
   LabelTableFiles.h
   NrrdDeclaredShapeReader.h
   PieceGhosts.h
+  PieceSeams.h
   SurfaceInput.h
   VtkMessageText.h)
 

@@ -1,13 +1,20 @@
 #include "SurfaceInput.h"
 
+#include "NodeClassification.h"
+
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
 #include "vtkDataArray.h"
 #include "vtkDataArrayRange.h"
 #include "vtkFieldData.h"
+#include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
+#include "vtkSMPTools.h"
+#include "vtkSmartPointer.h"
+#include "vtkUnsignedCharArray.h"
 
+#include <algorithm>
 #include <cmath>
 #include <type_traits>
 
@@ -129,5 +136,36 @@ std::string ReadSurface(vtkPolyData* input, SurfaceArrays& surface)
     }
   }
   return {};
+}
+void AddNodeTypes(vtkPolyData* mesh)
+{
+  const int cellSize = mesh->GetNumberOfPolys() > 0 ? 3 : 2;
+  vtkCellArray* cells = cellSize == 3 ? mesh->GetPolys() : mesh->GetLines();
+  vtkDataArray* labels = mesh->GetCellData()->GetArray("BoundaryLabels");
+  const vtkIdType count = cells->GetNumberOfCells();
+  std::vector<long long> connectivity(static_cast<std::size_t>(count) * cellSize);
+  std::vector<long long> pairs(2 * static_cast<std::size_t>(count));
+  vtkSMPTools::For(0, count,
+    [&](vtkIdType first, vtkIdType past)
+    {
+      for (vtkIdType c = first; c < past; ++c)
+      {
+        for (int k = 0; k < cellSize; ++k)
+        {
+          connectivity[c * cellSize + k] =
+            cells->GetConnectivityArray()->GetComponent(c * cellSize + k, 0);
+        }
+        const long long a = static_cast<long long>(labels->GetComponent(c, 0));
+        const long long b = static_cast<long long>(labels->GetComponent(c, 1));
+        pairs[2 * c] = std::min(a, b);
+        pairs[2 * c + 1] = std::max(a, b);
+      }
+    });
+  auto types = vtkSmartPointer<vtkUnsignedCharArray>::New();
+  types->SetName("NodeType");
+  ResizeInHugePages(types, mesh->GetNumberOfPoints());
+  ClassifyNodes<long long>(static_cast<std::size_t>(mesh->GetNumberOfPoints()), connectivity.data(),
+    cellSize, static_cast<std::size_t>(count), pairs.data(), types->GetPointer(0));
+  mesh->GetPointData()->AddArray(types);
 }
 }

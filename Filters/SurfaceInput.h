@@ -1,6 +1,7 @@
 // The VTK side shared by the filters: reading a multi-material surface (an extractor,
 // smoother or decimator output) into the plain arrays the core works on, with the checks
-// every surface filter makes on its input, and sizing their output arrays. Private to
+// every surface filter makes on its input, sizing their output arrays and the class of
+// their output nodes. Private to
 // the module (not installed); exported for its unit test.
 #ifndef m3c_SurfaceInput_h
 #define m3c_SurfaceInput_h
@@ -33,6 +34,11 @@ VTKFILTERSMULTIMATERIAL_EXPORT std::string ReadSurface(vtkPolyData* input, Surfa
 /// Sizes `array` to `tuples` tuples, its storage in huge pages where it is large
 /// (LargeArrays.h): for the filters' output arrays, before their values are written.
 VTKFILTERSMULTIMATERIAL_EXPORT void ResizeInHugePages(vtkDataArray* array, vtkIdType tuples);
+
+/// Adds (or replaces) point data "NodeType" of a triangle or segment mesh with a
+/// 2-component "BoundaryLabels" (ReadSurface accepted it), the pairs sorted per cell so
+/// that the same two materials read alike.
+VTKFILTERSMULTIMATERIAL_EXPORT void AddNodeTypes(vtkPolyData* mesh);
 
 /// The field-data array `name` of `input` with `components` components, or null.
 VTKFILTERSMULTIMATERIAL_EXPORT vtkDataArray* FieldArray(

@@ -43,10 +43,24 @@
  * vertices, strips, polygons other than triangles, or lines mixed with triangles,
  * non-finite points.
  *
- * Pieces: the filter does not yet decimate a piece of a distributed surface on its own
- * (the seams would crack). Asked for one piece of several, it asks its input for the
- * whole surface on the first piece, decimates it there and gives the other pieces an
- * empty output, so the gathered result is the serial one (Documentation/Pieces.md).
+ * Pieces and streaming (Documentation/Pieces.md): asked for one piece of several, or with
+ * NumberOfStreamDivisions above 1, the filter decimates its input piece by piece (phase 1):
+ * each piece inside the block the extractor meshed it from, shrunk by how far smoothing
+ * may have moved points across it ("PieceBlock" and "PieceReach" field data), with every
+ * point outside that shrunk block locked, so that no two pieces' triangles can meet and
+ * seams stay identical; with half of MaximumError; the band along the seams stays at full
+ * resolution and the rest goes to the target. Then (phase 2) it joins the decimated
+ * pieces, merging their seams, on one owner and decimates the bands (two rings of points
+ * around them free, the rest locked), towards TargetReduction of the triangles there were
+ * before phase 1, with the other half of MaximumError: the stream divisions of one piece
+ * in this process, and
+ * over MPI (the global vtkMultiProcessController has as many processes as there are
+ * pieces, one piece per rank) every rank's on the first rank, which outputs the whole
+ * surface while the others output nothing. A piece asked for by a pipeline that streams
+ * this filter's output itself keeps its seams locked (phase 1 only). A piece without
+ * the field data (not made by the extractor, or smoothed with ConstrainMotion off) is not
+ * touched in phase 1 and decimated in phase 2 only. Phase 2 guards the volume of regions
+ * against the joined pieces, not against the input.
  */
 
 #ifndef vtkMultiMaterialDecimate_h
@@ -54,6 +68,9 @@
 
 #include "vtkFiltersMultiMaterialModule.h" // For export macro
 #include "vtkPolyDataAlgorithm.h"
+#include "vtkSmartPointer.h" // For Divisions
+
+#include <vector> // For Divisions
 
 class VTKFILTERSMULTIMATERIAL_EXPORT vtkMultiMaterialDecimate : public vtkPolyDataAlgorithm
 {
@@ -125,12 +142,28 @@ public:
   vtkGetMacro(NumberOfRounds, int);
   vtkGetVectorMacro(PartTimes, double, 7);
 
+  ///@{
+  /**
+   * Number of pieces each requested piece is read and decimated in, one after another
+   * (default 1): the input pipeline (extractor and smoother) then holds one division's
+   * surface at a time, so peak memory follows the division, not the image. The divisions
+   * are released and joined into one surface at the end (see the class description).
+   */
+  vtkSetClampMacro(NumberOfStreamDivisions, int, 1, VTK_INT_MAX);
+  vtkGetMacro(NumberOfStreamDivisions, int);
+  ///@}
+
 protected:
   vtkMultiMaterialDecimate();
   ~vtkMultiMaterialDecimate() override;
 
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  struct Run;
+  // Decimates `input` into `output` as `run` says; false after an error (reported).
+  bool Decimate(vtkPolyData* input, vtkPolyData* output, const Run& run, double progressFrom,
+    double progressShare);
 
   int DecimationMethod = EDGE_COLLAPSE;
   double TargetReduction = 0.9;
@@ -139,6 +172,13 @@ protected:
   double AchievedReduction = 0.0;
   int NumberOfRounds = 0;
   double PartTimes[7] = { 0, 0, 0, 0, 0, 0, 0 };
+  int NumberOfStreamDivisions = 1;
+
+  // Phase 1's state across the executions of one request.
+  int CurrentDivision = 0;
+  std::vector<vtkSmartPointer<vtkPolyData>> Divisions;
+  bool DivisionsFailed = false;
+  vtkIdType InputTriangles = 0;
 
 private:
   vtkMultiMaterialDecimate(const vtkMultiMaterialDecimate&) = delete;

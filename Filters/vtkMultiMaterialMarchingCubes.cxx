@@ -5,6 +5,7 @@
 #include "LabelTableFiles.h"
 #include "NodeClassification.h"
 #include "PieceGhosts.h"
+#include "PieceSeams.h"
 #include "SurfaceExtraction.h"
 #include "SurfaceInput.h"
 
@@ -727,12 +728,15 @@ int vtkMultiMaterialMarchingCubes::RequestData(
   }
   const m3c::PieceRequest request = m3c::RequestedPiece(outputVector->GetInformationObject(0));
   int block[6];
-  if (request.Pieces > 1 && request.GhostLevels > 0 &&
-    m3c::BlockOfPiece(request, 0, wholeExtent, block))
+  if (request.Pieces > 1 && m3c::BlockOfPiece(request, 0, wholeExtent, block))
   {
-    m3c::MarkGhostCells(output, input, block, wholeExtent, job.FlatAxis);
-    output->GetInformation()->Set(
-      vtkDataObject::DATA_NUMBER_OF_GHOST_LEVELS(), request.GhostLevels);
+    m3c::AddPieceBlock(output, input, block, wholeExtent, job.FlatAxis);
+    if (request.GhostLevels > 0)
+    {
+      m3c::MarkGhostCells(output, input, block, wholeExtent, job.FlatAxis);
+      output->GetInformation()->Set(
+        vtkDataObject::DATA_NUMBER_OF_GHOST_LEVELS(), request.GhostLevels);
+    }
   }
   this->UpdateProgress(1.0);
   return 1;

@@ -2,6 +2,7 @@
 
 #include "NodeClassification.h"
 #include "PieceGhosts.h"
+#include "PieceSeams.h"
 #include "SurfaceInput.h"
 #include "SurfaceSmoothing.h"
 
@@ -185,6 +186,7 @@ int vtkMultiMaterialSmooth::RequestData(
     output->GetPointData()->AddArray(computed);
   }
   m3c::DropGhostCells(output);
+  m3c::WidenPieceReach(output, settings.MaximumDisplacement);
   this->UpdateProgress(1.0);
   return 1;
 }

@@ -437,6 +437,20 @@
         </Documentation>
       </IntVectorProperty>
 
+      <IntVectorProperty name="NumberOfStreamDivisions"
+                         label="Number Of Stream Divisions"
+                         command="SetNumberOfStreamDivisions"
+                         number_of_elements="1"
+                         default_values="1"
+                         panel_visibility="advanced">
+        <IntRangeDomain name="range" min="1"/>
+        <Documentation>
+          Mesh, smooth and decimate each piece in this many blocks, one after another,
+          so that memory follows a block; the blocks are decimated with their seams
+          locked, then joined and decimated again with nothing locked.
+        </Documentation>
+      </IntVectorProperty>
+
       <DoubleVectorProperty name="AchievedReduction"
                             command="GetAchievedReduction"
                             information_only="1">

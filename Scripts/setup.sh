@@ -47,7 +47,8 @@ install_missing() {
 }
 
 install_missing cmake make g++ ccache libvtk9-dev python3-vtk9 python3-numpy libgtest-dev \
-  libcli11-dev nlohmann-json3-dev mricron-data clang libclang-rt-14-dev xvfb xauth tetgen
+  libcli11-dev nlohmann-json3-dev mricron-data clang libclang-rt-14-dev xvfb xauth tetgen \
+  openmpi-bin
 
 # Prefix /usr, as Debian's packages are built: GNUInstallDirs then picks the multiarch
 # library folder (lib/x86_64-linux-gnu) where Debian's VTK and ParaView live, and the .deb

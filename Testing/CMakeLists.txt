@@ -27,6 +27,7 @@ add_executable(MultiMaterialTests
   Cxx/Filters/TestMultiMaterialImageReader.cxx
   Cxx/Filters/TestMultiMaterialMarchingCubes.cxx
   Cxx/Filters/TestMultiMaterialSmooth.cxx
+  Cxx/Filters/FilterChain.h
   Cxx/Filters/TestPieces.cxx
   Cxx/Filters/TestRegression.cxx
   Cxx/Filters/TestSurfaceInput.cxx
@@ -72,6 +73,9 @@ gtest_discover_tests(MultiMaterialTests DISCOVERY_TIMEOUT 60
 
 add_subdirectory(Repository)
 add_subdirectory(Tool)
+if (TARGET m3c AND TARGET VTK::ParallelMPI)
+  add_subdirectory(MPI)
+endif ()
 if (MULTIMATERIAL_WRAP_PYTHON AND TARGET m3c)
   add_subdirectory(Python) # compares with the tool's output
 endif ()

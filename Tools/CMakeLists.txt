@@ -11,6 +11,7 @@ add_executable(m3c
   FileOutput.cxx
   GltfOutput.cxx
   Input.cxx
+  MemoryPlan.cxx
   Meshing.cxx
   Messages.cxx
   PlainFormats.cxx
@@ -29,6 +30,7 @@ set(m3c_modules
   VTK::CommonCore
   VTK::CommonDataModel
   VTK::CommonExecutionModel
+  VTK::FiltersGeneral # --pieces: vtkPolyDataStreamer
   VTK::IOCore
   VTK::IOLegacy
   VTK::IOGeometry

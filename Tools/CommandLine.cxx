@@ -463,6 +463,25 @@ void AddExportOptions(CLI::App& app, Options& options)
 
 void AddRunOptions(CLI::App& app, Options& options)
 {
+  AddValue(app, "--pieces", "N",
+    "mesh, smooth and decimate the image in N blocks, one\n"
+    "after another, so that memory follows a block; the blocks\n"
+    "join into the same one surface " +
+      ByDefault(std::to_string(options.Pieces) + ": one piece"),
+    [&](const std::string& text)
+    {
+      options.Pieces = ParseCount(text, 65536);
+      if (options.Pieces == 0)
+      {
+        throw CLI::ValidationError("must be at least 1, not 0");
+      }
+    });
+  AddValue(app, "--memory-limit", "MiB",
+    "choose --pieces so that the run's estimated peak memory\n"
+    "stays under MiB mebibytes (an estimate from the image:\n"
+    "faces between labels, bytes per triangle measured)",
+    [&](const std::string& text)
+    { options.MemoryLimit = ParseReal(text, 0.0, HUGE_VAL, false, "a size in MiB > 0"); });
   AddValue(app, "--threads", "N",
     "number of threads (0 or absent: all cores; at most the\nnumber of cores)",
     [&](const std::string& text) { options.Threads = ParseCount(text, 65536); });
@@ -481,6 +500,10 @@ void CheckCombinations(const CLI::App& app, const Options& options)
   if (!options.StatsPath.empty() && options.StatsPath == options.Output)
   {
     UsageFail("--stats and -o name the same file " + Quoted(options.Output));
+  }
+  if (app.count("--pieces") > 0 && app.count("--memory-limit") > 0)
+  {
+    UsageFail("give --pieces or --memory-limit, not both");
   }
   if ((app.count("--max-error") > 0 || app.count("--decimate-method") > 0) &&
     options.Decimate == 0.0)
@@ -552,6 +575,7 @@ Options DefaultOptions()
   vtkNew<vtkMultiMaterialDecimate> decimate;
   options.DecimateMethod = decimate->GetDecimationMethod();
   options.MaxError = decimate->GetMaximumError();
+  options.Pieces = decimate->GetNumberOfStreamDivisions();
   return options;
 }
 

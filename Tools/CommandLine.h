@@ -77,6 +77,14 @@ struct Options
   double Decimate = 0.0;
   int DecimateMethod = 0;
   double MaxError = 0.0;
+
+  /// --pieces: the image meshed, smoothed and decimated in this many blocks, one after
+  /// another, joined into one surface (1: in one piece).
+  int Pieces = 1;
+  /// --memory-limit: MiB the run should stay under, Pieces chosen for it (0: no limit),
+  /// and the peak estimated with those pieces.
+  double MemoryLimit = 0.0;
+  double EstimatedPeakMiB = 0.0;
 };
 
 /// The extension of a surface format, with its dot (".stl").

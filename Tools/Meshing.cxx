@@ -2,6 +2,7 @@
 
 #include "Analysis.h"
 #include "Messages.h"
+#include "PieceSeams.h"
 #include "ProgressBar.h"
 #include "VtkMessages.h"
 
@@ -18,6 +19,7 @@
 #include <vtkNew.h>
 #include <vtkPointData.h>
 #include <vtkPolyData.h>
+#include <vtkPolyDataStreamer.h>
 
 #include <cstdio>
 #include <utility>
@@ -97,7 +99,7 @@ MeshResult Mesh(vtkImageData* image, const Options& options)
   }
 
   // The steps of the pipeline, each with its share of the progress bar.
-  std::vector<std::pair<vtkPolyDataAlgorithm*, double>> steps{ { extract, 1.0 } };
+  std::vector<std::pair<vtkAlgorithm*, double>> steps{ { extract, 1.0 } };
   vtkNew<vtkMultiMaterialSmooth> smooth;
   if (options.SmoothIterations > 0)
   {
@@ -122,6 +124,27 @@ MeshResult Mesh(vtkImageData* image, const Options& options)
       step.second *= 0.5;
     }
     steps.push_back({ decimate, 0.5 });
+    // Each block is decimated with its seams locked, then the joined blocks released.
+    decimate->SetNumberOfStreamDivisions(options.Pieces);
+  }
+  vtkNew<vtkPolyDataStreamer> stream;
+  const bool streamed = options.Pieces > 1 && options.Decimate == 0.0;
+  if (streamed)
+  {
+    stream->SetInputConnection(steps.back().first->GetOutputPort());
+    stream->SetNumberOfStreamDivisions(options.Pieces);
+    steps.push_back({ stream, 0.0 });
+  }
+  if (options.Pieces > 1)
+  {
+    // The steps before the last run once per block: only the last one's progress counts,
+    // and their outputs go as soon as the next step has read them.
+    for (auto& step : steps)
+    {
+      const bool last = step.first == steps.back().first;
+      step.second = last ? 1.0 : 0.0;
+      step.first->SetReleaseDataFlag(!last);
+    }
   }
 
   std::vector<ProgressSpan> spans;
@@ -141,7 +164,7 @@ MeshResult Mesh(vtkImageData* image, const Options& options)
       step->AddObserver(vtkCommand::ProgressEvent, progress);
     }
   }
-  vtkPolyDataAlgorithm* last = steps.back().first;
+  vtkAlgorithm* last = steps.back().first;
   const StepMessages messages = RunWatched(watched, false, [last] { last->Update(); });
   bool failed = messages.Failed;
   for (const auto& step : steps)
@@ -158,7 +181,8 @@ MeshResult Mesh(vtkImageData* image, const Options& options)
   PrintWarnings(messages.Warnings, options.Quiet);
 
   MeshResult result;
-  result.Surface = last->GetOutput();
+  auto* output = vtkPolyData::SafeDownCast(last->GetOutputDataObject(0));
+  result.Surface = streamed ? m3c::JoinPieces({ output }) : vtkSmartPointer<vtkPolyData>(output);
   vtkPolyData* surface = result.Surface;
   if (surface->GetNumberOfPolys() == 0 && surface->GetNumberOfLines() == 0)
   {

@@ -50,6 +50,15 @@ void PrintSummary(vtkImageData* image, const MeshResult& mesh, const Analysis& a
   std::printf("  points     %s\n", WithThousands(mesh.Surface->GetNumberOfPoints()).c_str());
   std::printf("  %-10s %s\n", mesh.CellSize == 3 ? "triangles" : "segments",
     WithThousands(mesh.Surface->GetNumberOfCells()).c_str());
+  if (options.MemoryLimit > 0.0)
+  {
+    std::printf("  pieces     %d block%s for --memory-limit %.0f MiB (about %.0f MiB estimated)\n",
+      options.Pieces, options.Pieces == 1 ? "" : "s", options.MemoryLimit, options.EstimatedPeakMiB);
+  }
+  else if (options.Pieces > 1)
+  {
+    std::printf("  pieces     %d blocks\n", options.Pieces);
+  }
   if (mesh.AchievedReduction >= 0.0)
   {
     std::printf("  decimated  %.1f%% of the triangles removed\n", 100.0 * mesh.AchievedReduction);

@@ -4,10 +4,10 @@
 // reports per-material figures. Failures end with one "m3c: error: ..." line on stderr and
 // never leave a partial output file: everything is written to a temporary file next to
 // the target and renamed over it only when complete. The parts, one job each:
-// CommandLine (options), Input (reading), Meshing (the filters), Analysis (figures),
-// SurfaceWriters, PlainFormats, SplitOutput, GltfOutput, VolumeMeshInputs, StatsJson,
-// Screenshot (outputs), Summary, FileOutput (atomic files), VtkMessages (VTK's errors),
-// Messages (failing).
+// CommandLine (options), Input (reading), MemoryPlan (--memory-limit), Meshing (the
+// filters), Analysis (figures), SurfaceWriters, PlainFormats, SplitOutput, GltfOutput,
+// VolumeMeshInputs, StatsJson, Screenshot (outputs), Summary, FileOutput (atomic files),
+// VtkMessages (VTK's errors), Messages (failing).
 
 #include "Analysis.h"
 #include "CommandLine.h"
@@ -16,6 +16,7 @@
 #include "Input.h"
 #include "KeepFreedMemory.h"
 #include "LabelTableFiles.h"
+#include "MemoryPlan.h"
 #include "Meshing.h"
 #include "Messages.h"
 #include "ProgressBar.h"
@@ -35,6 +36,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <memory>
 #include <new>
@@ -95,6 +97,22 @@ void UseLabelTableOfInput(vtkImageData* image, Options& options)
   options.LabelTable.clear();
   options.LabelTableFound = false;
   options.LabelTableInInput = true;
+}
+
+// --memory-limit: the fewest blocks whose estimated peak fits, or a clear refusal.
+void ChoosePieces(vtkImageData* image, Options& options)
+{
+  const double limit = options.MemoryLimit * 1024.0 * 1024.0;
+  const MemoryPlan plan = PlanPieces(image, options, limit);
+  if (plan.Pieces == 0)
+  {
+    Fail("--memory-limit " + std::to_string(std::lround(options.MemoryLimit)) +
+      " MiB: a surface of about " + std::to_string(std::lround(plan.Triangles / 1e6)) +
+      " M triangles needs about " + std::to_string(std::lround(plan.PeakBytes / 1048576.0)) +
+      " MiB even in " + std::to_string(MostPlannedPieces) + " blocks; raise the limit");
+  }
+  options.Pieces = plan.Pieces;
+  options.EstimatedPeakMiB = plan.PeakBytes / 1048576.0;
 }
 
 // Every file a run writes, reserved before meshing so that an unwritable destination
@@ -186,6 +204,10 @@ int Run(int argc, char* argv[])
     ReadImage(options.Input, options.Layer, options.Quiet);
   UseLabelTableOfInput(image, options);
   timings.Read = m3c::SecondsSince(start);
+  if (options.MemoryLimit > 0.0)
+  {
+    ChoosePieces(image, options);
+  }
   RefuseFlatImageOutputs(image, options);
   Outputs outputs(options);
 

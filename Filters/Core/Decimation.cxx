@@ -1315,7 +1315,9 @@ private:
       {
         for (int k = 0; k < 3; ++k)
         {
-          if (!(bounds[2 * k] < corner[k] && corner[k] < bounds[2 * k + 1]))
+          const double* axis = &this->Settings.BoundsAxes[3 * k];
+          const double along = axis[0] * corner[0] + axis[1] * corner[1] + axis[2] * corner[2];
+          if (!(bounds[2 * k] < along && along < bounds[2 * k + 1]))
           {
             return false;
           }

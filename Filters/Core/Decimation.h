@@ -65,10 +65,12 @@ struct DecimationSettings
   // Empty, or one flag per input point: a locked point is never moved or removed, as a
   // corner node is (a neighbour may still move onto it). Pieces lock their seams.
   std::vector<bool> LockedPoints;
-  // Every new triangle keeps its corners strictly inside this box (low x, high x, low y,
-  // high y, low z, high z). A piece passes its block shrunk by more than any piece's
-  // triangles reach out of their own block: then new triangles of two pieces never meet
-  // each other, nor the other piece's old ones (Documentation/Pieces.md).
+  // Every new triangle keeps its corners strictly inside this box: low and high of the
+  // corners' coordinate along each of BoundsAxes (three unit vectors, by default x, y, z;
+  // a rotated image's axes for its pieces). A piece passes its block shrunk by more than
+  // any piece's triangles reach out of their own block: then new triangles of two pieces
+  // never meet each other, nor the other piece's old ones (Documentation/Pieces.md).
+  std::array<double, 9> BoundsAxes = { 1, 0, 0, 0, 1, 0, 0, 0, 1 };
   std::array<double, 6> Bounds = { -std::numeric_limits<double>::infinity(),
     std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity(),
     std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity(),

@@ -1,7 +1,8 @@
 # Plain timing programs (not tests, not registered with ctest), at build/bin/:
 # BenchmarkExtraction compares M3C with VTK's discrete flying edges on label images,
 # BenchmarkSmoothing the smoothing filter with VTK's windowed-sinc smoother,
-# BenchmarkDecimation the decimation filter with vtkQuadricDecimation.
+# BenchmarkDecimation the decimation filter with vtkQuadricDecimation, BenchmarkPieces the
+# surface in pieces (m3c --memory-limit, MPI ranks).
 add_library(BenchmarkCommon STATIC BenchmarkCommon.cxx)
 target_include_directories(BenchmarkCommon PUBLIC ${PROJECT_SOURCE_DIR}/Tools) # KeepFreedMemory.h
 target_link_libraries(BenchmarkCommon
@@ -30,3 +31,12 @@ foreach (benchmark IN ITEMS BenchmarkExtraction BenchmarkSmoothing BenchmarkDeci
 endforeach ()
 # BenchmarkDecimation audits its results with the test suite's mesh checks.
 target_link_libraries(BenchmarkDecimation PRIVATE MultiMaterialTestSupport)
+
+# BenchmarkPieces runs m3c in pieces at scale and the filters on MPI ranks.
+if (TARGET VTK::ParallelMPI)
+  add_executable(BenchmarkPieces BenchmarkPieces.cxx)
+  target_link_libraries(BenchmarkPieces
+    PRIVATE BenchmarkCommon MultiMaterialTestSupport ${benchmark_modules} VTK::ParallelCore VTK::ParallelMPI)
+  vtk_module_autoinit(TARGETS BenchmarkPieces MODULES ${benchmark_modules} VTK::ParallelMPI)
+  set_target_properties(BenchmarkPieces PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")
+endif ()

@@ -19,12 +19,17 @@ add_test(NAME paraview_plugin_serial
     "${work_dir}")
 set_tests_properties(paraview_plugin_serial PROPERTIES FIXTURES_SETUP paraview_serial_surface)
 
-# --allow-run-as-root: CI runs as root, where Open MPI refuses to start without it.
-add_test(NAME paraview_plugin_mpi
-  COMMAND "${MULTIMATERIAL_MPIEXEC}" --allow-run-as-root -np 2
-    "${MULTIMATERIAL_PVBATCH}" "${CMAKE_CURRENT_SOURCE_DIR}/test_plugin_mpi.py"
-    $<TARGET_FILE:MultiMaterial> /usr/share/mricron/templates/aal.nii.txt "${work_dir}")
-set_tests_properties(paraview_plugin_mpi PROPERTIES FIXTURES_REQUIRED paraview_serial_surface)
+# On 2 and 3 ranks; --allow-run-as-root: CI runs as root, where Open MPI refuses to start
+# without it; --oversubscribe: 3 ranks on the 2 cores CI has.
+foreach (ranks IN ITEMS 2 3)
+  add_test(NAME paraview_plugin_mpi_${ranks}
+    COMMAND "${MULTIMATERIAL_MPIEXEC}" --allow-run-as-root --oversubscribe -np ${ranks}
+      "${MULTIMATERIAL_PVBATCH}" "${CMAKE_CURRENT_SOURCE_DIR}/test_plugin_mpi.py"
+      $<TARGET_FILE:MultiMaterial> /usr/share/mricron/templates/aal.nii.txt "${work_dir}")
+  set_tests_properties(paraview_plugin_mpi_${ranks} PROPERTIES
+    FIXTURES_REQUIRED paraview_serial_surface)
+  list(APPEND paraview_mpi_tests paraview_plugin_mpi_${ranks})
+endforeach ()
 
 # The checked image reader on the compressed atlas and on a malformed header.
 add_test(NAME paraview_plugin_reader
@@ -32,7 +37,7 @@ add_test(NAME paraview_plugin_reader
     $<TARGET_FILE:MultiMaterial> /usr/share/mricron/templates/aal.nii.gz
     "${PROJECT_SOURCE_DIR}/Data/Baseline/atlas-counts.txt" "${work_dir}")
 
-set(paraview_tests paraview_plugin_serial paraview_plugin_mpi paraview_plugin_reader)
+set(paraview_tests paraview_plugin_serial ${paraview_mpi_tests} paraview_plugin_reader)
 set(python_path "${ParaView_PREFIX_PATH}/${PARAVIEW_PYTHONPATH}")
 if (MULTIMATERIAL_WRAP_PYTHON)
   # The package's own test, with ParaView's VTK this time.

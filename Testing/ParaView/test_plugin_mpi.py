@@ -1,13 +1,15 @@
 """mpirun -np N pvbatch: every rank meshes and smooths its piece of the atlas; the
 gathered pieces, with their seam points merged, must be the serial surface and the
-serial smoothing; decimation gives the serial result on the first rank. Every piece
+serial smoothing; decimation in pieces gives the whole surface on the first rank, closed
+and as far decimated as the serial run (within 2 points). Every piece
 carries the label table (LabelTable) of the serial surface, and apply_label_names names
 the materials from it.
 
 Usage: mpirun -np N pvbatch test_plugin_mpi.py PLUGIN LABEL_TABLE WORK_DIR
 
 WORK_DIR holds the serial test's atlas image (atlas.vti, read in pieces by ParaView's
-XML reader) and its surfaces (serial.vtp, serial-smoothed.vtp, serial-decimated.vtp).
+XML reader) and its surfaces (serial.vtp, serial-smoothed.vtp, serial-decimated.vtp);
+the random volume is written there too.
 """
 
 import os
@@ -15,10 +17,13 @@ import sys
 
 import numpy as np
 from paraview import servermanager, simple
+from vtkmodules.util import numpy_support
+from vtkmodules.vtkCommonDataModel import vtkImageData
 from vtkmodules.vtkFiltersCore import vtkAppendPolyData, vtkCleanPolyData
-from vtkmodules.vtkIOXML import vtkXMLPolyDataReader
+from vtkmodules.vtkIOXML import vtkXMLImageDataReader, vtkXMLImageDataWriter, vtkXMLPolyDataReader
 
 from mesh_checks import boundary_labels, canonical_triangles, open_edges_by_material
+import multimaterial
 from multimaterial.label_names import apply_label_names, label_entries
 
 plugin, table_file, work_dir = sys.argv[1:]
@@ -68,6 +73,22 @@ def assert_same_surface(merged, serial, what):
     return len(open_edges) - 1
 
 
+def assert_decimated_alike(merged, smoothed, serial, what):
+    """Closed, the same materials and pairs, and as far decimated as the serial run within
+    2 points (Documentation/Pieces.md: the pieces' decimation differs from the serial one
+    in which steps it takes, not in what it keeps)."""
+    open_edges = open_edges_by_material(merged)
+    assert not any(open_edges.values()), (what, open_edges)
+    pairs = {tuple(pair) for pair in boundary_labels(merged).tolist()}
+    assert pairs == {tuple(pair) for pair in boundary_labels(serial).tolist()}, what
+    triangles = smoothed.GetNumberOfCells()
+    reduction = 1 - merged.GetNumberOfCells() / triangles
+    serial_reduction = 1 - serial.GetNumberOfCells() / triangles
+    assert abs(reduction - serial_reduction) <= 0.02, (what, reduction, serial_reduction)
+    types = merged.GetPointData().GetArray("NodeType")
+    assert types is not None and types.GetNumberOfTuples() == merged.GetNumberOfPoints(), what
+
+
 m3c = simple.MultiMaterialMarchingCubes(Input=image, LabelTable=table_file)
 serial = serial_surface("serial.vtp")
 serial_table = label_entries(serial)  # the serial test's, through the .vtp file
@@ -88,14 +109,66 @@ assert sum(piece_cells) == serial.GetNumberOfCells(), piece_cells
 assert_same_surface(merged, serial_surface("serial-smoothed.vtp"), "smoothing")
 print(f"smoothed pieces of {piece_cells} triangles: merged = serial smoothing")
 
-# Decimation: the whole surface on the first rank, the others empty.
+# Decimation: every rank decimates its piece with its seams locked, then the first rank
+# joins the pieces and releases the seams; it holds the whole surface, the others none.
 decimate = simple.MultiMaterialDecimate(Input=smooth)
 merged, piece_cells = gathered(decimate)
-serial_decimated = serial_surface("serial-decimated.vtp")
-assert piece_cells[0] == serial_decimated.GetNumberOfCells() and not any(piece_cells[1:]), piece_cells
-assert_same_surface(merged, serial_decimated, "decimation")
-print(f"decimated pieces of {piece_cells} triangles: the serial decimation")
+assert piece_cells[0] > 0 and not any(piece_cells[1:]), piece_cells
+assert_decimated_alike(merged, serial_surface("serial-smoothed.vtp"),
+                       serial_surface("serial-decimated.vtp"), "decimation")
+print(f"decimated pieces of {piece_cells} triangles: one closed surface, "
+      f"{merged.GetNumberOfCells()} triangles against "
+      f"{serial_surface('serial-decimated.vtp').GetNumberOfCells()} in one piece")
 
 colour_map = apply_label_names(simple.Show(decimate, simple.CreateRenderView()))
 assert list(colour_map.Annotations) == [text for entry in serial_table
                                         for text in (str(entry.value), entry.name)]
+
+
+# A random many-material volume: the three filters in one piece in this process (the
+# package's classes) and as proxies on the ranks.
+def write_random_volume(path, shape=(44, 34, 40), labels=30, seed=7):
+    generator = np.random.default_rng(seed)
+    seeds = generator.uniform(0, 1, size=(labels, 3)) * np.array(shape)
+    grid = np.stack(np.indices(shape), axis=-1).astype(float)
+    nearest = np.argmin(np.linalg.norm(grid[..., None, :] - seeds, axis=-1), axis=-1)
+    values = (nearest + 1).astype(np.int16)
+    values[generator.uniform(size=shape) < 0.03] = 0
+    volume = vtkImageData()
+    volume.SetDimensions(*shape[::-1])
+    volume.SetSpacing(0.7, 1.2, 0.9)
+    volume.SetOrigin(3.0, -2.5, 11.0)
+    scalars = numpy_support.numpy_to_vtk(values.ravel(), deep=True)
+    scalars.SetName("labels")
+    volume.GetPointData().SetScalars(scalars)
+    writer = vtkXMLImageDataWriter()
+    writer.SetFileName(path)
+    writer.SetInputData(volume)
+    writer.Write()
+
+
+random_file = os.path.join(work_dir, f"random-{ranks}.vti")  # one per rank count
+write_random_volume(random_file)
+local = vtkXMLImageDataReader()
+local.SetFileName(random_file)
+steps = [multimaterial.vtkMultiMaterialMarchingCubes(), multimaterial.vtkMultiMaterialSmooth(),
+         multimaterial.vtkMultiMaterialDecimate()]
+steps[0].SetInputConnection(local.GetOutputPort())
+for before, step in zip(steps, steps[1:]):
+    step.SetInputConnection(before.GetOutputPort())
+steps[-1].Update()
+serial_random = [step.GetOutput() for step in steps]
+
+image = simple.XMLImageDataReader(FileName=[random_file])
+image.UpdatePipeline()
+m3c = simple.MultiMaterialMarchingCubes(Input=image)
+smooth = simple.MultiMaterialSmooth(Input=m3c)
+decimate = simple.MultiMaterialDecimate(Input=smooth)
+serial_table = []  # no label table
+assert_same_surface(gathered(m3c)[0], serial_random[0], "random volume, extraction")
+assert_same_surface(gathered(smooth)[0], serial_random[1], "random volume, smoothing")
+merged, piece_cells = gathered(decimate)
+assert_decimated_alike(merged, serial_random[1], serial_random[2], "random volume, decimation")
+print(f"random volume ({serial_random[0].GetNumberOfCells()} triangles): extraction and "
+      f"smoothing = serial, decimated to {merged.GetNumberOfCells()} triangles against "
+      f"{serial_random[2].GetNumberOfCells()} in one piece")

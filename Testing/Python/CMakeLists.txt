@@ -11,5 +11,10 @@ add_test(NAME python_example_mesh_atlas
     /usr/share/mricron/templates/aal.nii.gz
     ${PROJECT_SOURCE_DIR}/Data/Baseline/atlas-counts.txt
     ${CMAKE_CURRENT_BINARY_DIR}/aal-example.vtp)
-set_tests_properties(python_package python_example_mesh_atlas PROPERTIES
+add_test(NAME python_example_stream_large_image
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_stream_example.py
+    ${PROJECT_SOURCE_DIR}/Documentation/examples/stream_large_image.py
+    /usr/share/mricron/templates/aal.nii.gz $<TARGET_FILE:m3c> ${CMAKE_CURRENT_BINARY_DIR}/stream)
+set_tests_properties(python_package python_example_mesh_atlas python_example_stream_large_image
+  PROPERTIES
   ENVIRONMENT "${python_environment}" TIMEOUT 300 LABELS python)

@@ -45,6 +45,18 @@ def label_convention_violations(pairs, background):
     return int(np.count_nonzero(~ordered | (pairs[:, 0] == background) | (pairs[:, 0] == pairs[:, 1])))
 
 
+def assert_closed_materials(surface, label_count, background=0):
+    """Asserts the BoundaryLabels rules, `label_count` labels (the background included)
+    and every material closed; returns the labels."""
+    pairs = boundary_labels(surface)
+    assert label_convention_violations(pairs, background) == 0
+    materials = set(np.unique(pairs).tolist())
+    assert len(materials) == label_count, len(materials)
+    open_edges = open_edges_by_material(surface)
+    assert all(count == 0 for count in open_edges.values()), open_edges
+    return materials
+
+
 def canonical_triangles(surface):
     """The oriented triangles with their labels, independent of point numbering and cell
     order: equal for two surfaces exactly when they have the same triangles."""

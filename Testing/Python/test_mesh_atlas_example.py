@@ -9,10 +9,9 @@ import os
 import subprocess
 import sys
 
-import numpy as np
 from vtkmodules.vtkIOXML import vtkXMLPolyDataReader
 
-from mesh_checks import boundary_labels, label_convention_violations, open_edges_by_material
+from mesh_checks import assert_closed_materials
 
 example, atlas, counts_file, output = sys.argv[1:]
 if os.path.exists(output):
@@ -29,10 +28,5 @@ triangles, points = expected[os.path.basename(atlas)]
 assert surface.GetNumberOfCells() == triangles, (surface.GetNumberOfCells(), triangles)
 assert surface.GetNumberOfPoints() == points, (surface.GetNumberOfPoints(), points)
 assert surface.GetPointData().GetArray("NodeType") is not None
-pairs = boundary_labels(surface)
-assert label_convention_violations(pairs, 0) == 0
-materials = set(np.unique(pairs).tolist())
-assert len(materials) == 117, len(materials)  # AAL: 116 regions and the background
-open_edges = open_edges_by_material(surface)
-assert all(count == 0 for count in open_edges.values()), open_edges
+materials = assert_closed_materials(surface, 117)  # AAL: 116 regions and the background
 print(f"{output}: {triangles} triangles, {points} points, {len(materials) - 1} closed regions")

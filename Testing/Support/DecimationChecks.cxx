@@ -1,5 +1,7 @@
 #include "DecimationChecks.h"
 
+#include "MeshChecks.h"
+
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
 #include <vtkCellLocator.h>
@@ -256,5 +258,51 @@ double OneSided(vtkPolyData* from, vtkPolyData* to, vtkIdType maxSamples)
 double SampledHausdorff(vtkPolyData* a, vtkPolyData* b, vtkIdType maxSamples)
 {
   return std::max(OneSided(a, b, maxSamples), OneSided(b, a, maxSamples));
+}
+DecimationReference::DecimationReference(vtkPolyData* input)
+  : Mesh(input)
+  , Pairs(MaterialPairs(input))
+  , Topology(MaterialTopology(input, 0))
+{
+}
+
+std::string DecimationProblems(
+  const DecimationReference& reference, vtkPolyData* output, bool intersections)
+{
+  std::string problems;
+  const auto report = CheckInvariants(output, 0, { intersections });
+  if (!report.ok())
+  {
+    problems += Describe(report) + "\n";
+  }
+  if (MaterialPairs(output) != reference.Pairs)
+  {
+    problems += "the set of material pairs changed\n";
+  }
+  const auto after = MaterialTopology(output, 0);
+  for (const auto& [label, topology] : reference.Topology)
+  {
+    const auto found = after.find(label);
+    if (found == after.end())
+    {
+      problems += "label " + std::to_string(label) + " vanished\n";
+    }
+    else if (!(found->second == topology))
+    {
+      problems += "label " + std::to_string(label) + ": " + std::to_string(topology.components) +
+        " components of Euler characteristic " + std::to_string(topology.euler) + " became " +
+        std::to_string(found->second.components) + " of " + std::to_string(found->second.euler) +
+        "\n";
+    }
+  }
+  if (after.size() != reference.Topology.size())
+  {
+    problems += "labels appeared\n";
+  }
+  if (const vtkIdType missing = MissingCorners(reference.Mesh, output))
+  {
+    problems += std::to_string(missing) + " corners missing\n";
+  }
+  return problems;
 }
 }

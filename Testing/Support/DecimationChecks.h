@@ -4,14 +4,15 @@
 #ifndef mmtest_DecimationChecks_h
 #define mmtest_DecimationChecks_h
 
+#include <vtkPolyData.h> // For DecimationReference's destructor
+#include <vtkSmartPointer.h>
 #include <vtkType.h>
 
 #include <map>
 #include <set>
+#include <string>
 #include <utility>
 #include <vector>
-
-class vtkPolyData;
 
 namespace mmtest
 {
@@ -49,6 +50,22 @@ vtkIdType MissingCorners(vtkPolyData* before, vtkPolyData* after);
 /// every triangle centre and edge midpoint of each mesh (at most `maxSamples` triangles
 /// per side, evenly spread), against the other mesh's triangles.
 double SampledHausdorff(vtkPolyData* a, vtkPolyData* b, vtkIdType maxSamples = 200000);
+
+/// What a surface's decimations are compared with (computed once per surface).
+struct DecimationReference
+{
+  explicit DecimationReference(vtkPolyData* input);
+  vtkSmartPointer<vtkPolyData> Mesh;
+  std::set<std::pair<long long, long long>> Pairs;
+  std::map<long long, SurfaceTopology> Topology;
+};
+
+/// What `output`, a decimation of the reference's surface, breaks of what decimation
+/// keeps: the contract (no intersections only when `intersections` asks for it), the
+/// material pairs, each material's components and Euler characteristic, the corners.
+/// Empty when it keeps everything.
+std::string DecimationProblems(
+  const DecimationReference& reference, vtkPolyData* output, bool intersections = true);
 }
 
 #endif

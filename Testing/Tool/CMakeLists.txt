@@ -19,6 +19,9 @@ if (TARGET m3c)
   add_test(NAME m3c_split
     COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_m3c_split.py $<TARGET_FILE:m3c>)
   set_tests_properties(m3c_split PROPERTIES TIMEOUT 600)
+  add_test(NAME m3c_pieces
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_m3c_pieces.py $<TARGET_FILE:m3c>)
+  set_tests_properties(m3c_pieces PROPERTIES TIMEOUT 900)
   add_test(NAME m3c_seg_nrrd
     COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_m3c_seg_nrrd.py $<TARGET_FILE:m3c>)
   set_tests_properties(m3c_seg_nrrd PROPERTIES TIMEOUT 600)

@@ -89,6 +89,7 @@ class Defaults(unittest.TestCase):
             "--max-error": (tool_default,
                             "no bound" if decimate.GetMaximumError() >= VTK_DOUBLE_MAX
                             else decimate.GetMaximumError()),
+            "--pieces": (tool_default, str(decimate.GetNumberOfStreamDivisions())),
         }
         for option, (read, value) in expected.items():
             with self.subTest(option=option):

@@ -126,41 +126,16 @@ vtkSmartPointer<vtkPolyData> Decimate(
   return mesh;
 }
 
-// What an input's decimations are compared with (computed once per input).
-struct Reference
-{
-  explicit Reference(vtkPolyData* input)
-    : Mesh(input)
-    , Pairs(mmtest::MaterialPairs(input))
-    , Topology(mmtest::MaterialTopology(input, 0))
-  {
-  }
-  vtkSmartPointer<vtkPolyData> Mesh;
-  std::set<std::pair<long long, long long>> Pairs;
-  std::map<long long, mmtest::SurfaceTopology> Topology;
-};
+using Reference = mmtest::DecimationReference;
 
 // Everything decimation promises, for an input and its decimated output (the absence of
 // intersections only when `intersections` asks for it).
 void ExpectKept(
   const Reference& reference, vtkPolyData* output, double achieved, bool intersections = true)
 {
-  vtkPolyData* input = reference.Mesh;
-  const auto report = mmtest::CheckInvariants(output, 0, { intersections });
-  EXPECT_TRUE(report.ok()) << mmtest::Describe(report);
-  EXPECT_EQ(mmtest::MaterialPairs(output), reference.Pairs);
-  const auto& before = reference.Topology;
-  const auto after = mmtest::MaterialTopology(output, 0);
-  ASSERT_EQ(after.size(), before.size());
-  for (const auto& [label, topology] : before)
-  {
-    ASSERT_TRUE(after.count(label)) << "label " << label;
-    EXPECT_EQ(after.at(label).components, topology.components) << "label " << label;
-    EXPECT_EQ(after.at(label).euler, topology.euler) << "label " << label;
-  }
-  EXPECT_EQ(mmtest::MissingCorners(input, output), 0);
-  EXPECT_NEAR(
-    achieved, 1.0 - double(output->GetNumberOfCells()) / double(input->GetNumberOfCells()), 1e-12);
+  EXPECT_EQ(mmtest::DecimationProblems(reference, output, intersections), "");
+  EXPECT_NEAR(achieved,
+    1.0 - double(output->GetNumberOfCells()) / double(reference.Mesh->GetNumberOfCells()), 1e-12);
 }
 
 const char* MethodName(int method)

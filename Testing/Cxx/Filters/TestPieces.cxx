@@ -1,7 +1,10 @@
 // The filters on pieces of a distributed surface (Documentation/Pieces.md), on volumes
 // and on planes: ghost cells of the extractor's blocks, and smoothing that moves every
 // point of a piece as the run on the whole surface does, on one thread or two;
-// decimation of the whole surface on the first piece.
+// decimation of pieces with locked seams, streamed and released.
+#include "DecimationChecks.h"
+#include "FilterChain.h"
+#include "PieceSeams.h"
 #include "TestImages.h"
 #include "vtkMultiMaterialDecimate.h"
 #include "vtkMultiMaterialMarchingCubes.h"
@@ -304,42 +307,74 @@ TEST(Pieces, SmoothingAPieceMovesItsPointsAsTheWholeSurface)
   }
 }
 
-TEST(Pieces, DecimationGivesTheWholeSurfaceOnTheFirstPiece)
+// The chain decimated in `divisions` stream divisions of piece `piece` of `pieces`.
+vtkSmartPointer<vtkPolyData> Decimated(
+  mmtest::FilterChain& chain, int piece, int pieces, int divisions)
 {
-  auto image = RandomVolume(8);
-  auto decimated = [&](int piece, int pieces)
+  chain.Decimate->SetNumberOfStreamDivisions(divisions);
+  chain.Decimate->UpdatePiece(piece, pieces, 0);
+  auto output = vtkSmartPointer<vtkPolyData>::New();
+  output->DeepCopy(chain.Decimate->GetOutput());
+  return output;
+}
+
+// Streamed in divisions, each decimated inside its block with its seams locked, then
+// joined and released: one surface that keeps everything decimation keeps, as far
+// decimated as the whole surface is (within 2 points), whatever the number of divisions.
+TEST(Pieces, StreamedDecimationGivesOneSurfaceAsFarDecimatedAsTheWhole)
+{
+  for (unsigned seed = 1; seed <= 2; ++seed)
   {
-    vtkNew<vtkMultiMaterialMarchingCubes> m3c;
-    m3c->SetInputData(image);
-    vtkNew<vtkMultiMaterialSmooth> smooth;
-    smooth->SetInputConnection(m3c->GetOutputPort());
-    smooth->SetNumberOfIterations(10);
-    vtkNew<vtkMultiMaterialDecimate> decimate;
-    decimate->SetInputConnection(smooth->GetOutputPort());
-    decimate->SetTargetReduction(0.7);
-    decimate->UpdatePiece(piece, pieces, 0);
-    auto output = vtkSmartPointer<vtkPolyData>::New();
-    output->DeepCopy(decimate->GetOutput());
-    return output;
-  };
-  const auto serial = decimated(0, 1);
-  ASSERT_GT(serial->GetNumberOfCells(), 0);
+    auto image = RandomVolume(seed);
+    mmtest::FilterChain pipeline(image, 10, 0.8);
+    pipeline.Smooth->Update();
+    vtkNew<vtkPolyData> smoothed;
+    smoothed->DeepCopy(pipeline.Smooth->GetOutput());
+    const mmtest::DecimationReference reference(smoothed);
+    const auto serial = Decimated(pipeline, 0, 1, 1);
+    const double serialReduction = pipeline.Decimate->GetAchievedReduction();
+    ASSERT_GT(serialReduction, 0.5);
+    for (const int divisions : { 2, 3, 8 })
+    {
+      SCOPED_TRACE(std::to_string(divisions) + " divisions, seed " + std::to_string(seed));
+      const auto streamed = Decimated(pipeline, 0, 1, divisions);
+      EXPECT_EQ(mmtest::DecimationProblems(reference, streamed), "");
+      const double achieved = pipeline.Decimate->GetAchievedReduction();
+      EXPECT_NEAR(achieved,
+        1.0 - double(streamed->GetNumberOfPolys()) / double(smoothed->GetNumberOfPolys()), 1e-12);
+      EXPECT_NEAR(achieved, serialReduction, 0.02);
+      EXPECT_LE(achieved, 0.8 + 0.002);
+    }
+  }
+}
+
+// A piece asked for by a pipeline that streams the decimator's output itself is phase 1
+// only: decimated inside its block, its seams exactly as smoothed, so the pieces joined
+// are one surface that keeps the contract.
+TEST(Pieces, APieceDecimatedAloneKeepsItsSeams)
+{
+  auto image = RandomVolume(3);
+  mmtest::FilterChain pipeline(image, 10, 0.8);
+  pipeline.Smooth->Update();
+  vtkNew<vtkPolyData> smoothed;
+  smoothed->DeepCopy(pipeline.Smooth->GetOutput());
+  const mmtest::DecimationReference reference(smoothed);
   for (const int pieces : { 2, 3 })
   {
-    const auto first = decimated(0, pieces);
-    ASSERT_EQ(first->GetNumberOfPoints(), serial->GetNumberOfPoints()) << pieces << " pieces";
-    ASSERT_EQ(first->GetNumberOfCells(), serial->GetNumberOfCells()) << pieces << " pieces";
-    for (vtkIdType p = 0; p < serial->GetNumberOfPoints(); ++p)
+    SCOPED_TRACE(std::to_string(pieces) + " pieces");
+    std::vector<vtkSmartPointer<vtkPolyData>> decimated;
+    std::vector<vtkPolyData*> parts;
+    vtkIdType triangles = 0;
+    for (int piece = 0; piece < pieces; ++piece)
     {
-      Position a, b;
-      serial->GetPoint(p, a.data());
-      first->GetPoint(p, b.data());
-      ASSERT_EQ(a, b) << "point " << p << ", " << pieces << " pieces";
+      decimated.push_back(Decimated(pipeline, piece, pieces, 1));
+      parts.push_back(decimated.back());
+      triangles += decimated.back()->GetNumberOfPolys();
+      EXPECT_GT(pipeline.Decimate->GetAchievedReduction(), 0.3) << "piece " << piece;
     }
-    EXPECT_EQ(CellKeys(first, false), CellKeys(serial, false)) << pieces << " pieces";
-    for (int piece = 1; piece < pieces; ++piece)
-    {
-      EXPECT_EQ(decimated(piece, pieces)->GetNumberOfCells(), 0) << piece << " of " << pieces;
-    }
+    const auto joined = m3c::JoinPieces(parts);
+    EXPECT_EQ(joined->GetNumberOfPolys(), triangles);
+    EXPECT_EQ(mmtest::DecimationProblems(reference, joined), "");
+    EXPECT_LT(triangles, smoothed->GetNumberOfPolys() / 2);
   }
 }
