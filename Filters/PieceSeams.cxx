@@ -9,6 +9,7 @@
 #include "vtkImageData.h"
 #include "vtkMath.h"
 #include "vtkMatrix3x3.h"
+#include "vtkMultiProcessController.h"
 #include "vtkNew.h"
 #include "vtkPolyData.h"
 
@@ -127,5 +128,33 @@ vtkSmartPointer<vtkPolyData> JoinPieces(const std::vector<vtkPolyData*>& pieces)
     AddNodeTypes(joined); // the seams' nodes see both sides now
   }
   return joined;
+}
+vtkMultiProcessController* RanksOf(const PieceRequest& request)
+{
+  vtkMultiProcessController* controller = vtkMultiProcessController::GetGlobalController();
+  return request.Pieces > 1 && controller && controller->GetNumberOfProcesses() == request.Pieces &&
+      controller->GetLocalProcessId() == request.Piece
+    ? controller
+    : nullptr;
+}
+
+vtkSmartPointer<vtkPolyData> GatherOnFirstRank(
+  vtkMultiProcessController* controller, vtkPolyData* piece)
+{
+  std::vector<vtkSmartPointer<vtkDataObject>> gathered;
+  controller->Gather(piece, gathered, 0);
+  if (controller->GetLocalProcessId() != 0)
+  {
+    return vtkSmartPointer<vtkPolyData>::New();
+  }
+  std::vector<vtkPolyData*> pieces;
+  for (const auto& rank : gathered)
+  {
+    if (auto* surface = vtkPolyData::SafeDownCast(rank))
+    {
+      pieces.push_back(surface);
+    }
+  }
+  return JoinPieces(pieces);
 }
 }

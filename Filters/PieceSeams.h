@@ -6,6 +6,8 @@
 #ifndef m3c_PieceSeams_h
 #define m3c_PieceSeams_h
 
+#include "PieceGhosts.h" // For PieceRequest
+
 #include "vtkFiltersMultiMaterialModule.h" // For export macro
 #include "vtkSmartPointer.h"
 
@@ -13,6 +15,7 @@
 #include <vector>
 
 class vtkImageData;
+class vtkMultiProcessController;
 class vtkPolyData;
 
 namespace m3c
@@ -43,10 +46,21 @@ void WidenPieceReach(vtkPolyData* surface, double distance);
 
 /// The pieces appended and their coincident points merged (tolerance 0), cell order kept;
 /// point and cell data the pieces have in common, field data of the first piece but its
-/// PieceBlock and PieceReach, NodeType classified anew. Seams computed alike by both pieces are bit-identical, so this gives
-/// one surface.
+/// PieceBlock and PieceReach, NodeType classified anew. Seams computed alike by both pieces are
+/// bit-identical, so this gives one surface.
 VTKFILTERSMULTIMATERIAL_EXPORT vtkSmartPointer<vtkPolyData> JoinPieces(
   const std::vector<vtkPolyData*>& pieces);
+
+/// The global controller when `request` is one piece per MPI rank (as many processes as
+/// pieces, this rank's piece: pvbatch, pvserver, a vtkMPIController program), else null.
+/// Every rank then decides alike, so the filters that gather call the controller's
+/// collectives on all ranks or on none.
+vtkMultiProcessController* RanksOf(const PieceRequest& request);
+
+/// Every rank's `piece` (VTK's Gather) joined on the first rank; an empty surface on the
+/// others. Every rank must call it.
+vtkSmartPointer<vtkPolyData> GatherOnFirstRank(
+  vtkMultiProcessController* controller, vtkPolyData* piece);
 }
 
 #endif

@@ -375,9 +375,7 @@ int vtkMultiMaterialDecimate::RequestData(
   double before = static_cast<double>(this->InputTriangles);
   bool failed = this->DivisionsFailed;
   bool owner = true;
-  vtkMultiProcessController* controller = vtkMultiProcessController::GetGlobalController();
-  if (piece.Pieces > 1 && controller && controller->GetNumberOfProcesses() == piece.Pieces &&
-    controller->GetLocalProcessId() == piece.Piece)
+  if (vtkMultiProcessController* controller = m3c::RanksOf(piece))
   {
     // Every rank takes part in the exchanges, also one whose phase 1 failed.
     const double local[2] = { before, failed ? 1.0 : 0.0 };
@@ -385,20 +383,11 @@ int vtkMultiMaterialDecimate::RequestData(
     controller->AllReduce(local, total, 2, vtkCommunicator::SUM_OP);
     before = total[0];
     failed = total[1] > 0;
-    std::vector<vtkSmartPointer<vtkDataObject>> gathered;
-    controller->Gather(joined, gathered, 0);
     owner = piece.Piece == 0;
+    vtkSmartPointer<vtkPolyData> all = m3c::GatherOnFirstRank(controller, joined);
     if (owner)
     {
-      std::vector<vtkPolyData*> ranks;
-      for (const auto& rank : gathered)
-      {
-        if (auto* surface = vtkPolyData::SafeDownCast(rank))
-        {
-          ranks.push_back(surface);
-        }
-      }
-      joined = m3c::JoinPieces(ranks);
+      joined = all;
     }
   }
   else if (piece.Pieces > 1)

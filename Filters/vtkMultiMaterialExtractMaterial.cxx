@@ -4,6 +4,7 @@
 #include "LabelTableFiles.h"
 #include "MaterialSurface.h"
 #include "PieceGhosts.h"
+#include "PieceSeams.h"
 #include "SurfaceInput.h"
 
 #include "vtkCellArray.h"
@@ -15,6 +16,7 @@
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkMultiBlockDataSet.h"
+#include "vtkMultiProcessController.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
@@ -64,9 +66,14 @@ int vtkMultiMaterialExtractMaterial::RequestUpdateExtent(
   vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
   this->Superclass::RequestUpdateExtent(request, inputVector, outputVector);
-  // The first piece takes the whole surface (the class description says why).
-  m3c::RequestWholeSurfaceOnFirstPiece(
-    outputVector->GetInformationObject(0), inputVector[0]->GetInformationObject(0));
+  // The first piece takes the whole surface (the class description says why): over MPI
+  // ranks by gathering the pieces, so that every rank's pipeline runs alike; else asked of
+  // the input on the first piece.
+  if (!m3c::RanksOf(m3c::RequestedPiece(outputVector->GetInformationObject(0))))
+  {
+    m3c::RequestWholeSurfaceOnFirstPiece(
+      outputVector->GetInformationObject(0), inputVector[0]->GetInformationObject(0));
+  }
   return 1;
 }
 
@@ -190,7 +197,14 @@ int vtkMultiMaterialExtractMaterial::RequestData(
   vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
   vtkMultiBlockDataSet* output = vtkMultiBlockDataSet::GetData(outputVector);
   output->Initialize();
-  if (m3c::RequestedPiece(outputVector->GetInformationObject(0)).Piece > 0)
+  const m3c::PieceRequest piece = m3c::RequestedPiece(outputVector->GetInformationObject(0));
+  vtkSmartPointer<vtkPolyData> gathered;
+  if (vtkMultiProcessController* controller = m3c::RanksOf(piece))
+  {
+    gathered = m3c::GatherOnFirstRank(controller, input);
+    input = gathered;
+  }
+  if (piece.Piece > 0)
   {
     return 1; // the first piece holds every material
   }

@@ -30,9 +30,10 @@
  *
  * The materials are built in parallel with vtkSMPTools; the output is identical for any
  * number of threads. Pieces: a material's part of one piece of a distributed surface is
- * not closed, so, asked for one piece of several, the filter asks its input for the whole
- * surface on the first piece and gives the other pieces an empty output (as
- * vtkMultiMaterialDecimate does).
+ * not closed, so, asked for one piece of several, the filter extracts the materials of
+ * the whole surface on the first piece and gives the other pieces an empty output: over
+ * MPI ranks (one piece per rank) it gathers the ranks' pieces on the first rank, as
+ * vtkMultiMaterialDecimate does, otherwise it asks its input for the whole surface there.
  */
 
 #ifndef vtkMultiMaterialExtractMaterial_h

@@ -5,12 +5,14 @@
 // and requires the extraction and the smoothing to be the serial ones, triangle for
 // triangle and bit for bit, and the decimated surface, which the first rank holds whole,
 // to keep everything decimation keeps (crossings included) and to reach the serial run's
-// reduction within 2 points. Exit status 0 when every check holds on every rank.
+// reduction within 2 points; the material extraction, which gathers on the first rank,
+// gives the serial materials. Exit status 0 when every check holds on every rank.
 #include "DecimationChecks.h"
 #include "FilterChain.h"
 #include "MeshChecks.h"
 #include "PieceSeams.h"
 #include "TestImages.h"
+#include "vtkMultiMaterialExtractMaterial.h"
 
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
@@ -18,6 +20,7 @@
 #include <vtkDataArray.h>
 #include <vtkIdList.h>
 #include <vtkMPIController.h>
+#include <vtkMultiBlockDataSet.h>
 #include <vtkNew.h>
 #include <vtkPolyData.h>
 #include <vtkSmartPointer.h>
@@ -103,24 +106,64 @@ private:
   int Failures = 0;
 };
 
-void CheckImage(Checks& checks, vtkImageData* image, const std::string& name, bool first)
+// The cells of each material block of the extraction filter's output.
+std::vector<vtkIdType> BlockCells(vtkMultiMaterialExtractMaterial* split)
 {
+  std::vector<vtkIdType> cells;
+  for (unsigned int b = 0; b < split->GetOutput()->GetNumberOfBlocks(); ++b)
+  {
+    cells.push_back(vtkPolyData::SafeDownCast(split->GetOutput()->GetBlock(b))->GetNumberOfCells());
+  }
+  return cells;
+}
+
+// The materials of `surface`'s output, this rank's piece of every rank.
+std::vector<vtkIdType> MaterialCells(vtkAlgorithm* surface, vtkMultiProcessController* controller)
+{
+  vtkNew<vtkMultiMaterialExtractMaterial> split;
+  split->SetInputConnection(surface->GetOutputPort());
+  split->UpdatePiece(controller->GetLocalProcessId(), controller->GetNumberOfProcesses(), 0);
+  return BlockCells(split);
+}
+
+// The materials of a surface in this process, in one piece.
+std::vector<vtkIdType> MaterialCells(vtkPolyData* surface)
+{
+  vtkNew<vtkMultiMaterialExtractMaterial> split;
+  split->SetInputData(surface);
+  split->Update();
+  return BlockCells(split);
+}
+
+void CheckImage(Checks& checks, vtkMultiProcessController* controller, vtkImageData* image,
+  const std::string& name)
+{
+  const bool first = controller->GetLocalProcessId() == 0;
   mmtest::FilterChain pieces(image, 20, 0.9);
   const auto extracted = checks.Gathered(pieces.Extract);
   const auto smoothed = checks.Gathered(pieces.Smooth);
   const auto decimated = checks.Gathered(pieces.Decimate);
+  // The extraction filter gathers the ranks' pieces on the first rank: every rank calls it.
+  const auto smoothedMaterials = MaterialCells(pieces.Smooth, controller);
+  const auto decimatedMaterials = MaterialCells(pieces.Decimate, controller);
   if (!first)
   {
     checks.Expect(pieces.Decimate->GetOutput()->GetNumberOfCells() == 0,
       name + ": decimation leaves this rank's output empty, the first holds it");
+    checks.Expect(smoothedMaterials.empty() && decimatedMaterials.empty(),
+      name + ": material extraction leaves this rank's output empty");
     return;
   }
+  checks.Expect(!decimatedMaterials.empty() && decimatedMaterials == MaterialCells(decimated),
+    name + ": the materials of the decimated ranks, on the first, are those of its surface");
   mmtest::FilterChain serial(image, 20, 0.9);
   serial.Decimate->Update();
   checks.Expect(TriangleKeys(extracted) == TriangleKeys(serial.Extract->GetOutput()),
     name + ": the gathered extraction is the serial one");
   checks.Expect(TriangleKeys(smoothed) == TriangleKeys(serial.Smooth->GetOutput()),
     name + ": the gathered smoothing is the serial one, bit for bit");
+  checks.Expect(smoothedMaterials == MaterialCells(serial.Smooth->GetOutput()),
+    name + ": the materials of the smoothed ranks, gathered, are the serial ones");
   const std::string problems =
     mmtest::DecimationProblems(mmtest::DecimationReference(serial.Smooth->GetOutput()), decimated);
   checks.Expect(problems.empty(), name + ": the decimated surface keeps the contract " + problems);
@@ -140,17 +183,16 @@ int main(int argc, char* argv[])
   vtkNew<vtkMPIController> controller;
   controller->Initialize(&argc, &argv);
   vtkMultiProcessController::SetGlobalController(controller);
-  const bool first = controller->GetLocalProcessId() == 0;
   Checks checks(controller);
   checks.Expect(controller->GetNumberOfProcesses() > 1, "runs on several ranks");
 
   const int dims[3] = { 37, 29, 41 };
   const auto random = mmtest::MakeImage<vtkTypeInt32Array>(
     dims, mmtest::RandomLabels(dims, 40, 0.02, 11), mmtest::Rotated(false));
-  CheckImage(checks, random, "random volume", first);
+  CheckImage(checks, controller, random, "random volume");
   if (auto atlas = mmtest::ReadAtlas("aal.nii.gz"))
   {
-    CheckImage(checks, atlas, "AAL", first);
+    CheckImage(checks, controller, atlas, "AAL");
   }
   else
   {

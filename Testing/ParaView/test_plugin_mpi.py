@@ -1,7 +1,8 @@
 """mpirun -np N pvbatch: every rank meshes and smooths its piece of the atlas; the
 gathered pieces, with their seam points merged, must be the serial surface and the
 serial smoothing; decimation in pieces gives the whole surface on the first rank, closed
-and as far decimated as the serial run (within 2 points). Every piece
+and as far decimated as the serial run (within 2 points); Extract Material gathers the
+pieces and gives every material on the first rank. Every piece
 carries the label table (LabelTable) of the serial surface, and apply_label_names names
 the materials from it.
 
@@ -119,6 +120,15 @@ assert_decimated_alike(merged, serial_surface("serial-smoothed.vtp"),
 print(f"decimated pieces of {piece_cells} triangles: one closed surface, "
       f"{merged.GetNumberOfCells()} triangles against "
       f"{serial_surface('serial-decimated.vtp').GetNumberOfCells()} in one piece")
+
+# Extract Material gathers the ranks' pieces on the first rank: every material there, as
+# one closed block each, nothing elsewhere, and no rank left waiting for another.
+for source in (smooth, decimate):
+    split = simple.MultiMaterialExtractMaterial(Input=source)
+    split.UpdatePipeline()
+    blocks = [servermanager.Fetch(split, rank).GetNumberOfBlocks() for rank in range(ranks)]
+    assert blocks[0] == 116 and not any(blocks[1:]), (source.GetXMLName(), blocks)
+print("Extract Material on the smoothed and on the decimated ranks: 116 blocks on the first")
 
 colour_map = apply_label_names(simple.Show(decimate, simple.CreateRenderView()))
 assert list(colour_map.Annotations) == [text for entry in serial_table
