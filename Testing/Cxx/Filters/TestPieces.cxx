@@ -348,6 +348,23 @@ TEST(Pieces, StreamedDecimationGivesOneSurfaceAsFarDecimatedAsTheWhole)
   }
 }
 
+// MaximumError holds in pieces: each phase keeps half of it, and distances add.
+TEST(Pieces, StreamedDecimationKeepsTheDistanceBound)
+{
+  auto image = RandomVolume(4);
+  mmtest::FilterChain pipeline(image, 10, 0.8);
+  pipeline.Smooth->Update();
+  vtkNew<vtkPolyData> smoothed;
+  smoothed->DeepCopy(pipeline.Smooth->GetOutput());
+  const double bound = 0.3;
+  pipeline.Decimate->SetMaximumError(bound);
+  const auto decimated = Decimated(pipeline, 0, 1, 3);
+  // Half the bound per phase leaves fewer steps than the whole bound does: less goes.
+  EXPECT_LT(decimated->GetNumberOfPolys(), 0.7 * smoothed->GetNumberOfPolys());
+  EXPECT_LE(mmtest::SampledHausdorff(smoothed, decimated, 20000), bound);
+  EXPECT_EQ(mmtest::DecimationProblems(mmtest::DecimationReference(smoothed), decimated), "");
+}
+
 // A piece asked for by a pipeline that streams the decimator's output itself is phase 1
 // only: decimated inside its block, its seams exactly as smoothed, so the pieces joined
 // are one surface that keeps the contract.
