@@ -307,6 +307,15 @@ TEST(Pieces, SmoothingAPieceMovesItsPointsAsTheWholeSurface)
   }
 }
 
+// The chain's smoothed surface, in one piece.
+vtkSmartPointer<vtkPolyData> Smoothed(mmtest::FilterChain& chain)
+{
+  chain.Smooth->UpdatePiece(0, 1, 0);
+  auto output = vtkSmartPointer<vtkPolyData>::New();
+  output->DeepCopy(chain.Smooth->GetOutput());
+  return output;
+}
+
 // The chain decimated in `divisions` stream divisions of piece `piece` of `pieces`.
 vtkSmartPointer<vtkPolyData> Decimated(
   mmtest::FilterChain& chain, int piece, int pieces, int divisions)
@@ -327,9 +336,7 @@ TEST(Pieces, StreamedDecimationGivesOneSurfaceAsFarDecimatedAsTheWhole)
   {
     auto image = RandomVolume(seed);
     mmtest::FilterChain pipeline(image, 10, 0.8);
-    pipeline.Smooth->Update();
-    vtkNew<vtkPolyData> smoothed;
-    smoothed->DeepCopy(pipeline.Smooth->GetOutput());
+    const auto smoothed = Smoothed(pipeline);
     const mmtest::DecimationReference reference(smoothed);
     const auto serial = Decimated(pipeline, 0, 1, 1);
     const double serialReduction = pipeline.Decimate->GetAchievedReduction();
@@ -353,9 +360,7 @@ TEST(Pieces, StreamedDecimationKeepsTheDistanceBound)
 {
   auto image = RandomVolume(4);
   mmtest::FilterChain pipeline(image, 10, 0.8);
-  pipeline.Smooth->Update();
-  vtkNew<vtkPolyData> smoothed;
-  smoothed->DeepCopy(pipeline.Smooth->GetOutput());
+  const auto smoothed = Smoothed(pipeline);
   const double bound = 0.3;
   pipeline.Decimate->SetMaximumError(bound);
   const auto decimated = Decimated(pipeline, 0, 1, 3);
@@ -372,9 +377,7 @@ TEST(Pieces, APieceDecimatedAloneKeepsItsSeams)
 {
   auto image = RandomVolume(3);
   mmtest::FilterChain pipeline(image, 10, 0.8);
-  pipeline.Smooth->Update();
-  vtkNew<vtkPolyData> smoothed;
-  smoothed->DeepCopy(pipeline.Smooth->GetOutput());
+  const auto smoothed = Smoothed(pipeline);
   const mmtest::DecimationReference reference(smoothed);
   for (const int pieces : { 2, 3 })
   {
