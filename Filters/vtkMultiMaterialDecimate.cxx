@@ -363,8 +363,8 @@ int vtkMultiMaterialDecimate::RequestData(
   this->CurrentDivision = 0;
 
   // Phase 2, the release: the decimated divisions (and, over MPI ranks, every rank's)
-  // joined on one owner and decimated again, nothing locked, towards the requested share
-  // of the triangles they had before phase 1.
+  // joined on one owner and their seam bands decimated, towards the requested share of
+  // the triangles they had before phase 1.
   std::vector<vtkPolyData*> parts;
   for (const auto& division : this->Divisions)
   {

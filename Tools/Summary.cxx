@@ -53,7 +53,8 @@ void PrintSummary(vtkImageData* image, const MeshResult& mesh, const Analysis& a
   if (options.MemoryLimit > 0.0)
   {
     std::printf("  pieces     %d block%s for --memory-limit %.0f MiB (about %.0f MiB estimated)\n",
-      options.Pieces, options.Pieces == 1 ? "" : "s", options.MemoryLimit, options.EstimatedPeakMiB);
+      options.Pieces, options.Pieces == 1 ? "" : "s", options.MemoryLimit,
+      options.EstimatedPeakMiB);
   }
   else if (options.Pieces > 1)
   {

@@ -4,6 +4,7 @@
 // decimation of pieces with locked seams, streamed and released.
 #include "DecimationChecks.h"
 #include "FilterChain.h"
+#include "MeshChecks.h"
 #include "PieceSeams.h"
 #include "TestImages.h"
 #include "vtkMultiMaterialDecimate.h"
@@ -352,6 +353,32 @@ TEST(Pieces, StreamedDecimationGivesOneSurfaceAsFarDecimatedAsTheWhole)
       EXPECT_NEAR(achieved, serialReduction, 0.02);
       EXPECT_LE(achieved, 0.8 + 0.002);
     }
+    // The same triangles on one thread as on two.
+    vtkSMPTools::Initialize(1);
+    const auto oneThread = Decimated(pipeline, 0, 1, 3);
+    vtkSMPTools::Initialize(0);
+    EXPECT_EQ(CellKeys(oneThread, false), CellKeys(Decimated(pipeline, 0, 1, 3), false));
+  }
+}
+
+// A plane's segments pass the decimator unchanged, in divisions as in one piece: the
+// joined divisions are the smoothed segments.
+TEST(Pieces, StreamedDecimationOfAPlaneGivesItsSegments)
+{
+  mmtest::FilterChain pipeline(RandomPlane(5), 10, 0.8);
+  const auto smoothed = Smoothed(pipeline);
+  ASSERT_GT(smoothed->GetNumberOfLines(), 100);
+  for (const int divisions : { 2, 3 })
+  {
+    const auto streamed = Decimated(pipeline, 0, 1, divisions);
+    EXPECT_EQ(streamed->GetNumberOfLines(), smoothed->GetNumberOfLines()) << divisions;
+    // The joined divisions list their cells division by division: compare as sets.
+    auto streamedKeys = CellKeys(streamed, false), smoothedKeys = CellKeys(smoothed, false);
+    std::sort(streamedKeys.begin(), streamedKeys.end());
+    std::sort(smoothedKeys.begin(), smoothedKeys.end());
+    EXPECT_EQ(streamedKeys, smoothedKeys) << divisions;
+    const auto report = mmtest::CheckInvariants(streamed, 0);
+    EXPECT_TRUE(report.ok()) << mmtest::Describe(report);
   }
 }
 
