@@ -5,6 +5,8 @@
 #ifndef m3c_PieceGhosts_h
 #define m3c_PieceGhosts_h
 
+#include "vtkFiltersMultiMaterialModule.h" // For export macro
+
 class vtkImageData;
 class vtkInformation;
 class vtkPolyData;
@@ -31,7 +33,8 @@ void RequestWholeSurfaceOnFirstPiece(
 /// side inside `whole` (VTK's extent translator in block mode): neighbouring blocks share
 /// the points of their seam, so every cube lies in exactly one block of ghost level 0.
 /// Returns false when the image cannot be split into that many blocks.
-bool BlockOfPiece(const PieceRequest& request, int ghostLevels, const int whole[6], int extent[6]);
+VTKFILTERSMULTIMATERIAL_EXPORT bool BlockOfPiece(
+  const PieceRequest& request, int ghostLevels, const int whole[6], int extent[6]);
 
 /// Marks, in the cell array vtkDataSetAttributes::GhostArrayName(), the cells of
 /// `surface` (meshed from `image` over a block grown by ghost levels) whose cube lies

@@ -1,9 +1,9 @@
 #include "MemoryPlan.h"
 
+#include "PieceGhosts.h"
 #include "vtkMultiMaterialSmooth.h"
 
 #include <vtkDataArray.h>
-#include <vtkExtentTranslator.h>
 #include <vtkImageData.h>
 #include <vtkNew.h>
 #include <vtkPointData.h>
@@ -77,19 +77,17 @@ double EstimateTriangles(vtkImageData* image, long long background)
 }
 
 // The largest share of the image's points one block of `pieces` takes, with `ghosts`
-// levels around it (VTK's extent translator in block mode, as the extractor splits).
+// levels around it (the extractor's own split).
 double LargestBlockShare(vtkImageData* image, int pieces, int ghosts)
 {
   int whole[6];
   image->GetExtent(whole);
   const double all = static_cast<double>(image->GetNumberOfPoints());
-  vtkNew<vtkExtentTranslator> translator;
   double largest = 0.0;
   for (int piece = 0; piece < pieces; ++piece)
   {
     int extent[6];
-    if (!translator->PieceToExtentThreadSafe(
-          piece, pieces, ghosts, whole, extent, vtkExtentTranslator::BLOCK_MODE, 0))
+    if (!m3c::BlockOfPiece({ piece, pieces, ghosts }, ghosts, whole, extent))
     {
       return 2.0; // cannot be split this far
     }
