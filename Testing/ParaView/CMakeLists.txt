@@ -1,9 +1,10 @@
 # pvbatch tests of the plugin and of the Python package built against ParaView's VTK.
 # ParaView's Python modules come from the unpacked python3-paraview (ParaView_PREFIX_PATH,
-# see Scripts/paraview-prefix.sh); pvbatch needs an X display to render, hence xvfb-run;
-# the MPI test runs two ranks.
+# see Scripts/paraview-prefix.sh); pvbatch needs an X display to render, hence a virtual
+# one (Testing/Support/virtual-display.sh); the MPI tests run two and three ranks.
 find_program(MULTIMATERIAL_PVBATCH pvbatch REQUIRED)
-find_program(MULTIMATERIAL_XVFB_RUN xvfb-run REQUIRED)
+find_program(MULTIMATERIAL_XVFB Xvfb REQUIRED)
+set(virtual_display "${PROJECT_SOURCE_DIR}/Testing/Support/virtual-display.sh")
 find_program(MULTIMATERIAL_MPIEXEC mpiexec REQUIRED)
 # ParaView_DIR is <libdir>/cmake/paraview-5.11; ParaView's own plugins are in <libdir>.
 get_filename_component(paraview_libdir "${ParaView_DIR}/../.." ABSOLUTE)
@@ -12,8 +13,7 @@ set(work_dir "${CMAKE_CURRENT_BINARY_DIR}/work")
 file(MAKE_DIRECTORY "${work_dir}")
 
 add_test(NAME paraview_plugin_serial
-  COMMAND "${MULTIMATERIAL_XVFB_RUN}" -a -s "-screen 0 1024x768x24"
-    "${MULTIMATERIAL_PVBATCH}" "${CMAKE_CURRENT_SOURCE_DIR}/test_plugin_serial.py"
+  COMMAND "${virtual_display}" 1024x768x24 "${MULTIMATERIAL_PVBATCH}" "${CMAKE_CURRENT_SOURCE_DIR}/test_plugin_serial.py"
     $<TARGET_FILE:MultiMaterial> "${paraview_plugins_dir}"
     /usr/share/mricron/templates/aal.nii.gz "${PROJECT_SOURCE_DIR}/Data/Baseline/atlas-counts.txt"
     "${work_dir}")

@@ -29,9 +29,9 @@ if (TARGET m3c)
     COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_m3c_gltf.py $<TARGET_FILE:m3c>)
   set_tests_properties(m3c_gltf PROPERTIES TIMEOUT 600)
   # Rendering needs an X display: a virtual one, with 24-bit colour.
-  find_program(MULTIMATERIAL_XVFB_RUN xvfb-run REQUIRED)
+  find_program(MULTIMATERIAL_XVFB Xvfb REQUIRED)
   add_test(NAME m3c_screenshot
-    COMMAND "${MULTIMATERIAL_XVFB_RUN}" -a -s "-screen 0 1280x1024x24"
+    COMMAND "${PROJECT_SOURCE_DIR}/Testing/Support/virtual-display.sh" 1280x1024x24
       /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_m3c_screenshot.py $<TARGET_FILE:m3c>)
   set_tests_properties(m3c_screenshot PROPERTIES TIMEOUT 300)
   # The filters' defaults: the classes (through the Python package), the plugin XML and

@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""m3c --screenshot and --cut-away, run under xvfb-run (Debian's VTK renders through X).
+"""m3c --screenshot and --cut-away, run on a virtual X display (Debian's VTK renders through X).
 
 Usage: test_m3c_screenshot.py /path/to/m3c [unittest options]
 
