@@ -297,9 +297,10 @@ void AddInputAndOutput(CLI::App& app, Options& options)
   AddValue(app, "-o,--output", "OUTPUT",
     "surface: .vtp (recommended) or .vtk keep BoundaryLabels\n"
     "and NodeType; .ply .stl .obj keep geometry only\n"
-    "(.ply and .stl need a 3D image)",
-    [&](const std::string& path) { options.Output = NonEmpty(path, "output"); })
-    ->required();
+    "(.ply and .stl need a 3D image); may be left out when\n"
+    "another output is asked for (--split, --gltf, --stats,\n"
+    "--screenshot, an export)",
+    [&](const std::string& path) { options.Output = NonEmpty(path, "output"); });
   AddValue(app, "--layer", "K",
     "the layer of INPUT to mesh, from 0: one of a 3D Slicer\n"
     "segmentation's layers (segments that overlap), or a\n"
@@ -497,6 +498,13 @@ void CheckCombinations(const CLI::App& app, const Options& options)
   {
     UsageFail("--labels lists the background label " + std::to_string(options.Background));
   }
+  if (options.Output.empty() && options.SplitDirectory.empty() && options.GltfPath.empty() &&
+    options.StatsPath.empty() && options.ScreenshotPath.empty() &&
+    options.VolumeMeshExports.empty())
+  {
+    UsageFail("nothing to write: give -o OUTPUT, or --split, --gltf, --stats, --screenshot "
+              "or an export");
+  }
   if (!options.StatsPath.empty() && options.StatsPath == options.Output)
   {
     UsageFail("--stats and -o name the same file " + Quoted(options.Output));
@@ -620,7 +628,10 @@ bool ParseCommandLine(int argc, char* argv[], Options& options)
     options.LabelTable = m3c::FindLabelTable(options.Input);
     options.LabelTableFound = !options.LabelTable.empty();
   }
-  options.Writer = OutputFormatOf(options.Output);
+  if (!options.Output.empty())
+  {
+    options.Writer = OutputFormatOf(options.Output);
+  }
   return true;
 }
 }

@@ -36,8 +36,8 @@ struct VolumeMeshExport
 struct Options
 {
   std::string Input;
-  int Layer = -1; // the component of INPUT read; -1 for all
-  std::string Output;
+  int Layer = -1;     // the component of INPUT read; -1 for all
+  std::string Output; // empty: no file of the whole surface (other outputs only)
   OutputFormat Writer = OutputFormat::XMLPolyData;
   std::string StatsPath;
   std::string ScreenshotPath;

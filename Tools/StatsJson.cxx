@@ -61,7 +61,7 @@ void WriteStats(const std::string& path, vtkImageData* image, const MeshResult& 
   json["version"] = M3C_VERSION;
   json["input"] = options.Input;
   json["layer"] = options.Layer < 0 ? Json() : Json(options.Layer);
-  json["output"] = options.Output;
+  json["output"] = options.Output.empty() ? Json() : Json(options.Output);
   json["dimensions"] = Triple(dims);
   json["spacing"] = Triple(image->GetSpacing());
   json["origin"] = Triple(image->GetOrigin());

@@ -32,7 +32,14 @@ void PrintSummary(vtkImageData* image, const MeshResult& mesh, const Analysis& a
   image->GetDimensions(dims);
   image->GetSpacing(spacing);
 
-  std::printf("m3c: %s -> %s\n", options.Input.c_str(), options.Output.c_str());
+  if (options.Output.empty())
+  {
+    std::printf("m3c: %s\n", options.Input.c_str());
+  }
+  else
+  {
+    std::printf("m3c: %s -> %s\n", options.Input.c_str(), options.Output.c_str());
+  }
   std::printf("  input      %d x %d x %d grid points, spacing %g x %g x %g\n", dims[0], dims[1],
     dims[2], spacing[0], spacing[1], spacing[2]);
   std::printf(

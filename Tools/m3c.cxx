@@ -56,7 +56,8 @@ void RefuseFlatImageOutputs(vtkImageData* image, const Options& options)
   {
     return;
   }
-  if (options.Writer == OutputFormat::PLY || options.Writer == OutputFormat::STL)
+  if (!options.Output.empty() &&
+    (options.Writer == OutputFormat::PLY || options.Writer == OutputFormat::STL))
   {
     Fail("cannot write " + Quoted(options.Output) +
       ": a 2D image gives line segments, which .ply and .stl cannot hold; use .vtp, .vtk or .obj");
@@ -120,8 +121,11 @@ void ChoosePieces(vtkImageData* image, Options& options)
 struct Outputs
 {
   explicit Outputs(const Options& options)
-    : Surface(options.Output, "output")
   {
+    if (!options.Output.empty())
+    {
+      this->Surface = std::make_unique<AtomicOutput>(options.Output, "output");
+    }
     if (!options.StatsPath.empty())
     {
       this->Stats = std::make_unique<AtomicOutput>(options.StatsPath, "stats");
@@ -156,7 +160,10 @@ struct Outputs
 
   void CommitAll()
   {
-    this->Surface.Commit();
+    if (this->Surface)
+    {
+      this->Surface->Commit();
+    }
     if (this->Stats)
     {
       this->Stats->Commit();
@@ -175,7 +182,7 @@ struct Outputs
     }
   }
 
-  AtomicOutput Surface;
+  std::unique_ptr<AtomicOutput> Surface;
   std::unique_ptr<AtomicOutput> Stats;
   std::vector<std::unique_ptr<AtomicOutput>> VolumeMeshes;
   std::unique_ptr<AtomicOutput> Screenshot;
@@ -223,8 +230,11 @@ int Run(int argc, char* argv[])
   }
 
   start = Clock::now();
-  WriteSurface(mesh.Surface, mesh.CellSize,
-    { options.Output, outputs.Surface.TemporaryPath(), options.Writer, nullptr });
+  if (outputs.Surface)
+  {
+    WriteSurface(mesh.Surface, mesh.CellSize,
+      { options.Output, outputs.Surface->TemporaryPath(), options.Writer, nullptr });
+  }
   const bool split = !options.SplitDirectory.empty();
   const MaterialBlocks materials =
     split || outputs.Gltf ? ExtractMaterials(mesh) : MaterialBlocks();

@@ -314,6 +314,18 @@ class Statistics(ToolTestCase):
         self.assertEqual(figures["input"], odd)
         self.assertTrue(figures["output"].endswith('out "quoted".vtp'))
 
+    def test_stats_alone(self):
+        _, with_surface, _ = self.mesh(self.vti, "with-surface.vtp")
+        stats = os.path.join(self.out, "alone.json")
+        result = self.run_tool(self.vti, "--stats", stats)
+        self.assert_success(result)
+        with open(stats, encoding="utf-8") as stream:
+            figures = json.load(stream)
+        self.assertIsNone(figures["output"])
+        self.assertEqual(figures["materials"], with_surface["materials"])
+        self.assertEqual(sorted(os.listdir(self.out)),
+                         ["alone.json", "with-surface.vtp", "with-surface.vtp.json"])
+
     def test_summary(self):
         output = os.path.join(self.out, "summary.vtp")
         result = self.run_tool(self.vti, "-o", output)

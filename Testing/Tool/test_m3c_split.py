@@ -218,9 +218,12 @@ class FileNamesTest(FolderTest):
         write_row_of_boxes(self.path("boxes.vti"), 10)
         write_text(self.path("boxes.label"), "".join(
             f'{label} 255 0 0 1 1 1 "{name}"\n' for label, name in names.items()))
-        result = run_tool(self.path("boxes.vti"), "-o", self.path("boxes.vtp"),
-                          "--split", self.path("parts"), "--split-format", "vtp")
+        # Without -o: the split files are the only output.
+        result = run_tool(self.path("boxes.vti"), "--split", self.path("parts"),
+                          "--split-format", "vtp")
         self.assertEqual(result.returncode, 0, result.stderr)
+        self.assertTrue(result.stdout.startswith("m3c: " + self.path("boxes.vti") + "\n"))
+        self.assertEqual(sorted(os.listdir(self.dir)), ["boxes.label", "boxes.vti", "parts"])
         self.assertEqual(sorted(os.listdir(self.path("parts"))),
                          sorted(name + ".vtp" for name in expected.values()))
         for label, name in expected.items():
@@ -231,6 +234,10 @@ class FileNamesTest(FolderTest):
     def test_bad_uses_fail_in_one_line(self):
         write_row_of_boxes(self.path("boxes.vti"), 2)
         write_text(self.path("file"), "not a directory")
+        result = run_tool(self.path("boxes.vti"))
+        self.assertEqual(result.returncode, 2, result.stderr)
+        self.assertEqual(result.stderr, "m3c: error: nothing to write: give -o OUTPUT, or --split, "
+                         "--gltf, --stats, --screenshot or an export (see m3c --help)\n")
         cases = [
             (2, "--split-format needs --split", ["--split-format", "ply"]),
             (2, "--split-format: must be", ["--split", self.path("d"), "--split-format", "3mf"]),
