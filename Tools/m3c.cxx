@@ -76,11 +76,14 @@ void RefuseFlatImageOutputs(vtkImageData* image, const Options& options)
 }
 
 // A bad label table fails before the image is read.
-void CheckLabelTable(const Options& options)
+// A table given is checked before the image is read, to fail fast; one found beside the
+// input only after, as the image may bring its own names, which win (then it is not read).
+void CheckLabelTable(const Options& options, bool found)
 {
   m3c::LabelTable table;
   std::string error;
-  if (!options.LabelTable.empty() && !m3c::ReadLabelTable(options.LabelTable, table, error))
+  if (!options.LabelTable.empty() && options.LabelTableFound == found &&
+    !m3c::ReadLabelTable(options.LabelTable, table, error))
   {
     Fail(error +
       (options.LabelTableFound ? " (found beside the input; --no-label-table ignores it)" : ""));
@@ -204,12 +207,13 @@ int Run(int argc, char* argv[])
     TheProgressBar().Enable();
   }
 
-  CheckLabelTable(options);
+  CheckLabelTable(options, false);
   Timings timings;
   auto start = Clock::now();
   const vtkSmartPointer<vtkImageData> image =
     ReadImage(options.Input, options.Layer, options.Quiet);
   UseLabelTableOfInput(image, options);
+  CheckLabelTable(options, true);
   timings.Read = m3c::SecondsSince(start);
   if (options.MemoryLimit > 0.0)
   {

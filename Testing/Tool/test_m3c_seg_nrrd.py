@@ -125,6 +125,11 @@ class SegNrrdTest(label_tables.ToolRunTest):
         self.assertEqual(figures["label_table"], segmentation)
         self.assertEqual(self.names(figures), {1: ("Left box", [255, 0, 0, 255]),
                                                2: ("Right box", [0, 0, 255, 255])})
+        # The header's names win, so a malformed table beside the input is not even read.
+        with open(self.path("boxes.seg.txt"), "w", encoding="ascii") as stream:
+            stream.write("1 FoundOne\nnot a table line\n")
+        figures, _ = self.stats(segmentation)
+        self.assertEqual(figures["label_table"], segmentation)
         given = self.path("given.ctbl")
         with open(given, "w", encoding="ascii") as stream:
             stream.write("1 GivenOne 10 20 30 255\n2 GivenTwo 40 50 60 255\n")
