@@ -292,7 +292,7 @@ bool vtkMultiMaterialImageReader::PrepareLayer(int components)
         m3c::ParseSlicerSegmentation(header.KeyValues, components));
       for (const std::string& warning : this->Segments->Warnings)
       {
-        vtkWarningMacro(<< "The segmentation " << file << ": " << warning << ".");
+        this->WarnOnce("The segmentation " + file + ": " + warning + ".");
       }
     }
   }
@@ -366,10 +366,22 @@ void vtkMultiMaterialImageReader::AddSegments(vtkImageData* output, bool wholeIm
   }
   if (!missing.empty())
   {
-    vtkWarningMacro(<< "The segmentation " << Quoted(this->FileName)
-                    << " has segments that no voxel"
-                    << (this->ReadLayer >= 0 ? " of layer " + std::to_string(layer) : std::string())
-                    << " holds: " << missing << ".");
+    this->WarnOnce("The segmentation " + Quoted(this->FileName) + " has segments that no voxel" +
+      (this->ReadLayer >= 0 ? " of layer " + std::to_string(layer) : std::string()) +
+      " holds: " + missing + ".");
+  }
+}
+
+void vtkMultiMaterialImageReader::WarnOnce(const std::string& warning)
+{
+  if (this->WarnedFile != this->FileName)
+  {
+    this->WarnedFile = this->FileName;
+    this->Warned.clear();
+  }
+  if (this->Warned.insert(warning).second)
+  {
+    vtkWarningMacro(<< warning);
   }
 }
 

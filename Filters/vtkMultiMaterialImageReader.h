@@ -49,6 +49,7 @@
 #include "vtkSmartPointer.h" // For the inner reader
 
 #include <memory> // For the segments
+#include <set>    // For the warnings given
 #include <string> // For the inner reader's first error
 
 class vtkImageData;
@@ -125,6 +126,9 @@ private:
   // The segments' label table on the output, and warnings for the segments no voxel holds.
   void AddSegments(vtkImageData* output, bool wholeImage);
   static void OnReaderMessage(vtkObject*, unsigned long event, void* self, void* message);
+  // Reports a warning about the file unless it was reported for this FileName already:
+  // ParaView asks for the information again on every change of a property.
+  void WarnOnce(const std::string& warning);
 
   vtkSmartPointer<vtkAlgorithm> Reader;
   std::string ReaderFormat;
@@ -132,6 +136,8 @@ private:
   bool Refused = true;     // the last RequestInformation failed
   std::unique_ptr<m3c::SlicerSegmentation> Segments; // of a Slicer segmentation, else null
   int ReadLayer = -1;                                // the component kept, -1 for all
+  std::string WarnedFile;                            // the FileName of the warnings given
+  std::set<std::string> Warned;                      // given for WarnedFile
 };
 
 #endif

@@ -715,7 +715,8 @@ TEST_F(ImageReader, WarnsAboutSegmentsItCannotUse)
     SegmentFields(3, "Ghost", 9, 0) + "Segment4_Name:=Unlabelled\n";
   const std::string path = this->Path("bad.seg.nrrd");
   WriteSegmentation(path, 1, segments, true);
-  const Read read = ReadFile(path);
+  vtkNew<vtkMultiMaterialImageReader> reader;
+  const Read read = ReadWith(reader, path);
   ExpectThreeBoxes(read, path);
   const std::vector<std::string> mentions{
     "Segment1 ('Right box') has no colour: its Color \"red\" is not three numbers from 0 to 1",
@@ -732,6 +733,11 @@ TEST_F(ImageReader, WarnsAboutSegmentsItCannotUse)
   EXPECT_EQ(TableOf(read.Image),
     (std::vector<std::string>{
       "1 Left box 255 0 0 255", "2 Right box 128 128 128 255", "9 Ghost 128 64 255 255" }));
+  // Read again, as ParaView does after a change of a property: no warning repeats.
+  reader->Modified();
+  const Read again = ReadWith(reader, path);
+  ExpectThreeBoxes(again, path);
+  EXPECT_TRUE(again.Warnings.empty()) << again.Warnings.front();
 }
 
 TEST_F(ImageReader, TakesTheShapeTheNrrdKindsDeclare)
