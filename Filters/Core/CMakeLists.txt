@@ -16,6 +16,7 @@ add_library(MultiMaterialCore STATIC
   SlicerSegmentation.cxx
   SurfaceExtraction.cxx
   SurfaceSmoothing.cxx
+  TriangleContact.cxx
   VolumeMeshExport.cxx)
 add_library(MultiMaterial::Core ALIAS MultiMaterialCore)
 target_include_directories(MultiMaterialCore PUBLIC "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>")

@@ -21,11 +21,6 @@ namespace
 {
 using Vector = Vector3;
 
-Vector Load(const double* p)
-{
-  return { p[0], p[1], p[2] };
-}
-
 struct Triangle
 {
   Vector corner[3];

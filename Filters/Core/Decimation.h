@@ -21,9 +21,10 @@
 // condition holds for every material's surface and for every pair's sheet (with its
 // junction curve as boundary), so each keeps its topology; no new triangle is a duplicate,
 // flips against the triangle it replaces, is a sliver, or touches any triangle other than
-// along shared edges and points (checked against nearby triangles in a uniform grid,
-// unless PreventCrossings is off); no closed region (a connected piece of a material's
-// surface) keeps less than a tenth of the volume it encloses in the input.
+// along shared edges and points (TriangleContact.h; checked against nearby triangles in a
+// uniform grid, BoxGrid.h, unless PreventCrossings is off); no closed region (a connected
+// piece of a material's surface) keeps less than a tenth of the volume it encloses in the
+// input.
 //
 // Steps run in rounds: costs of changed nodes are computed in parallel, the cheapest
 // nodes with disjoint neighbourhoods are chosen in (cost, id) order and checked in
@@ -104,14 +105,6 @@ struct DecimatedSurface
 DecimatedSurface DecimateSurface(const double* points, std::size_t numberOfPoints,
   const long long* triangles, std::size_t numberOfTriangles, const long long* materials,
   const DecimationSettings& settings);
-
-/// The intersection predicate of the decimation, exposed for unit tests: true when the
-/// two triangles come closer than `tolerance` anywhere except at the points they share
-/// by id (equal ids are the same point); a shared edge is allowed only with the two
-/// triangles on opposite sides of it or out of each other's plane. Degenerate triangles
-/// and triangles with all three ids in common count as touching.
-bool TrianglesTouch(const double a[3][3], const int aIds[3], const double b[3][3],
-  const int bIds[3], double tolerance);
 }
 
 #endif

@@ -1,6 +1,7 @@
 #include "MaterialRegions.h"
 
 #include "CompressedLists.h"
+#include "DisjointSets.h"
 #include "Vector3.h"
 
 #include <vtkSMPTools.h>
@@ -12,70 +13,6 @@
 
 namespace m3c
 {
-namespace
-{
-// Union-find over cell sides that several threads may join at once: a root is only
-// ever linked below a smaller one, by compare-and-swap, so no cycle can form and the
-// components do not depend on the order of the unions.
-class ConcurrentSets
-{
-public:
-  explicit ConcurrentSets(std::size_t size)
-    : Parent(size)
-  {
-    for (std::size_t i = 0; i < size; ++i)
-    {
-      this->Parent[i].store(i, std::memory_order_relaxed);
-    }
-  }
-
-  std::size_t Root(std::size_t i) const
-  {
-    for (;;)
-    {
-      std::size_t parent = this->Parent[i].load(std::memory_order_relaxed);
-      if (parent == i)
-      {
-        return i;
-      }
-      const std::size_t grandparent = this->Parent[parent].load(std::memory_order_relaxed);
-      if (grandparent == parent)
-      {
-        return parent;
-      }
-      // Path halving; losing the race to another thread only leaves a longer path.
-      this->Parent[i].compare_exchange_weak(parent, grandparent, std::memory_order_relaxed);
-      i = grandparent;
-    }
-  }
-
-  void Join(std::size_t a, std::size_t b)
-  {
-    for (;;)
-    {
-      a = this->Root(a);
-      b = this->Root(b);
-      if (a == b)
-      {
-        return;
-      }
-      if (a < b)
-      {
-        std::swap(a, b);
-      }
-      std::size_t expected = a;
-      if (this->Parent[a].compare_exchange_strong(expected, b, std::memory_order_relaxed))
-      {
-        return;
-      }
-    }
-  }
-
-private:
-  mutable LargeArray<std::atomic<std::size_t>> Parent;
-};
-}
-
 MaterialRegions NumberRegions(std::size_t numberOfPoints, const long long* cellPoints, int cellSize,
   std::size_t numberOfCells, const long long* pairs, const CompressedLists* cellsAround)
 {
@@ -86,7 +23,7 @@ MaterialRegions NumberRegions(std::size_t numberOfPoints, const long long* cellP
       numberOfPoints, cellPoints, cellSize, numberOfCells, [](std::size_t) { return false; });
   }
   const CompressedLists& around = cellsAround ? *cellsAround : built;
-  ConcurrentSets sides(2 * numberOfCells);
+  DisjointSets sides(2 * numberOfCells);
   // Written by several threads (a cell's facets are met at different points), rarely;
   // all zero to begin with.
   LargeArray<std::atomic<char>> open(2 * numberOfCells);

@@ -1,6 +1,6 @@
-// Small 3D vector arithmetic, segment distances and float rounding shared by the core's
-// geometry (crossing search, decimation, volume-mesh export, measures). Plain C++,
-// header only.
+// Small 3D vectors read from the core's coordinate arrays, their arithmetic, segment
+// distances and float rounding, shared by the core's geometry (crossing search,
+// decimation, volume-mesh export, measures). Plain C++, header only.
 #ifndef m3c_Vector3_h
 #define m3c_Vector3_h
 
@@ -12,6 +12,12 @@
 namespace m3c
 {
 using Vector3 = std::array<double, 3>;
+
+/// The point whose coordinates start at p (3 doubles a point, as the core's arrays hold them).
+inline Vector3 Load(const double* p)
+{
+  return { p[0], p[1], p[2] };
+}
 
 inline Vector3 operator+(const Vector3& a, const Vector3& b)
 {

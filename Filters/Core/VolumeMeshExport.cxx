@@ -1,5 +1,6 @@
 #include "VolumeMeshExport.h"
 
+#include "DisjointSets.h"
 #include "MaterialClosure.h"
 #include "Vector3.h"
 
@@ -60,39 +61,6 @@ struct Sides
   }
 };
 
-class DisjointSets
-{
-public:
-  explicit DisjointSets(std::size_t count)
-    : Parent(count)
-  {
-    std::iota(this->Parent.begin(), this->Parent.end(), std::size_t(0));
-  }
-
-  std::size_t Find(std::size_t x)
-  {
-    while (this->Parent[x] != x)
-    {
-      this->Parent[x] = this->Parent[this->Parent[x]];
-      x = this->Parent[x];
-    }
-    return x;
-  }
-
-  void Unite(std::size_t a, std::size_t b)
-  {
-    a = this->Find(a);
-    b = this->Find(b);
-    if (a != b)
-    {
-      this->Parent[std::max(a, b)] = std::min(a, b);
-    }
-  }
-
-private:
-  std::vector<std::size_t> Parent;
-};
-
 // One side's use of an edge, for grouping the sides of a label around each edge.
 struct EdgeUse
 {
@@ -117,7 +85,7 @@ void PairAroundEdge(const Sides& sides, const EdgeUse* uses, std::size_t count,
 {
   if (count == 2)
   {
-    shells.Unite(uses[0].Side, uses[1].Side);
+    shells.Join(uses[0].Side, uses[1].Side);
     return;
   }
   const Vec3 low = sides.Point(uses[0].Low);
@@ -181,7 +149,7 @@ void PairAroundEdge(const Sides& sides, const EdgeUse* uses, std::size_t count,
     }
     else if (spokes[i].LabelCounterClockwise)
     {
-      shells.Unite(spokes[i].Side, spokes[(i + 1) % count].Side);
+      shells.Join(spokes[i].Side, spokes[(i + 1) % count].Side);
     }
   }
 }
@@ -740,7 +708,7 @@ std::vector<Shell> FindShells(const Sides& sides, std::size_t numTriangles)
   std::vector<std::size_t> shellOfRoot(numSides, std::numeric_limits<std::size_t>::max());
   for (std::size_t side = 0; side < numSides; ++side)
   {
-    const std::size_t root = shells.Find(side);
+    const std::size_t root = shells.Root(side);
     if (shellOfRoot[root] == std::numeric_limits<std::size_t>::max())
     {
       shellOfRoot[root] = result.size();

@@ -8,6 +8,7 @@
 #include "MeshChecks.h"
 #include "NodeClassification.h"
 #include "TestImages.h"
+#include "TriangleContact.h"
 #include "vtkMultiMaterialDecimate.h"
 #include "vtkMultiMaterialMarchingCubes.h"
 #include "vtkMultiMaterialSmooth.h"
