@@ -188,9 +188,44 @@ public:
     this->NumberRegions(triangles, materials, around);
   }
 
+  /// Decimates by rounds (the phases below, in the order Run calls them).
   DecimatedSurface Run();
 
 private:
+  // What the round loop carries from one round to the next.
+  struct RoundLoop
+  {
+    std::size_t Target = 0;   // triangles to keep
+    std::size_t Alive = 0;    // live triangles
+    std::size_t ToRemove = 0; // triangles to remove in all
+    LargeArray<double> Cost;  // per point: its best option's, Infinity when it has none
+    LargeArray<Id> Dirty;     // points to cost again, each once (IsDirty)
+    LargeArray<std::uint8_t> IsDirty;
+    LargeArray<std::pair<double, Id>> Candidates; // (cost, node)
+    std::vector<Id> Chosen;                       // the round's steps, by their nodes
+    std::vector<Outcome> Outcomes;                // per step
+    std::vector<std::pair<Id, Id>> ByNode;        // (node, step), checked in that order
+    std::vector<FloatBox> StepRegions;            // of the steps' new triangles
+    int Resets = 0;                               // see FreeStuckNodes
+    bool AppliedSinceReset = false;
+    vtkSMPThreadLocal<Scratch> Scratches;
+    vtkSMPThreadLocal<std::vector<Id>> Touched; // nodes the applied steps changed
+  };
+
+  void ListTrianglesAround();
+  void StartRounds();
+  void PrepareMeasures();
+  void RefillGrid();
+  void CostChangedNodes();
+  bool ChooseSteps();
+  bool FreeStuckNodes();
+  void CheckSteps();
+  void FindConflicts();
+  void AcceptSteps();
+  void ApplySteps();
+  void ReportProgress() const;
+  void Output(DecimatedSurface& result) const;
+
   // Keys of a triangle: its two materials and its pair, numbered densely so that the link
   // condition can treat material surfaces and pair sheets alike: materials by their rank
   // among the labels, pairs after them by their rank among the pairs. An atlas has a few
@@ -1339,16 +1374,70 @@ private:
   double GridBounds[6] = {};     // the points' bounds then
   double GridCellSize = 1;       // and the cell size
   double Tolerance = 0;
+  RoundLoop Loop;
 };
 
+// The round loop as its phases (see Run): each takes what the ones before it left in
+// this->Loop.
 DecimatedSurface Decimator::Run()
 {
   const auto runStart = std::chrono::steady_clock::now();
+  DecimatedSurface result;
+  this->ListTrianglesAround();
+  this->StartRounds();
+  if (this->Loop.Alive > this->Loop.Target)
+  {
+    this->PrepareMeasures();
+  }
+  // Adds the time since the last call (or since here) to `part`.
+  auto clock = std::chrono::steady_clock::now();
+  auto lap = [&clock](double& part)
+  {
+    part += SecondsSince(clock);
+    clock = std::chrono::steady_clock::now();
+  };
+  result.SetUpSeconds = SecondsSince(runStart);
+  for (this->Round = 0; this->Loop.Alive > this->Loop.Target; ++this->Round)
+  {
+    if (this->Settings.AbortRequested && this->Settings.AbortRequested())
+    {
+      result.Aborted = true;
+      return result;
+    }
+    result.Rounds = this->Round + 1;
+    this->RefillGrid();
+    lap(result.GridSeconds);
+    this->CostChangedNodes();
+    lap(result.CostingSeconds);
+    const bool chosen = this->ChooseSteps();
+    lap(result.SelectionSeconds);
+    if (!chosen)
+    {
+      if (!this->FreeStuckNodes())
+      {
+        break;
+      }
+      continue;
+    }
+    this->CheckSteps();
+    lap(result.CheckSeconds);
+    this->FindConflicts();
+    lap(result.ConflictSeconds);
+    this->AcceptSteps();
+    this->ApplySteps();
+    this->ReportProgress();
+    lap(result.ApplySeconds);
+  }
+  this->Output(result);
+  return result;
+}
+
+// Triangles around each point (in increasing triangle order), and the per-point and
+// per-triangle flags the rounds keep.
+void Decimator::ListTrianglesAround()
+{
   const std::size_t numberOfPoints = this->X.size();
   const std::size_t numberOfTriangles = this->Tri.size();
-  DecimatedSurface result;
-
-  // Triangles around each point (in increasing triangle order).
   this->Around = LargeArray<TriangleList>(numberOfPoints);
   for (std::size_t t = 0; t < numberOfTriangles; ++t)
   {
@@ -1369,286 +1458,322 @@ DecimatedSurface Decimator::Run()
   this->LockRound.assign(numberOfPoints, -1);
   this->MovedRound.assign(numberOfPoints, -1);
   this->Best.resize(numberOfPoints);
+}
 
+// The target, and every node that may move marked for costing.
+void Decimator::StartRounds()
+{
+  const std::size_t numberOfPoints = this->X.size();
+  const std::size_t numberOfTriangles = this->Tri.size();
+  RoundLoop& loop = this->Loop;
   const double reduction = std::clamp(this->Settings.TargetReduction, 0.0, 1.0);
-  const std::size_t target = static_cast<std::size_t>(
+  loop.Target = static_cast<std::size_t>(
     std::llround((1.0 - reduction) * static_cast<double>(numberOfTriangles)));
-  std::size_t alive = numberOfTriangles;
-
-  if (alive > target)
-  {
-    double edges = 0;
-    for (const auto& t : this->Tri)
-    {
-      edges += Norm(this->X[t[1]] - this->X[t[0]]);
-    }
-    this->Tolerance = 1e-5 * edges / static_cast<double>(numberOfTriangles);
-    for (const V3& x : this->X)
-    {
-      this->VolumeOrigin = this->VolumeOrigin + x;
-    }
-    this->VolumeOrigin = (1.0 / static_cast<double>(numberOfPoints)) * this->VolumeOrigin;
-    this->MeasureRegions();
-    if (this->Settings.PreventCrossings)
-    {
-      this->Boxes.resize(numberOfTriangles);
-      for (std::size_t t = 0; t < numberOfTriangles; ++t)
-      {
-        this->UpdateBox(static_cast<Id>(t));
-      }
-      this->ShapeGrid(numberOfTriangles);
-    }
-    if (this->Settings.Method == DecimationMethod::EdgeCollapse)
-    {
-      this->Quadrics.assign(numberOfPoints, {});
-      vtkSMPTools::For(0, static_cast<Id>(numberOfPoints),
-        [&](Id first, Id past)
-        {
-          for (Id p = first; p < past; ++p)
-          {
-            for (const Id t : this->Around[p])
-            {
-              const V3 a = this->X[this->Tri[t][0]], b = this->X[this->Tri[t][1]],
-                       c = this->X[this->Tri[t][2]];
-              const V3 n = Cross(b - a, c - a);
-              const double area = Norm(n);
-              if (area > 0)
-              {
-                const V3 unit = (1.0 / area) * n;
-                this->Quadrics[p].AddPlane(unit, -Dot(unit, a), 0.5 * area);
-              }
-            }
-          }
-        });
-    }
-  }
-
-  LargeArray<double> cost(numberOfPoints, Infinity);
-  LargeArray<Id> dirty;
+  loop.Alive = numberOfTriangles;
+  loop.ToRemove = numberOfTriangles - std::min(loop.Target, numberOfTriangles);
+  loop.Cost.assign(numberOfPoints, Infinity);
+  loop.IsDirty.assign(numberOfPoints, 0);
   for (std::size_t p = 0; p < numberOfPoints; ++p)
   {
     if (this->Alive[p] && !this->Corner[p])
     {
-      dirty.push_back(static_cast<Id>(p));
+      loop.Dirty.push_back(static_cast<Id>(p));
     }
   }
-  LargeArray<std::uint8_t> isDirty(numberOfPoints, 0);
-  vtkSMPThreadLocal<Scratch> scratch;
-  vtkSMPThreadLocal<std::vector<Id>> touched;
-  LargeArray<std::pair<double, Id>> candidates;
-  std::vector<Id> chosen;
-  std::vector<Outcome> outcomes;
-  std::vector<std::pair<Id, Id>> byNode; // (node, step), checked in that order
-  std::vector<FloatBox> roundRegions;    // of the steps' new triangles
-  int resets = 0;
-  bool appliedSinceReset = false;
-  const std::size_t toRemove = numberOfTriangles - std::min(target, numberOfTriangles);
+}
 
-  // Adds the time since the last call (or since here) to `part`.
-  auto clock = std::chrono::steady_clock::now();
-  auto lap = [&clock](double& part)
+// What the checks and costs measure against: the contact tolerance, the regions' volumes,
+// the triangles' boxes and grid, the points' quadrics.
+void Decimator::PrepareMeasures()
+{
+  const std::size_t numberOfPoints = this->X.size();
+  const std::size_t numberOfTriangles = this->Tri.size();
+  double edges = 0;
+  for (const auto& t : this->Tri)
   {
-    part += SecondsSince(clock);
-    clock = std::chrono::steady_clock::now();
-  };
-  result.SetUpSeconds = SecondsSince(runStart);
-  for (this->Round = 0; alive > target; ++this->Round)
+    edges += Norm(this->X[t[1]] - this->X[t[0]]);
+  }
+  this->Tolerance = 1e-5 * edges / static_cast<double>(numberOfTriangles);
+  for (const V3& x : this->X)
   {
-    if (this->Settings.AbortRequested && this->Settings.AbortRequested())
+    this->VolumeOrigin = this->VolumeOrigin + x;
+  }
+  this->VolumeOrigin = (1.0 / static_cast<double>(numberOfPoints)) * this->VolumeOrigin;
+  this->MeasureRegions();
+  if (this->Settings.PreventCrossings)
+  {
+    this->Boxes.resize(numberOfTriangles);
+    for (std::size_t t = 0; t < numberOfTriangles; ++t)
     {
-      result.Aborted = true;
-      return result;
+      this->UpdateBox(static_cast<Id>(t));
     }
-    result.Rounds = this->Round + 1;
-    if (this->Settings.PreventCrossings)
-    {
-      if (2 * alive <= this->GridTriangles)
+    this->ShapeGrid(numberOfTriangles);
+  }
+  if (this->Settings.Method == DecimationMethod::EdgeCollapse)
+  {
+    this->Quadrics.assign(numberOfPoints, {});
+    vtkSMPTools::For(0, static_cast<Id>(numberOfPoints),
+      [&](Id first, Id past)
       {
-        this->ShapeGrid(alive);
-      }
-      this->Grid.Fill(this->Tri.size(), this->Boxes.data());
-    }
-    lap(result.GridSeconds);
-    // Nodes in id order, which keeps the memory they read close together.
-    vtkSMPTools::Sort(dirty.begin(), dirty.end());
-    vtkSMPTools::For(0, dirty.size(),
-      [&](std::size_t first, std::size_t past)
-      {
-        Scratch& s = scratch.Local();
-        for (std::size_t i = first; i < past; ++i)
+        for (Id p = first; p < past; ++p)
         {
-          const double c = this->NodeCost(dirty[i], s);
-          cost[dirty[i]] = std::isnan(c) ? Infinity : c;
+          for (const Id t : this->Around[p])
+          {
+            const V3 a = this->X[this->Tri[t][0]], b = this->X[this->Tri[t][1]],
+                     c = this->X[this->Tri[t][2]];
+            const V3 n = Cross(b - a, c - a);
+            const double area = Norm(n);
+            if (area > 0)
+            {
+              const V3 unit = (1.0 / area) * n;
+              this->Quadrics[p].AddPlane(unit, -Dot(unit, a), 0.5 * area);
+            }
+          }
         }
       });
-    for (const Id p : dirty)
-    {
-      isDirty[p] = 0;
-    }
-    dirty.clear();
-    lap(result.CostingSeconds);
+  }
+}
 
-    candidates.clear();
-    for (std::size_t p = 0; p < numberOfPoints; ++p)
+// The live triangles in the grid by their boxes now (reshaped when half are gone).
+void Decimator::RefillGrid()
+{
+  if (this->Settings.PreventCrossings)
+  {
+    if (2 * this->Loop.Alive <= this->GridTriangles)
     {
-      if (this->Alive[p] && !this->Stuck[p] && cost[p] < Infinity)
-      {
-        candidates.emplace_back(cost[p], static_cast<Id>(p));
-      }
+      this->ShapeGrid(this->Loop.Alive);
     }
-    if (candidates.empty())
+    this->Grid.Fill(this->Tri.size(), this->Boxes.data());
+  }
+}
+
+// The nodes the last round changed (at first, all) costed again.
+void Decimator::CostChangedNodes()
+{
+  RoundLoop& loop = this->Loop;
+  // Nodes in id order, which keeps the memory they read close together.
+  vtkSMPTools::Sort(loop.Dirty.begin(), loop.Dirty.end());
+  vtkSMPTools::For(0, loop.Dirty.size(),
+    [&](std::size_t first, std::size_t past)
     {
-      // Steps refused earlier may have become possible through changes farther away.
-      lap(result.SelectionSeconds);
-      if (!appliedSinceReset || resets == 4)
+      Scratch& s = loop.Scratches.Local();
+      for (std::size_t i = first; i < past; ++i)
       {
-        break;
+        const double c = this->NodeCost(loop.Dirty[i], s);
+        loop.Cost[loop.Dirty[i]] = std::isnan(c) ? Infinity : c;
       }
-      ++resets;
-      appliedSinceReset = false;
-      std::fill(this->Stuck.begin(), this->Stuck.end(), 0);
+    });
+  for (const Id p : loop.Dirty)
+  {
+    loop.IsDirty[p] = 0;
+  }
+  loop.Dirty.clear();
+}
+
+// The round's steps: from the cheapest quarter of the nodes, in (cost, id) order, each
+// locking the points of the triangles around its node, which no other step may lock.
+// Then no two steps change the same triangle or point, and no step moves a point of
+// another's new triangles, except for merges whose targets are neighbours (see
+// AcceptSteps). False when no node has a step left.
+bool Decimator::ChooseSteps()
+{
+  RoundLoop& loop = this->Loop;
+  loop.Candidates.clear();
+  for (std::size_t p = 0; p < this->X.size(); ++p)
+  {
+    if (this->Alive[p] && !this->Stuck[p] && loop.Cost[p] < Infinity)
+    {
+      loop.Candidates.emplace_back(loop.Cost[p], static_cast<Id>(p));
+    }
+  }
+  if (loop.Candidates.empty())
+  {
+    return false;
+  }
+  const std::size_t considered =
+    std::min(loop.Candidates.size(), std::max<std::size_t>(1024, loop.Candidates.size() / 4));
+  std::nth_element(
+    loop.Candidates.begin(), loop.Candidates.begin() + (considered - 1), loop.Candidates.end());
+  vtkSMPTools::Sort(loop.Candidates.begin(), loop.Candidates.begin() + considered);
+  const std::size_t budget = (loop.Alive - loop.Target + 1) / 2;
+  loop.Chosen.clear();
+  for (std::size_t i = 0; i < considered && loop.Chosen.size() < budget; ++i)
+  {
+    const Id u = loop.Candidates[i].second;
+    if (!this->Near(this->LockRound, u))
+    {
+      for (const Id t : this->Around[u])
+      {
+        for (const Id p : this->Tri[t])
+        {
+          this->LockRound[p] = this->Round;
+        }
+      }
+      loop.Chosen.push_back(u);
+    }
+  }
+  return true;
+}
+
+// With no step left: steps refused earlier may have become possible through changes
+// farther away, so the stuck nodes are tried again, at most four times and only after a
+// round that applied something. False when the rounds are over.
+bool Decimator::FreeStuckNodes()
+{
+  RoundLoop& loop = this->Loop;
+  if (!loop.AppliedSinceReset || loop.Resets == 4)
+  {
+    return false;
+  }
+  ++loop.Resets;
+  loop.AppliedSinceReset = false;
+  std::fill(this->Stuck.begin(), this->Stuck.end(), 0);
+  return true;
+}
+
+// Each step's best option that passes every check against the mesh before the round, in
+// parallel (the steps are checked in node order).
+void Decimator::CheckSteps()
+{
+  RoundLoop& loop = this->Loop;
+  loop.Outcomes.resize(loop.Chosen.size());
+  loop.ByNode.resize(loop.Chosen.size());
+  for (std::size_t i = 0; i < loop.Chosen.size(); ++i)
+  {
+    loop.Outcomes[i].Node = loop.Chosen[i];
+    loop.ByNode[i] = { loop.Chosen[i], static_cast<Id>(i) };
+  }
+  vtkSMPTools::Sort(loop.ByNode.begin(), loop.ByNode.end());
+  vtkSMPTools::For(0, loop.ByNode.size(),
+    [&](std::size_t first, std::size_t past)
+    {
+      Scratch& s = loop.Scratches.Local();
+      for (std::size_t i = first; i < past; ++i)
+      {
+        this->Check(s, loop.Outcomes[loop.ByNode[i].second]);
+      }
+    });
+}
+
+// With the intersection guard: the valid steps whose new triangles touch those of an
+// earlier valid step, found through a grid of the steps' regions.
+void Decimator::FindConflicts()
+{
+  if (!this->Settings.PreventCrossings)
+  {
+    return;
+  }
+  RoundLoop& loop = this->Loop;
+  std::vector<Outcome>& outcomes = loop.Outcomes;
+  this->RoundGrid.Shape(this->GridBounds, this->GridCellSize, 2 * outcomes.size() + 1);
+  loop.StepRegions.resize(outcomes.size());
+  vtkSMPTools::For(0, outcomes.size(),
+    [&](std::size_t first, std::size_t past)
+    {
+      for (std::size_t i = first; i < past; ++i)
+      {
+        double region[6];
+        RegionOf(outcomes[i].Fresh, 0.0, region);
+        loop.StepRegions[i] = BoxGrid::Rounded(region, outcomes[i].Valid);
+      }
+    });
+  this->RoundGrid.Fill(outcomes.size(), loop.StepRegions.data());
+  vtkSMPTools::For(0, outcomes.size(),
+    [&](std::size_t first, std::size_t past)
+    {
+      Scratch& s = loop.Scratches.Local();
+      for (std::size_t i = first; i < past; ++i)
+      {
+        outcomes[i].Conflict = outcomes[i].Valid && this->MeetsEarlierStep(i, outcomes, s);
+      }
+    });
+}
+
+// In order: a merge is refused next to the target of an earlier one (both change the
+// triangles between them), and steps of the round may share a region, whose volume is
+// checked as it is after the earlier ones. Steps refused here try again next round; the
+// first valid step always passes, so rounds make progress.
+void Decimator::AcceptSteps()
+{
+  RoundLoop& loop = this->Loop;
+  for (std::size_t i = 0; i < loop.Outcomes.size() && loop.Alive > loop.Target; ++i)
+  {
+    Outcome& outcome = loop.Outcomes[i];
+    if (!outcome.Valid)
+    {
+      this->Stuck[outcome.Node] = 1;
       continue;
     }
-    // The cheapest quarter, in (cost, id) order. Each chosen step locks the points of the
-    // triangles around its node, which no other step may lock. Then no two steps change
-    // the same triangle or point, and no step moves a point of another's new triangles,
-    // except for merges whose targets are neighbours (see below).
-    const std::size_t considered =
-      std::min(candidates.size(), std::max<std::size_t>(1024, candidates.size() / 4));
-    std::nth_element(candidates.begin(), candidates.begin() + (considered - 1), candidates.end());
-    vtkSMPTools::Sort(candidates.begin(), candidates.begin() + considered);
-    const std::size_t budget = (alive - target + 1) / 2;
-    chosen.clear();
-    for (std::size_t i = 0; i < considered && chosen.size() < budget; ++i)
+    const bool merge = outcome.Chosen.Merge;
+    if (outcome.Conflict || (merge && this->Near(this->MovedRound, outcome.Chosen.Keep)) ||
+      !this->KeepVolume(outcome.VolumeChanges))
     {
-      const Id u = candidates[i].second;
-      if (!this->Near(this->LockRound, u))
-      {
-        for (const Id t : this->Around[u])
-        {
-          for (const Id p : this->Tri[t])
-          {
-            this->LockRound[p] = this->Round;
-          }
-        }
-        chosen.push_back(u);
-      }
+      continue;
     }
-
-    lap(result.SelectionSeconds);
-    outcomes.resize(chosen.size());
-    byNode.resize(chosen.size());
-    for (std::size_t i = 0; i < chosen.size(); ++i)
+    if (merge)
     {
-      outcomes[i].Node = chosen[i];
-      byNode[i] = { chosen[i], static_cast<Id>(i) };
+      this->MovedRound[outcome.Chosen.Keep] = this->Round;
     }
-    vtkSMPTools::Sort(byNode.begin(), byNode.end());
-    vtkSMPTools::For(0, byNode.size(),
-      [&](std::size_t first, std::size_t past)
-      {
-        Scratch& s = scratch.Local();
-        for (std::size_t i = first; i < past; ++i)
-        {
-          this->Check(s, outcomes[byNode[i].second]);
-        }
-      });
-    lap(result.CheckSeconds);
-    if (this->Settings.PreventCrossings)
+    for (const auto& [region, change] : outcome.VolumeChanges)
     {
-      this->RoundGrid.Shape(this->GridBounds, this->GridCellSize, 2 * outcomes.size() + 1);
-      roundRegions.resize(outcomes.size());
-      vtkSMPTools::For(0, outcomes.size(),
-        [&](std::size_t first, std::size_t past)
-        {
-          for (std::size_t i = first; i < past; ++i)
-          {
-            double region[6];
-            RegionOf(outcomes[i].Fresh, 0.0, region);
-            roundRegions[i] = BoxGrid::Rounded(region, outcomes[i].Valid);
-          }
-        });
-      this->RoundGrid.Fill(outcomes.size(), roundRegions.data());
-      vtkSMPTools::For(0, outcomes.size(),
-        [&](std::size_t first, std::size_t past)
-        {
-          Scratch& s = scratch.Local();
-          for (std::size_t i = first; i < past; ++i)
-          {
-            outcomes[i].Conflict = outcomes[i].Valid && this->MeetsEarlierStep(i, outcomes, s);
-          }
-        });
+      this->RegionVolume[region] += change;
     }
-    lap(result.ConflictSeconds);
-    // In order: a merge is refused next to the target of an earlier one (both change the
-    // triangles between them), and steps of the round may share a region, whose volume
-    // is checked as it is after the earlier ones. Steps refused here try again next round;
-    // the first valid step always passes, so rounds make progress.
-    for (std::size_t i = 0; i < outcomes.size() && alive > target; ++i)
-    {
-      Outcome& outcome = outcomes[i];
-      if (!outcome.Valid)
-      {
-        this->Stuck[outcome.Node] = 1;
-        continue;
-      }
-      const bool merge = outcome.Chosen.Merge;
-      if (outcome.Conflict || (merge && this->Near(this->MovedRound, outcome.Chosen.Keep)) ||
-        !this->KeepVolume(outcome.VolumeChanges))
-      {
-        continue;
-      }
-      if (merge)
-      {
-        this->MovedRound[outcome.Chosen.Keep] = this->Round;
-      }
-      for (const auto& [region, change] : outcome.VolumeChanges)
-      {
-        this->RegionVolume[region] += change;
-      }
-      alive -= outcome.Removed;
-      outcome.Accepted = true;
-      appliedSinceReset = true;
-    }
-    vtkSMPTools::For(0, outcomes.size(),
-      [&](std::size_t first, std::size_t past)
-      {
-        std::vector<Id>& mine = touched.Local();
-        for (std::size_t i = first; i < past; ++i)
-        {
-          if (outcomes[i].Accepted)
-          {
-            this->Apply(outcomes[i], mine);
-          }
-        }
-      });
-    for (std::vector<Id>& list : touched)
-    {
-      for (const Id p : list)
-      {
-        if (this->Alive[p])
-        {
-          this->Stuck[p] = 0;
-          if (!isDirty[p] && !this->Corner[p])
-          {
-            isDirty[p] = 1;
-            dirty.push_back(p);
-          }
-        }
-      }
-      list.clear();
-    }
-    if (this->Settings.Progress && toRemove > 0)
-    {
-      this->Settings.Progress(
-        static_cast<double>(numberOfTriangles - alive) / static_cast<double>(toRemove));
-    }
-    lap(result.ApplySeconds);
+    loop.Alive -= outcome.Removed;
+    outcome.Accepted = true;
+    loop.AppliedSinceReset = true;
   }
+}
 
-  // Output in input order.
-  LargeArray<long long> newId(numberOfPoints, -1);
-  for (std::size_t p = 0; p < numberOfPoints; ++p)
+// The accepted steps, in parallel (they change disjoint points and triangles), and the
+// nodes they changed marked for costing and freed.
+void Decimator::ApplySteps()
+{
+  RoundLoop& loop = this->Loop;
+  vtkSMPTools::For(0, loop.Outcomes.size(),
+    [&](std::size_t first, std::size_t past)
+    {
+      std::vector<Id>& mine = loop.Touched.Local();
+      for (std::size_t i = first; i < past; ++i)
+      {
+        if (loop.Outcomes[i].Accepted)
+        {
+          this->Apply(loop.Outcomes[i], mine);
+        }
+      }
+    });
+  for (std::vector<Id>& list : loop.Touched)
+  {
+    for (const Id p : list)
+    {
+      if (this->Alive[p])
+      {
+        this->Stuck[p] = 0;
+        if (!loop.IsDirty[p] && !this->Corner[p])
+        {
+          loop.IsDirty[p] = 1;
+          loop.Dirty.push_back(p);
+        }
+      }
+    }
+    list.clear();
+  }
+}
+
+void Decimator::ReportProgress() const
+{
+  const RoundLoop& loop = this->Loop;
+  if (this->Settings.Progress && loop.ToRemove > 0)
+  {
+    this->Settings.Progress(
+      static_cast<double>(this->Tri.size() - loop.Alive) / static_cast<double>(loop.ToRemove));
+  }
+}
+
+// The surviving points and triangles, in input order.
+void Decimator::Output(DecimatedSurface& result) const
+{
+  LargeArray<long long> newId(this->X.size(), -1);
+  for (std::size_t p = 0; p < this->X.size(); ++p)
   {
     if (this->Alive[p])
     {
@@ -1657,7 +1782,7 @@ DecimatedSurface Decimator::Run()
       result.Points.insert(result.Points.end(), { this->X[p][0], this->X[p][1], this->X[p][2] });
     }
   }
-  for (std::size_t t = 0; t < numberOfTriangles; ++t)
+  for (std::size_t t = 0; t < this->Tri.size(); ++t)
   {
     if (this->TriAlive[t])
     {
@@ -1668,7 +1793,6 @@ DecimatedSurface Decimator::Run()
       }
     }
   }
-  return result;
 }
 }
 
