@@ -6,6 +6,11 @@ add_library(MultiMaterialCore STATIC
   CellCrossings.cxx
   CubeCases.cxx
   Decimation.cxx
+  DecimationCosts.cxx
+  DecimationGuard.cxx
+  DecimationMesh.cxx
+  DecimationRegions.cxx
+  DecimationRules.cxx
   LabelGrid.cxx
   LabelTable.cxx
   MaterialClosure.cxx
