@@ -32,7 +32,7 @@ DecimationMesh::DecimationMesh(const double* points, std::size_t numberOfPoints,
   this->X.resize(numberOfPoints);
   for (std::size_t p = 0; p < numberOfPoints; ++p)
   {
-    this->X[p] = { points[3 * p], points[3 * p + 1], points[3 * p + 2] };
+    this->X[p] = Load(points + 3 * p);
     if (!std::isfinite(this->X[p][0]) || !std::isfinite(this->X[p][1]) ||
       !std::isfinite(this->X[p][2]))
     {

@@ -140,15 +140,13 @@ std::vector<double> SumOverSides(const MaterialRegions& regions, const double* p
   {
     return sums;
   }
-  const Vector3 origin{ points[3 * cellPoints[0]], points[3 * cellPoints[0] + 1],
-    points[3 * cellPoints[0] + 2] };
+  const Vector3 origin = Load(points + 3 * cellPoints[0]);
   Vector3 corners[3];
   for (std::size_t c = 0; c < numberOfCells; ++c)
   {
     for (int k = 0; k < cellSize; ++k)
     {
-      const double* x = points + 3 * cellPoints[cellSize * c + k];
-      corners[k] = Vector3{ x[0], x[1], x[2] } - origin;
+      corners[k] = Load(points + 3 * cellPoints[cellSize * c + k]) - origin;
     }
     const std::array<double, Components> value = measure(corners);
     for (int k = 0; k < Components; ++k)

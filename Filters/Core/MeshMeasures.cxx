@@ -51,8 +51,7 @@ std::vector<MaterialMeasure> MeasureMaterials(const double* points, std::size_t 
     {
       throw std::out_of_range("MeasureMaterials: point id out of range");
     }
-    const double* p = points + 3 * static_cast<std::size_t>(id);
-    return { p[0], p[1], p[2] };
+    return Load(points + 3 * static_cast<std::size_t>(id));
   };
 
   // Volumes relative to the bounding-box centre: the divergence-theorem terms then stay

@@ -41,11 +41,7 @@ struct Sides
                          : std::array<long long, 3>{ ids[0], ids[2], ids[1] };
   }
 
-  Vec3 Point(long long id) const
-  {
-    const double* p = this->Points + 3 * id;
-    return { p[0], p[1], p[2] };
-  }
+  Vec3 Point(long long id) const { return Load(this->Points + 3 * id); }
 
   std::array<Vec3, 3> OutwardCorners(std::size_t side) const
   {
