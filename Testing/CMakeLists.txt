@@ -10,6 +10,7 @@ add_executable(MultiMaterialTests
   Cxx/Core/TestCellCrossings.cxx
   Cxx/Core/TestCompressedLists.cxx
   Cxx/Core/TestCubeCases.cxx
+  Cxx/Core/TestDisjointSets.cxx
   Cxx/Core/TestLabelGrid.cxx
   Cxx/Core/TestLabelTable.cxx
   Cxx/Core/TestLargeArrays.cxx
