@@ -75,7 +75,6 @@ void RefuseFlatImageOutputs(vtkImageData* image, const Options& options)
   }
 }
 
-// A bad label table fails before the image is read.
 // A table given is checked before the image is read, to fail fast; one found beside the
 // input only after, as the image may bring its own names, which win (then it is not read).
 void CheckLabelTable(const Options& options, bool found)
